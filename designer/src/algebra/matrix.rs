@@ -1,0 +1,273 @@
+//! Dense matrices of polynomials, with the few operations the design needs.
+//!
+//! Zero entries are skipped in products, so the sparse matrices of the chained
+//! form (`J_ℓ` has `O(n)` nonzeros out of `(n-1)²`) cost `O(n)` per product.
+
+use super::{Poly, Ring, add, mul, neg, sub};
+
+/// An `rows × cols` matrix of polynomials, stored row by row.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PolyMatrix {
+    rows: usize,
+    cols: usize,
+    entries: Vec<Poly>,
+}
+
+impl PolyMatrix {
+    /// The `rows × cols` zero matrix.
+    pub fn zeros(ring: &Ring, rows: usize, cols: usize) -> PolyMatrix {
+        PolyMatrix { rows, cols, entries: vec![ring.zero(); rows * cols] }
+    }
+
+    /// A column vector from its entries.
+    pub fn column(entries: Vec<Poly>) -> PolyMatrix {
+        PolyMatrix { rows: entries.len(), cols: 1, entries }
+    }
+
+    /// Builds a matrix from its rows; every row must have `cols` entries.
+    pub fn from_rows(rows: Vec<Vec<Poly>>, cols: usize) -> PolyMatrix {
+        let nrows = rows.len();
+        let mut entries = Vec::with_capacity(nrows * cols);
+        for row in rows {
+            assert_eq!(row.len(), cols, "ragged matrix");
+            entries.extend(row);
+        }
+        PolyMatrix { rows: nrows, cols, entries }
+    }
+
+    /// Number of rows.
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    /// Number of columns.
+    pub fn cols(&self) -> usize {
+        self.cols
+    }
+
+    /// Entry `(i, j)`.
+    pub fn get(&self, i: usize, j: usize) -> &Poly {
+        &self.entries[i * self.cols + j]
+    }
+
+    /// Sets entry `(i, j)`.
+    pub fn set(&mut self, i: usize, j: usize, value: Poly) {
+        self.entries[i * self.cols + j] = value;
+    }
+
+    /// The entries of a column vector (or of the matrix, row by row).
+    pub fn entries(&self) -> &[Poly] {
+        &self.entries
+    }
+
+    /// `Mᵀ`.
+    pub fn transpose(&self) -> PolyMatrix {
+        let mut entries = Vec::with_capacity(self.entries.len());
+        for j in 0..self.cols {
+            for i in 0..self.rows {
+                entries.push(self.get(i, j).clone());
+            }
+        }
+        PolyMatrix { rows: self.cols, cols: self.rows, entries }
+    }
+
+    /// `M · N`, skipping zero entries of `M`.
+    pub fn mul(&self, other: &PolyMatrix) -> PolyMatrix {
+        assert_eq!(self.cols, other.rows, "dimension mismatch in product");
+        let zero = self.zero_entry();
+        let mut entries = vec![zero; self.rows * other.cols];
+        for i in 0..self.rows {
+            for k in 0..self.cols {
+                let a = self.get(i, k);
+                if a.is_zero() {
+                    continue;
+                }
+                for j in 0..other.cols {
+                    let b = other.get(k, j);
+                    if b.is_zero() {
+                        continue;
+                    }
+                    let slot = &mut entries[i * other.cols + j];
+                    *slot = add(slot, &mul(a, b));
+                }
+            }
+        }
+        PolyMatrix { rows: self.rows, cols: other.cols, entries }
+    }
+
+    /// `M · v` for a vector given by its entries.
+    pub fn mul_vec(&self, v: &[Poly]) -> Vec<Poly> {
+        self.mul(&PolyMatrix::column(v.to_vec())).entries
+    }
+
+    /// `M + N`.
+    pub fn add(&self, other: &PolyMatrix) -> PolyMatrix {
+        self.zip(other, add)
+    }
+
+    /// `M - N`.
+    pub fn sub(&self, other: &PolyMatrix) -> PolyMatrix {
+        self.zip(other, sub)
+    }
+
+    /// `-M`.
+    pub fn neg(&self) -> PolyMatrix {
+        self.map(neg)
+    }
+
+    /// Applies `f` to every entry.
+    pub fn map(&self, f: impl Fn(&Poly) -> Poly) -> PolyMatrix {
+        PolyMatrix { rows: self.rows, cols: self.cols, entries: self.entries.iter().map(f).collect() }
+    }
+
+    fn zip(&self, other: &PolyMatrix, f: impl Fn(&Poly, &Poly) -> Poly) -> PolyMatrix {
+        assert_eq!((self.rows, self.cols), (other.rows, other.cols), "dimension mismatch");
+        let entries = self.entries.iter().zip(&other.entries).map(|(a, b)| f(a, b)).collect();
+        PolyMatrix { rows: self.rows, cols: self.cols, entries }
+    }
+
+    fn zero_entry(&self) -> Poly {
+        self.entries.first().map(|p| p.zero()).expect("empty matrix")
+    }
+
+    /// Whether every entry is the zero polynomial.
+    pub fn is_zero(&self) -> bool {
+        self.entries.iter().all(Poly::is_zero)
+    }
+
+    /// The nonzero entries as `(i, j, entry)`.
+    pub fn nonzero_entries(&self) -> impl Iterator<Item = (usize, usize, &Poly)> {
+        self.entries
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| !p.is_zero())
+            .map(|(k, p)| (k / self.cols, k % self.cols, p))
+    }
+
+    /// Whether every entry is a constant.
+    pub fn is_constant(&self) -> bool {
+        self.entries.iter().all(Poly::is_constant)
+    }
+
+    /// The submatrix of the given rows and columns.
+    pub fn submatrix(&self, rows: &[usize], cols: &[usize]) -> PolyMatrix {
+        let entries =
+            rows.iter().flat_map(|&i| cols.iter().map(move |&j| self.get(i, j).clone())).collect();
+        PolyMatrix { rows: rows.len(), cols: cols.len(), entries }
+    }
+
+    /// The rows with the given indices.
+    pub fn select_rows(&self, rows: &[usize]) -> PolyMatrix {
+        let cols: Vec<usize> = (0..self.cols).collect();
+        self.submatrix(rows, &cols)
+    }
+
+    /// Determinant by cofactor expansion along the sparsest row (for the
+    /// small matrices `SᵀS` and principal minors; cost grows like `k!`).
+    pub fn determinant(&self) -> Poly {
+        assert_eq!(self.rows, self.cols, "determinant of a non-square matrix");
+        match self.rows {
+            0 => panic!("determinant of an empty matrix"),
+            1 => self.get(0, 0).clone(),
+            k => {
+                let row = (0..k)
+                    .min_by_key(|&i| (0..k).filter(|&j| !self.get(i, j).is_zero()).count())
+                    .unwrap_or(0);
+                let mut det = self.zero_entry();
+                for j in 0..k {
+                    let a = self.get(row, j);
+                    if a.is_zero() {
+                        continue;
+                    }
+                    let minor = self.minor(row, j).determinant();
+                    let term = mul(a, &minor);
+                    det = if (row + j) % 2 == 0 { add(&det, &term) } else { sub(&det, &term) };
+                }
+                det
+            }
+        }
+    }
+
+    /// The matrix with row `i` and column `j` removed.
+    pub fn minor(&self, i: usize, j: usize) -> PolyMatrix {
+        let rows: Vec<usize> = (0..self.rows).filter(|&r| r != i).collect();
+        let cols: Vec<usize> = (0..self.cols).filter(|&c| c != j).collect();
+        self.submatrix(&rows, &cols)
+    }
+
+    /// The adjugate `adj(M)`, with `M · adj(M) = det(M) · I`.
+    pub fn adjugate(&self) -> PolyMatrix {
+        assert_eq!(self.rows, self.cols, "adjugate of a non-square matrix");
+        let k = self.rows;
+        let mut adj = PolyMatrix { rows: k, cols: k, entries: vec![self.zero_entry(); k * k] };
+        if k == 1 {
+            adj.set(0, 0, self.zero_entry().one());
+            return adj;
+        }
+        for i in 0..k {
+            for j in 0..k {
+                let cofactor = self.minor(i, j).determinant();
+                adj.set(j, i, if (i + j) % 2 == 0 { cofactor } else { neg(&cofactor) });
+            }
+        }
+        adj
+    }
+
+    /// Whether all off-diagonal entries are zero.
+    pub fn is_diagonal(&self) -> bool {
+        self.nonzero_entries().all(|(i, j, _)| i == j)
+    }
+}
+
+/// The gradient `∇f = (∂f/∂x_v)` with respect to the ring variables `vars`.
+pub fn gradient(f: &Poly, vars: &[usize]) -> Vec<Poly> {
+    vars.iter().map(|&v| f.derivative(v)).collect()
+}
+
+/// The Hessian `∇²f` with respect to the ring variables `vars`.
+pub fn hessian(f: &Poly, vars: &[usize]) -> PolyMatrix {
+    let grad = gradient(f, vars);
+    let rows = grad.iter().map(|g| gradient(g, vars)).collect();
+    PolyMatrix::from_rows(rows, vars.len())
+}
+
+/// `aᵀ b` for two vectors.
+pub fn dot(a: &[Poly], b: &[Poly]) -> Poly {
+    assert_eq!(a.len(), b.len(), "dimension mismatch in dot product");
+    let zero = a.first().map(|p| p.zero()).expect("empty vector");
+    a.iter().zip(b).fold(zero, |acc, (x, y)| add(&acc, &mul(x, y)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn determinant_and_adjugate_of_a_2x2() {
+        crate::engine::run(|| {
+            let ring = Ring::chained(3);
+            let (x1, x2) = (ring.x(1), ring.x(2));
+            let one = ring.rational(1, 1);
+            let m = PolyMatrix::from_rows(vec![vec![x1.clone(), x2.clone()], vec![x2.clone(), one]], 2);
+            let det = m.determinant();
+            assert_eq!(det, sub(&x1, &mul(&x2, &x2)));
+            let prod = m.mul(&m.adjugate());
+            assert_eq!(prod.get(0, 0), &det);
+            assert!(prod.get(0, 1).is_zero() && prod.get(1, 0).is_zero());
+            assert_eq!(prod.get(1, 1), &det);
+        });
+    }
+
+    #[test]
+    fn gradient_and_hessian_of_a_quadratic() {
+        crate::engine::run(|| {
+            let ring = Ring::chained(3);
+            let h = mul(&ring.x(1), &ring.x(2));
+            let g = gradient(&h, &[0, 1]);
+            assert_eq!(g, vec![ring.x(2), ring.x(1)]);
+            let hess = hessian(&h, &[0, 1]);
+            assert!(hess.get(0, 0).is_zero());
+            assert!(hess.get(0, 1).is_one());
+        });
+    }
+}

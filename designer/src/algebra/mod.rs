@@ -1,0 +1,259 @@
+//! Exact polynomial algebra over ℚ, on top of Symbolica.
+//!
+//! Every quantity of the design is a polynomial in the state `x1..xn` and the
+//! tuning parameters (`gamma`, `beta`) with rational coefficients. A
+//! [`Ring`] fixes the variables once so that every [`Poly`] of a design shares
+//! one variable map, and an identity such as the matching PDE is checked by
+//! asking whether a polynomial *is the zero polynomial* — an exact test, with no
+//! sampling and no floating point.
+
+pub mod matrix;
+
+use std::sync::Arc;
+
+use symbolica::atom::Symbol;
+use symbolica::domains::rational::{Q, Rational, RationalField};
+use symbolica::poly::PolyVariable;
+use symbolica::poly::polynomial::MultivariatePolynomial;
+use symbolica::symbol;
+
+pub use matrix::PolyMatrix;
+
+/// A polynomial with rational coefficients over the variables of a [`Ring`].
+pub type Poly = MultivariatePolynomial<RationalField, u16>;
+
+/// What is known about the sign of a parameter of the design.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Assumption {
+    /// The parameter is strictly positive (e.g. `gamma > 0`).
+    Positive,
+    /// The parameter is nonnegative (e.g. `beta >= 0`).
+    Nonnegative,
+}
+
+/// A named tuning parameter of the design and its declared sign.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Parameter {
+    /// The name used in reports and in generated code (`gamma`).
+    pub name: String,
+    /// The name in the paper's notation (`γ`).
+    pub math: String,
+    /// Its declared sign.
+    pub assumption: Assumption,
+}
+
+/// The variables of a design: `n` state coordinates followed by the parameters.
+///
+/// Variable `i < n` is the state coordinate `x(i+1)`; variable `n + k` is the
+/// `k`-th parameter.
+#[derive(Clone, Debug)]
+pub struct Ring {
+    nstate: usize,
+    parameters: Vec<Parameter>,
+    names: Vec<String>,
+    vars: Arc<Vec<PolyVariable>>,
+}
+
+impl Ring {
+    /// A ring over the state `x1..xn` and the given parameters.
+    pub fn new(nstate: usize, parameters: Vec<Parameter>) -> Ring {
+        let mut names: Vec<String> = (1..=nstate).map(|i| format!("x{i}")).collect();
+        names.extend(parameters.iter().map(|p| p.name.clone()));
+        let vars = names
+            .iter()
+            .map(|name| PolyVariable::Symbol(Self::symbol(name)))
+            .collect();
+        Ring { nstate, parameters, names, vars: Arc::new(vars) }
+    }
+
+    /// The ring of the chained-form design: `x1..xn`, `gamma > 0`, `beta >= 0`.
+    pub fn chained(nstate: usize) -> Ring {
+        Ring::new(
+            nstate,
+            vec![
+                Parameter { name: "gamma".into(), math: "γ".into(), assumption: Assumption::Positive },
+                Parameter { name: "beta".into(), math: "β".into(), assumption: Assumption::Nonnegative },
+            ],
+        )
+    }
+
+    fn symbol(name: &str) -> Symbol {
+        symbol!(name)
+    }
+
+    /// Number of state coordinates `n`.
+    pub fn nstate(&self) -> usize {
+        self.nstate
+    }
+
+    /// Total number of variables (state and parameters).
+    pub fn nvars(&self) -> usize {
+        self.names.len()
+    }
+
+    /// The parameters, in variable order after the state.
+    pub fn parameters(&self) -> &[Parameter] {
+        &self.parameters
+    }
+
+    /// Name of variable `i` (`x3`, `gamma`).
+    pub fn name(&self, i: usize) -> &str {
+        &self.names[i]
+    }
+
+    /// All variable names in order.
+    pub fn names(&self) -> &[String] {
+        &self.names
+    }
+
+    /// Index of the parameter called `name`.
+    pub fn parameter_index(&self, name: &str) -> Option<usize> {
+        self.parameters.iter().position(|p| p.name == name).map(|k| self.nstate + k)
+    }
+
+    /// The sign assumption on variable `i`, if it is a parameter.
+    pub fn assumption(&self, i: usize) -> Option<Assumption> {
+        i.checked_sub(self.nstate).map(|k| self.parameters[k].assumption)
+    }
+
+    /// The shared Symbolica variable map.
+    pub fn variables(&self) -> &Arc<Vec<PolyVariable>> {
+        &self.vars
+    }
+
+    /// The zero polynomial.
+    pub fn zero(&self) -> Poly {
+        Poly::new(&Q, None, self.vars.clone())
+    }
+
+    /// The constant polynomial `c`.
+    pub fn constant(&self, c: Rational) -> Poly {
+        self.zero().constant(c)
+    }
+
+    /// The constant polynomial `num/den`.
+    pub fn rational(&self, num: i64, den: i64) -> Poly {
+        self.constant((num, den).into())
+    }
+
+    /// The polynomial consisting of variable `i` alone.
+    pub fn var(&self, i: usize) -> Poly {
+        let mut exponents = vec![0u16; self.nvars()];
+        exponents[i] = 1;
+        self.zero().monomial(Rational::one(), exponents)
+    }
+
+    /// The state coordinate `x_k`, **1-based** as in the paper (`x(1)` is `x1`).
+    pub fn x(&self, k: usize) -> Poly {
+        assert!(k >= 1 && k <= self.nstate, "state coordinate x{k} out of range");
+        self.var(k - 1)
+    }
+
+    /// The parameter called `name`.
+    pub fn param(&self, name: &str) -> Poly {
+        let i = self.parameter_index(name).expect("unknown parameter");
+        self.var(i)
+    }
+}
+
+/// `a · b`.
+pub fn mul(a: &Poly, b: &Poly) -> Poly {
+    if a.is_zero() || b.is_zero() {
+        return a.zero();
+    }
+    a * b
+}
+
+/// `a + b`.
+pub fn add(a: &Poly, b: &Poly) -> Poly {
+    if b.is_zero() {
+        return a.clone();
+    }
+    if a.is_zero() {
+        return b.clone();
+    }
+    a + b
+}
+
+/// `a - b`.
+pub fn sub(a: &Poly, b: &Poly) -> Poly {
+    if b.is_zero() {
+        return a.clone();
+    }
+    a - b
+}
+
+/// `-a`.
+pub fn neg(a: &Poly) -> Poly {
+    -a.clone()
+}
+
+/// `c · a` for a rational constant `c`.
+pub fn scale(a: &Poly, c: &Rational) -> Poly {
+    if c.is_zero() {
+        return a.zero();
+    }
+    a.clone().mul_coeff(c.clone())
+}
+
+/// The value of `p` at an exact rational point (one value per ring variable).
+pub fn eval(p: &Poly, point: &[Rational]) -> Rational {
+    p.replace_all(point)
+}
+
+/// Renders `p` for a human, cutting it after `max_terms` terms.
+pub fn display(p: &Poly, max_terms: usize) -> String {
+    if p.nterms() <= max_terms {
+        return p.to_string();
+    }
+    let mut head = p.zero();
+    for (i, term) in p.into_iter().enumerate() {
+        if i == max_terms {
+            break;
+        }
+        head.append_monomial(term.coefficient.clone(), term.exponents);
+    }
+    format!("{head} + … ({} more terms)", p.nterms() - max_terms)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ring_variables_follow_the_paper() {
+        crate::engine::run(|| {
+            let ring = Ring::chained(4);
+            assert_eq!(ring.names(), ["x1", "x2", "x3", "x4", "gamma", "beta"]);
+            assert_eq!(ring.assumption(4), Some(Assumption::Positive));
+            assert_eq!(ring.assumption(3), None);
+            assert_eq!(ring.x(3).to_string(), "x3");
+        });
+    }
+
+    #[test]
+    fn arithmetic_is_exact() {
+        crate::engine::run(|| {
+            let ring = Ring::chained(3);
+            let half = Rational::from((1, 2));
+            let p = scale(&mul(&ring.x(1), &ring.x(1)), &half);
+            let twice = add(&p, &p);
+            assert_eq!(sub(&twice, &mul(&ring.x(1), &ring.x(1))), ring.zero());
+            let point: Vec<Rational> = [3, 0, 0, 1, 0].iter().map(|&v| Rational::from(v)).collect();
+            assert_eq!(eval(&p, &point), Rational::from((9, 2)));
+        });
+    }
+
+    #[test]
+    fn display_truncates_long_polynomials() {
+        crate::engine::run(|| {
+            let ring = Ring::chained(5);
+            let mut p = ring.zero();
+            for k in 1..=5 {
+                p = add(&p, &ring.x(k));
+            }
+            let shown = display(&p, 2);
+            assert!(shown.contains("3 more terms"), "{shown}");
+        });
+    }
+}

@@ -1,0 +1,163 @@
+//! The exact certificate of a design: one check per condition of the paper,
+//! each returning a typed [`Verdict`] with its residual.
+//!
+//! Identities (the matching PDE, `AᵀS = 0`, the closed loop, `V̇ = −Q`, …) are
+//! decided by expanding a residual and testing it against the zero polynomial.
+//! Sign conditions (`R_0 ⪰ 0`, the EPD condition, `Q ≥ 0`) use the sound
+//! certificates of [`sign`]: they hold only with a proof, fail only with a
+//! counterexample, and are otherwise *not proven*.
+
+mod closed_loop;
+mod identities;
+mod matching;
+mod minimum;
+mod plant;
+pub mod sign;
+mod structure;
+
+use serde::Serialize;
+
+use crate::algebra::{Poly, display};
+use crate::control_law::ControlLaw;
+use crate::design::Design;
+use crate::plant::Plant;
+
+pub use identities::Derived;
+
+/// How many terms of a nonzero residual a verdict shows.
+const RESIDUAL_TERMS: usize = 6;
+
+/// The outcome of one check.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Verdict {
+    /// Proven exactly.
+    Holds,
+    /// Refuted: a nonzero residual or a counterexample.
+    Fails,
+    /// Neither proven nor refuted by the sound procedures available.
+    NotProven,
+}
+
+impl Verdict {
+    /// A short word for reports.
+    pub fn word(self) -> &'static str {
+        match self {
+            Verdict::Holds => "holds",
+            Verdict::Fails => "FAILS",
+            Verdict::NotProven => "NOT PROVEN",
+        }
+    }
+}
+
+/// One condition of the certificate and what was found.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Check {
+    /// Stable identifier, e.g. `C1.matching`.
+    pub id: &'static str,
+    /// The condition in the paper's notation.
+    pub condition: String,
+    /// Where in the paper it comes from.
+    pub source: &'static str,
+    /// The outcome.
+    pub verdict: Verdict,
+    /// Why it holds, or what fails.
+    pub detail: String,
+    /// The first nonzero residual term(s) or the counterexample, when it fails.
+    pub residual: Option<String>,
+}
+
+impl Check {
+    fn new(id: &'static str, source: &'static str, condition: impl Into<String>) -> CheckBuilder {
+        CheckBuilder { id, source, condition: condition.into() }
+    }
+}
+
+struct CheckBuilder {
+    id: &'static str,
+    source: &'static str,
+    condition: String,
+}
+
+impl CheckBuilder {
+    fn holds(self, detail: impl Into<String>) -> Check {
+        self.finish(Verdict::Holds, detail.into(), None)
+    }
+
+    fn fails(self, detail: impl Into<String>, residual: impl Into<String>) -> Check {
+        self.finish(Verdict::Fails, detail.into(), Some(residual.into()))
+    }
+
+    fn not_proven(self, detail: impl Into<String>) -> Check {
+        self.finish(Verdict::NotProven, detail.into(), None)
+    }
+
+    fn finish(self, verdict: Verdict, detail: String, residual: Option<String>) -> Check {
+        Check { id: self.id, condition: self.condition, source: self.source, verdict, detail, residual }
+    }
+
+    /// Holds when every `(label, residual)` is the zero polynomial; otherwise
+    /// fails naming the first nonzero component.
+    fn zero_residuals<'a>(
+        self,
+        residuals: impl IntoIterator<Item = (String, &'a Poly)>,
+        holds: impl Into<String>,
+    ) -> Check {
+        let mut nonzero = residuals.into_iter().filter(|(_, p)| !p.is_zero()).peekable();
+        match nonzero.next() {
+            None => self.holds(holds),
+            Some((label, p)) => {
+                let more = nonzero.count();
+                let also = if more > 0 { format!(" (and {more} more nonzero components)") } else { String::new() };
+                self.fails(format!("{label} is not the zero polynomial{also}"), format!("{label} = {}", display(p, RESIDUAL_TERMS)))
+            }
+        }
+    }
+}
+
+/// The certificate of one design: every check, in order.
+#[derive(Clone, Debug)]
+pub struct Certificate {
+    /// The checks in the order of the report.
+    pub checks: Vec<Check>,
+    /// Quantities derived along the closed loop (for a polynomial law).
+    pub derived: Option<Derived>,
+}
+
+impl Certificate {
+    /// Runs every check on `design` for `plant` with the derived `law`.
+    pub fn certify(plant: &Plant, design: &Design, law: &ControlLaw) -> Certificate {
+        let derived = law.u.as_polynomial().map(|u| Derived::compute(plant, design, u));
+        let mut checks = vec![
+            plant::annihilator(plant),
+            plant::full_rank(plant),
+            structure::partition(plant, design),
+            structure::skew("structure.j_ell_skew", "J_ℓ", &design.j_ell, plant, &plant.partition.ell),
+            structure::skew("structure.j_zero_skew", "J_0", &design.j_zero, plant, &plant.partition.zero),
+            structure::damping_zero(plant, design),
+            structure::epd(plant, design),
+            matching::matching_pde(plant, design),
+            minimum::minimum(plant, design),
+            closed_loop::polynomial_law(law),
+            closed_loop::closed_loop(plant, design, law),
+        ];
+        checks.extend(closed_loop::claimed_split(design, law));
+        checks.extend(identities::checks(plant, design, derived.as_ref(), &checks));
+        Certificate { checks, derived }
+    }
+
+    /// Whether every check holds.
+    pub fn holds(&self) -> bool {
+        self.checks.iter().all(|c| c.verdict == Verdict::Holds)
+    }
+
+    /// The checks that do not hold.
+    pub fn failures(&self) -> impl Iterator<Item = &Check> {
+        self.checks.iter().filter(|c| c.verdict != Verdict::Holds)
+    }
+
+    /// The check with the given id.
+    pub fn check(&self, id: &str) -> Option<&Check> {
+        self.checks.iter().find(|c| c.id == id)
+    }
+}

@@ -1,0 +1,429 @@
+//! Sound sign certificates for polynomials and polynomial matrices.
+//!
+//! A claim such as `R_0(x) ⪰ 0` must hold for *every* state and every admissible
+//! parameter value. The checks here only answer "nonnegative" with a proof that
+//! a reader can re-check by hand:
+//!
+//! - `p = c · m(x) · Π hᵢ^{kᵢ} · r(x)` where `c > 0` is a rational constant,
+//!   `m` a monomial whose state exponents are all even (parameter exponents may
+//!   be odd, parameters being declared `> 0` or `≥ 0`), each `hᵢ` a named design
+//!   quantity that divides `p` exactly and appears with an even power (or is
+//!   itself proven nonnegative), and `r` a sum of terms each with a positive
+//!   coefficient and such a monomial;
+//! - a symmetric matrix is positive semidefinite when, after dropping the rows
+//!   and columns that are identically zero, it is diagonal with nonnegative
+//!   entries, or (up to 4 × 4) all its principal minors are nonnegative.
+//!
+//! Anything else is *not proven* — never "holds". A claim is reported as
+//! *failing* only with a witness: an exact rational point where the quantity is
+//! negative.
+
+use symbolica::domains::rational::Rational;
+
+use crate::algebra::{Assumption, Poly, PolyMatrix, Ring, eval};
+
+/// The sign of a quantity, as far as it can be shown.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Sign {
+    /// Nonnegative everywhere, with the argument.
+    Nonnegative(String),
+    /// Negative at an exact point: the counterexample.
+    Negative(Witness),
+    /// Neither proven nor refuted.
+    Unknown(String),
+}
+
+/// A point (state and parameters, exact rationals) where a quantity is negative.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Witness {
+    /// The nonzero coordinates of the point, by name.
+    pub point: Vec<(String, String)>,
+    /// The value at that point.
+    pub value: String,
+}
+
+impl std::fmt::Display for Witness {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let point: Vec<String> = self.point.iter().map(|(k, v)| format!("{k} = {v}")).collect();
+        let at = if point.is_empty() { "everywhere".to_string() } else { point.join(", ") };
+        write!(f, "{} at {at}", self.value)
+    }
+}
+
+/// Proves `p ≥ 0` for all states and admissible parameters, or finds a point
+/// where `p < 0`. `hints` are design quantities (e.g. `Hs`) to try as factors.
+pub fn nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Sign {
+    match prove_nonnegative(p, ring, hints) {
+        Ok(proof) => Sign::Nonnegative(proof),
+        Err(reason) => match find_negative_point(p, ring) {
+            Some(w) => Sign::Negative(w),
+            None => Sign::Unknown(reason),
+        },
+    }
+}
+
+fn prove_nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Result<String, String> {
+    if p.is_zero() {
+        return Ok("identically zero".into());
+    }
+    let (monomial, mut rest) = split_monomial(p, ring);
+    let mut factors = Vec::new();
+    for &(name, hint) in hints {
+        if hint.is_constant() {
+            continue;
+        }
+        let mut power = 0;
+        while let Some(q) = rest.try_div(hint) {
+            rest = q;
+            power += 1;
+        }
+        if power > 0 {
+            factors.push((name, hint, power));
+        }
+    }
+    let mut argument = Vec::new();
+    let mut flips = 0usize;
+    for (var, exp) in monomial.iter().enumerate().filter(|(_, e)| **e > 0) {
+        match ring.assumption(var) {
+            Some(_) => argument.push(format!("{}^{exp} ≥ 0 (parameter)", ring.name(var))),
+            None if exp % 2 == 0 => argument.push(format!("{}^{exp} is an even power", ring.name(var))),
+            None => return Err(format!("odd power {}^{exp} of a state coordinate", ring.name(var))),
+        }
+    }
+    for &(name, hint, power) in &factors {
+        if power % 2 == 0 {
+            argument.push(format!("({name})^{power} is an even power"));
+        } else {
+            match definite_sign(hint, ring) {
+                Some(1) => argument.push(format!("{name} ≥ 0 as a sum of nonnegative terms")),
+                Some(_) => {
+                    flips += 1;
+                    argument.push(format!("{name} ≤ 0 as a sum of nonpositive terms"));
+                }
+                None => return Err(format!("odd power ({name})^{power} of an indefinite factor")),
+            }
+        }
+    }
+    match definite_sign(&rest, ring) {
+        Some(sign) => {
+            let rest_positive = sign > 0;
+            if rest_positive == (flips % 2 == 0) {
+                if rest.is_constant() {
+                    argument.push(format!("constant factor {} > 0", rest.get_constant()));
+                } else {
+                    let what = if rest_positive { "nonnegative" } else { "nonpositive" };
+                    argument.push(format!("remaining factor {rest} is a sum of {what} terms"));
+                }
+                Ok(argument.join("; "))
+            } else {
+                Err("the factors multiply to a nonpositive quantity".into())
+            }
+        }
+        None => Err(format!("remaining factor {} has terms of both signs", crate::algebra::display(&rest, 4))),
+    }
+}
+
+/// `Some(1)` if every term of `p` has a positive coefficient and an even
+/// monomial (parameters may have any power), `Some(-1)` if every term is the
+/// negative of such a term, `None` otherwise.
+fn definite_sign(p: &Poly, ring: &Ring) -> Option<i8> {
+    let mut sign = 0i8;
+    for term in p.into_iter() {
+        let even = term
+            .exponents
+            .iter()
+            .enumerate()
+            .all(|(v, e)| e % 2 == 0 || ring.assumption(v).is_some());
+        if !even {
+            return None;
+        }
+        let s = if term.coefficient.is_negative() { -1 } else { 1 };
+        if sign != 0 && s != sign {
+            return None;
+        }
+        sign = s;
+    }
+    (sign != 0).then_some(sign)
+}
+
+/// Splits `p = x^e · r`, with `x^e` the largest monomial dividing every term.
+fn split_monomial(p: &Poly, ring: &Ring) -> (Vec<u16>, Poly) {
+    let mut min = vec![u16::MAX; ring.nvars()];
+    for term in p.into_iter() {
+        for (m, &e) in min.iter_mut().zip(term.exponents) {
+            *m = (*m).min(e);
+        }
+    }
+    if min.iter().all(|&e| e == 0) {
+        return (min, p.clone());
+    }
+    let divisor = p.zero().monomial(Rational::one(), min.clone());
+    let rest = p.try_div(&divisor).expect("a common monomial divides every term");
+    (min, rest)
+}
+
+/// Searches a fixed, deterministic set of exact points for one where `p < 0`.
+pub fn find_negative_point(p: &Poly, ring: &Ring) -> Option<Witness> {
+    sample_points(ring).into_iter().find_map(|point| {
+        let value = eval(p, &point);
+        value.is_negative().then(|| witness(ring, &point, &value))
+    })
+}
+
+fn witness(ring: &Ring, point: &[Rational], value: &Rational) -> Witness {
+    let point = point
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| !v.is_zero())
+        .map(|(i, v)| (ring.name(i).to_string(), v.to_string()))
+        .collect();
+    Witness { point, value: value.to_string() }
+}
+
+/// The probe points: each state coordinate alone at ±1, all at 1, then a fixed
+/// pseudo-random set; parameters at admissible values.
+fn sample_points(ring: &Ring) -> Vec<Vec<Rational>> {
+    let n = ring.nstate();
+    let params = |seed: u64| -> Vec<Rational> {
+        ring.parameters()
+            .iter()
+            .enumerate()
+            .map(|(k, p)| {
+                let choice = ((seed >> (3 * k)) % 3) as i64;
+                match p.assumption {
+                    Assumption::Positive => Rational::from((1 + choice, 2)),
+                    Assumption::Nonnegative => Rational::from((choice, 2)),
+                }
+            })
+            .collect()
+    };
+    let mut points = Vec::new();
+    for (i, sign) in (0..n).flat_map(|i| [(i, 1), (i, -1)]) {
+        let mut x = vec![Rational::zero(); n];
+        x[i] = Rational::from(sign);
+        x.extend(params(i as u64));
+        points.push(x);
+    }
+    let mut x = vec![Rational::one(); n];
+    x.extend(params(7));
+    points.push(x);
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    for _ in 0..48 {
+        let mut x = Vec::with_capacity(ring.nvars());
+        for _ in 0..n {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            let v = ((state >> 33) % 9) as i64 - 4;
+            x.push(Rational::from((v, 2)));
+        }
+        x.extend(params(state >> 40));
+        points.push(x);
+    }
+    points
+}
+
+/// Proves `M(x) ⪰ 0` for a symmetric polynomial matrix, or refutes it with a
+/// negative diagonal entry or principal minor at an exact point.
+pub fn positive_semidefinite(m: &PolyMatrix, ring: &Ring, hints: &[(&str, &Poly)]) -> Sign {
+    let active: Vec<usize> = (0..m.rows())
+        .filter(|&i| (0..m.cols()).any(|j| !m.get(i, j).is_zero() || !m.get(j, i).is_zero()))
+        .collect();
+    if active.is_empty() {
+        return Sign::Nonnegative("the zero matrix".into());
+    }
+    let sub = m.submatrix(&active, &active);
+    if sub.is_diagonal() {
+        let mut proofs = Vec::new();
+        for (k, &i) in active.iter().enumerate() {
+            match nonnegative(sub.get(k, k), ring, hints) {
+                Sign::Nonnegative(proof) => proofs.push(format!("entry {}: {proof}", i + 1)),
+                Sign::Negative(w) => return Sign::Negative(w),
+                Sign::Unknown(why) => return Sign::Unknown(format!("entry {}: {why}", i + 1)),
+            }
+        }
+        return Sign::Nonnegative(format!(
+            "diagonal after removing zero rows and columns; {}",
+            proofs.join("; ")
+        ));
+    }
+    if active.len() > 4 {
+        return Sign::Unknown(format!(
+            "a non-diagonal {0}×{0} block: principal minors are only tried up to 4×4",
+            active.len()
+        ));
+    }
+    let k = active.len();
+    let mut unknown = None;
+    for mask in 1u32..(1 << k) {
+        let idx: Vec<usize> = (0..k).filter(|b| mask & (1 << b) != 0).collect();
+        let minor = sub.submatrix(&idx, &idx).determinant();
+        match nonnegative(&minor, ring, hints) {
+            Sign::Nonnegative(_) => {}
+            Sign::Negative(w) => return Sign::Negative(w),
+            Sign::Unknown(why) => unknown = Some(why),
+        }
+    }
+    match unknown {
+        None => Sign::Nonnegative(format!("all {} principal minors are nonnegative", (1 << k) - 1)),
+        Some(why) => Sign::Unknown(format!("a principal minor: {why}")),
+    }
+}
+
+/// Whether a constant symmetric matrix is positive definite, by symmetric
+/// Gaussian elimination (all pivots positive ⇔ all leading minors positive).
+/// Returns `None` when an entry is not a rational constant.
+pub fn constant_positive_definite(m: &PolyMatrix) -> Option<Result<(), usize>> {
+    let k = m.rows();
+    let mut a: Vec<Vec<Rational>> = Vec::with_capacity(k);
+    for i in 0..k {
+        let mut row = Vec::with_capacity(k);
+        for j in 0..k {
+            let p = m.get(i, j);
+            if !p.is_constant() {
+                return None;
+            }
+            row.push(p.get_constant());
+        }
+        a.push(row);
+    }
+    for col in 0..k {
+        let pivot = a[col][col].clone();
+        if pivot.is_negative() || pivot.is_zero() {
+            return Some(Err(col));
+        }
+        for i in col + 1..k {
+            if a[i][col].is_zero() {
+                continue;
+            }
+            let factor = &a[i][col] / &pivot;
+            for j in col..k {
+                if a[col][j].is_zero() {
+                    continue;
+                }
+                let delta = &factor * &a[col][j];
+                a[i][j] = &a[i][j] - &delta;
+            }
+        }
+    }
+    Some(Ok(()))
+}
+
+/// The rank of a constant matrix (rational Gaussian elimination).
+pub fn constant_rank(rows: &[Vec<Rational>]) -> usize {
+    let mut a = rows.to_vec();
+    let cols = a.first().map_or(0, Vec::len);
+    let mut rank = 0;
+    for col in 0..cols {
+        let Some(p) = (rank..a.len()).find(|&i| !a[i][col].is_zero()) else { continue };
+        a.swap(rank, p);
+        let pivot = a[rank][col].clone();
+        for i in 0..a.len() {
+            if i == rank || a[i][col].is_zero() {
+                continue;
+            }
+            let factor = &a[i][col] / &pivot;
+            for j in col..cols {
+                if a[rank][j].is_zero() {
+                    continue;
+                }
+                let delta = &factor * &a[rank][j];
+                a[i][j] = &a[i][j] - &delta;
+            }
+        }
+        rank += 1;
+    }
+    rank
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::{mul, neg, sub};
+
+    fn ring() -> Ring {
+        Ring::chained(4)
+    }
+
+    #[test]
+    fn even_powers_are_nonnegative() {
+        crate::engine::run(|| {
+            let r = ring();
+            let p = mul(&r.x(2), &r.x(2));
+            assert!(matches!(nonnegative(&p, &r, &[]), Sign::Nonnegative(_)));
+        });
+    }
+
+    #[test]
+    fn negated_square_is_refuted_with_a_witness() {
+        crate::engine::run(|| {
+            let r = ring();
+            let p = neg(&mul(&r.x(2), &r.x(2)));
+            let Sign::Negative(w) = nonnegative(&p, &r, &[]) else { panic!("not refuted") };
+            assert_eq!(w.value, "-1");
+            assert!(w.point.iter().any(|(k, _)| k == "x2"));
+        });
+    }
+
+    #[test]
+    fn hint_squared_times_positive_parameter_is_nonnegative() {
+        crate::engine::run(|| {
+            let r = ring();
+            let hs = sub(&mul(&r.x(1), &r.x(1)), &r.param("beta"));
+            let p = mul(&mul(&r.param("gamma"), &hs), &hs);
+            assert!(matches!(nonnegative(&p, &r, &[("Hs", &hs)]), Sign::Nonnegative(_)));
+            // Without the hint the expanded form has terms of both signs: not proven,
+            // and no negative point exists, so it must not be refuted either.
+            assert!(matches!(nonnegative(&p, &r, &[]), Sign::Unknown(_)));
+        });
+    }
+
+    #[test]
+    fn indefinite_product_is_refuted() {
+        crate::engine::run(|| {
+            let r = ring();
+            let p = mul(&r.x(1), &r.x(2));
+            assert!(matches!(nonnegative(&p, &r, &[]), Sign::Negative(_)));
+        });
+    }
+
+    #[test]
+    fn psd_matrix_with_off_diagonal_block() {
+        crate::engine::run(|| {
+            let r = ring();
+            // [[x1², x1 x2], [x1 x2, x2²]] is PSD (rank one); its minors are x1², x2², 0.
+            let (a, b) = (r.x(1), r.x(2));
+            let m = PolyMatrix::from_rows(
+                vec![vec![mul(&a, &a), mul(&a, &b)], vec![mul(&a, &b), mul(&b, &b)]],
+                2,
+            );
+            assert!(matches!(positive_semidefinite(&m, &r, &[]), Sign::Nonnegative(_)));
+            // [[1, 2], [2, 1]] is not: the determinant is −3.
+            let c = PolyMatrix::from_rows(
+                vec![vec![r.rational(1, 1), r.rational(2, 1)], vec![r.rational(2, 1), r.rational(1, 1)]],
+                2,
+            );
+            assert!(matches!(positive_semidefinite(&c, &r, &[]), Sign::Negative(_)));
+        });
+    }
+
+    #[test]
+    fn constant_definiteness_and_rank() {
+        crate::engine::run(|| {
+            let r = ring();
+            let id = PolyMatrix::from_rows(
+                vec![vec![r.rational(2, 1), r.rational(1, 1)], vec![r.rational(1, 1), r.rational(2, 1)]],
+                2,
+            );
+            assert_eq!(constant_positive_definite(&id), Some(Ok(())));
+            let indef = PolyMatrix::from_rows(
+                vec![vec![r.rational(1, 1), r.rational(2, 1)], vec![r.rational(2, 1), r.rational(1, 1)]],
+                2,
+            );
+            assert_eq!(constant_positive_definite(&indef), Some(Err(1)));
+            let rows = vec![
+                vec![Rational::from(1), Rational::from(2)],
+                vec![Rational::from(2), Rational::from(4)],
+            ];
+            assert_eq!(constant_rank(&rows), 1);
+        });
+    }
+}

@@ -1,0 +1,129 @@
+//! The plant: a driftless system `ẋ = S(x) u` (paper eq. (model_mech)), its
+//! constraint matrix `A(x)` with `Aᵀ(x) ẋ = 0` (eq. (constraint)), and the state
+//! partition `x = (x_ℓ, x_0)` of eq. (parsta).
+
+use crate::algebra::{PolyMatrix, Ring, neg};
+
+/// The state partition `(x_ℓ, x_0) = P x` of eq. (parsta) and Remark 1, as the
+/// indices of the state coordinates (0-based) that make up each part.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Partition {
+    /// Indices of `x_ℓ`, in the order of `x_ℓ`.
+    pub ell: Vec<usize>,
+    /// Indices of `x_0`, in the order of `x_0`.
+    pub zero: Vec<usize>,
+}
+
+impl Partition {
+    /// The partition of Proposition 4: `x_ℓ = (x1, x2, x4, …, xn)`, `x_0 = x3`.
+    pub fn chained(n: usize) -> Partition {
+        Partition { ell: (0..n).filter(|&i| i != 2).collect(), zero: vec![2] }
+    }
+
+    /// Whether `(x_ℓ, x_0)` is a permutation of `x1..xn`.
+    pub fn is_permutation_of(&self, n: usize) -> bool {
+        let mut seen = vec![false; n];
+        for &i in self.ell.iter().chain(&self.zero) {
+            if i >= n || seen[i] {
+                return false;
+            }
+            seen[i] = true;
+        }
+        seen.iter().all(|&s| s)
+    }
+
+    /// Number of coordinates in `x_ℓ`.
+    pub fn n_ell(&self) -> usize {
+        self.ell.len()
+    }
+}
+
+/// A driftless nonholonomic system `ẋ = S(x) u` with `Aᵀ(x) S(x) = 0`.
+#[derive(Clone, Debug)]
+pub struct Plant {
+    /// The variables: the state and the design parameters.
+    pub ring: Ring,
+    /// `S(x)`, `n × m`.
+    pub s: PolyMatrix,
+    /// `A(x)`, `n × (n − m)`, full rank, with `Aᵀ S = 0`.
+    pub a: PolyMatrix,
+    /// The state partition.
+    pub partition: Partition,
+}
+
+impl Plant {
+    /// The chained form of order `n ≥ 3` (paper eq. (S)):
+    /// `ẋ1 = u1`, `ẋ2 = u2`, `ẋk = x(k−1)·u1` for `k = 3..n`.
+    ///
+    /// `S(x)` has first column `e1 + Σ_{k=3..n} x(k−1) e_k` and second column
+    /// `e2`. `A(x)` has, for `k = 3..n`, the column `x(k−1) e1 − e_k` (for
+    /// `n = 3` this is the paper's `A = [x2, 0, −1]ᵀ`).
+    pub fn chained(n: usize) -> Plant {
+        assert!(n >= 3, "the chained form needs n >= 3");
+        let ring = Ring::chained(n);
+        let one = ring.rational(1, 1);
+        let mut s = PolyMatrix::zeros(&ring, n, 2);
+        s.set(0, 0, one.clone());
+        s.set(1, 1, one.clone());
+        let mut a = PolyMatrix::zeros(&ring, n, n - 2);
+        for k in 3..=n {
+            s.set(k - 1, 0, ring.x(k - 1));
+            let column = k - 3;
+            a.set(0, column, ring.x(k - 1));
+            a.set(k - 1, column, neg(&one));
+        }
+        Plant { partition: Partition::chained(n), ring, s, a }
+    }
+
+    /// The order `n` (number of state coordinates).
+    pub fn n(&self) -> usize {
+        self.ring.nstate()
+    }
+
+    /// The number of inputs `m`.
+    pub fn m(&self) -> usize {
+        self.s.cols()
+    }
+
+    /// `A_ℓ(x)`: the rows of `A` that belong to `x_ℓ` (eq. (a)).
+    pub fn a_ell(&self) -> PolyMatrix {
+        self.a.select_rows(&self.partition.ell)
+    }
+
+    /// `A_0(x)`: the rows of `A` that belong to `x_0` (eq. (a)).
+    pub fn a_zero(&self) -> PolyMatrix {
+        self.a.select_rows(&self.partition.zero)
+    }
+
+    /// Name of state coordinate `i` (0-based), e.g. `x3`.
+    pub fn state_name(&self, i: usize) -> &str {
+        self.ring.name(i)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nonholonomic_integrator_matches_section_3() {
+        crate::engine::run(|| {
+            let plant = Plant::chained(3);
+            assert_eq!(plant.s.get(2, 0), &plant.ring.x(2));
+            assert!(plant.s.get(2, 1).is_zero());
+            assert_eq!(plant.a.get(0, 0), &plant.ring.x(2));
+            assert_eq!(plant.a.get(2, 0).to_string(), "-1");
+            assert_eq!(plant.partition.ell, vec![0, 1]);
+            assert_eq!(plant.partition.zero, vec![2]);
+        });
+    }
+
+    #[test]
+    fn partition_must_be_a_permutation() {
+        crate::engine::run(|| {
+            assert!(Partition::chained(6).is_permutation_of(6));
+            let bad = Partition { ell: vec![0, 1, 1], zero: vec![2] };
+            assert!(!bad.is_permutation_of(4));
+        });
+    }
+}
