@@ -25,7 +25,10 @@ impl RationalVector {
     /// A polynomial vector (denominator 1).
     pub fn polynomial(entries: Vec<Poly>) -> RationalVector {
         let denominator = entries.first().expect("empty vector").one();
-        RationalVector { numerators: entries, denominator }
+        RationalVector {
+            numerators: entries,
+            denominator,
+        }
     }
 }
 
@@ -47,7 +50,11 @@ impl ControlLaw {
         let energy_shaping = least_squares(&plant.s, &field.shaping);
         let pumping_damping = least_squares(&plant.s, &field.epd);
         let u = least_squares(&plant.s, &field.total());
-        ControlLaw { u, energy_shaping, pumping_damping }
+        ControlLaw {
+            u,
+            energy_shaping,
+            pumping_damping,
+        }
     }
 }
 
@@ -71,7 +78,10 @@ pub fn least_squares(s: &PolyMatrix, v: &[Poly]) -> RationalVector {
     let exact: Option<Vec<Poly>> = numerators.iter().map(|p| divide(p, &denominator)).collect();
     match exact {
         Some(u) => RationalVector::polynomial(u),
-        None => RationalVector { numerators, denominator },
+        None => RationalVector {
+            numerators,
+            denominator,
+        },
     }
 }
 
@@ -94,7 +104,10 @@ pub fn apply(s: &PolyMatrix, u: &[Poly]) -> Vec<Poly> {
 /// `S(x) · N(x) − d(x) · v(x)`: zero exactly when `S (N/d) = v`.
 pub fn closed_loop_residual(s: &PolyMatrix, u: &RationalVector, v: &[Poly]) -> Vec<Poly> {
     let su = s.mul_vec(&u.numerators);
-    su.iter().zip(v).map(|(a, b)| crate::algebra::sub(a, &mul(&u.denominator, b))).collect()
+    su.iter()
+        .zip(v)
+        .map(|(a, b)| crate::algebra::sub(a, &mul(&u.denominator, b)))
+        .collect()
 }
 
 #[cfg(test)]

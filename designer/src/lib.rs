@@ -3,7 +3,20 @@
 
 pub mod algebra;
 pub mod certificate;
+pub mod cli;
+pub mod codegen;
+pub mod config;
 pub mod control_law;
 pub mod design;
 pub mod engine;
+pub mod error;
+pub mod output;
+pub mod paper;
+pub mod pipeline;
 pub mod plant;
+pub mod reference;
+pub mod report;
+
+pub use config::{Config, Drift, Emission};
+pub use error::Error;
+pub use pipeline::Controller;

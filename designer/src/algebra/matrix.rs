@@ -16,12 +16,20 @@ pub struct PolyMatrix {
 impl PolyMatrix {
     /// The `rows × cols` zero matrix.
     pub fn zeros(ring: &Ring, rows: usize, cols: usize) -> PolyMatrix {
-        PolyMatrix { rows, cols, entries: vec![ring.zero(); rows * cols] }
+        PolyMatrix {
+            rows,
+            cols,
+            entries: vec![ring.zero(); rows * cols],
+        }
     }
 
     /// A column vector from its entries.
     pub fn column(entries: Vec<Poly>) -> PolyMatrix {
-        PolyMatrix { rows: entries.len(), cols: 1, entries }
+        PolyMatrix {
+            rows: entries.len(),
+            cols: 1,
+            entries,
+        }
     }
 
     /// Builds a matrix from its rows; every row must have `cols` entries.
@@ -32,7 +40,11 @@ impl PolyMatrix {
             assert_eq!(row.len(), cols, "ragged matrix");
             entries.extend(row);
         }
-        PolyMatrix { rows: nrows, cols, entries }
+        PolyMatrix {
+            rows: nrows,
+            cols,
+            entries,
+        }
     }
 
     /// Number of rows.
@@ -68,7 +80,11 @@ impl PolyMatrix {
                 entries.push(self.get(i, j).clone());
             }
         }
-        PolyMatrix { rows: self.cols, cols: self.rows, entries }
+        PolyMatrix {
+            rows: self.cols,
+            cols: self.rows,
+            entries,
+        }
     }
 
     /// `M · N`, skipping zero entries of `M`.
@@ -92,7 +108,11 @@ impl PolyMatrix {
                 }
             }
         }
-        PolyMatrix { rows: self.rows, cols: other.cols, entries }
+        PolyMatrix {
+            rows: self.rows,
+            cols: other.cols,
+            entries,
+        }
     }
 
     /// `M · v` for a vector given by its entries.
@@ -117,17 +137,37 @@ impl PolyMatrix {
 
     /// Applies `f` to every entry.
     pub fn map(&self, f: impl Fn(&Poly) -> Poly) -> PolyMatrix {
-        PolyMatrix { rows: self.rows, cols: self.cols, entries: self.entries.iter().map(f).collect() }
+        PolyMatrix {
+            rows: self.rows,
+            cols: self.cols,
+            entries: self.entries.iter().map(f).collect(),
+        }
     }
 
     fn zip(&self, other: &PolyMatrix, f: impl Fn(&Poly, &Poly) -> Poly) -> PolyMatrix {
-        assert_eq!((self.rows, self.cols), (other.rows, other.cols), "dimension mismatch");
-        let entries = self.entries.iter().zip(&other.entries).map(|(a, b)| f(a, b)).collect();
-        PolyMatrix { rows: self.rows, cols: self.cols, entries }
+        assert_eq!(
+            (self.rows, self.cols),
+            (other.rows, other.cols),
+            "dimension mismatch"
+        );
+        let entries = self
+            .entries
+            .iter()
+            .zip(&other.entries)
+            .map(|(a, b)| f(a, b))
+            .collect();
+        PolyMatrix {
+            rows: self.rows,
+            cols: self.cols,
+            entries,
+        }
     }
 
     fn zero_entry(&self) -> Poly {
-        self.entries.first().map(|p| p.zero()).expect("empty matrix")
+        self.entries
+            .first()
+            .map(|p| p.zero())
+            .expect("empty matrix")
     }
 
     /// Whether every entry is the zero polynomial.
@@ -151,9 +191,15 @@ impl PolyMatrix {
 
     /// The submatrix of the given rows and columns.
     pub fn submatrix(&self, rows: &[usize], cols: &[usize]) -> PolyMatrix {
-        let entries =
-            rows.iter().flat_map(|&i| cols.iter().map(move |&j| self.get(i, j).clone())).collect();
-        PolyMatrix { rows: rows.len(), cols: cols.len(), entries }
+        let entries = rows
+            .iter()
+            .flat_map(|&i| cols.iter().map(move |&j| self.get(i, j).clone()))
+            .collect();
+        PolyMatrix {
+            rows: rows.len(),
+            cols: cols.len(),
+            entries,
+        }
     }
 
     /// The rows with the given indices.
@@ -181,7 +227,11 @@ impl PolyMatrix {
                     }
                     let minor = self.minor(row, j).determinant();
                     let term = mul(a, &minor);
-                    det = if (row + j) % 2 == 0 { add(&det, &term) } else { sub(&det, &term) };
+                    det = if (row + j) % 2 == 0 {
+                        add(&det, &term)
+                    } else {
+                        sub(&det, &term)
+                    };
                 }
                 det
             }
@@ -199,7 +249,11 @@ impl PolyMatrix {
     pub fn adjugate(&self) -> PolyMatrix {
         assert_eq!(self.rows, self.cols, "adjugate of a non-square matrix");
         let k = self.rows;
-        let mut adj = PolyMatrix { rows: k, cols: k, entries: vec![self.zero_entry(); k * k] };
+        let mut adj = PolyMatrix {
+            rows: k,
+            cols: k,
+            entries: vec![self.zero_entry(); k * k],
+        };
         if k == 1 {
             adj.set(0, 0, self.zero_entry().one());
             return adj;
@@ -207,7 +261,15 @@ impl PolyMatrix {
         for i in 0..k {
             for j in 0..k {
                 let cofactor = self.minor(i, j).determinant();
-                adj.set(j, i, if (i + j) % 2 == 0 { cofactor } else { neg(&cofactor) });
+                adj.set(
+                    j,
+                    i,
+                    if (i + j) % 2 == 0 {
+                        cofactor
+                    } else {
+                        neg(&cofactor)
+                    },
+                );
             }
         }
         adj
@@ -235,7 +297,9 @@ pub fn hessian(f: &Poly, vars: &[usize]) -> PolyMatrix {
 pub fn dot(a: &[Poly], b: &[Poly]) -> Poly {
     assert_eq!(a.len(), b.len(), "dimension mismatch in dot product");
     let zero = a.first().map(|p| p.zero()).expect("empty vector");
-    a.iter().zip(b).fold(zero, |acc, (x, y)| add(&acc, &mul(x, y)))
+    a.iter()
+        .zip(b)
+        .fold(zero, |acc, (x, y)| add(&acc, &mul(x, y)))
 }
 
 #[cfg(test)]
@@ -248,7 +312,8 @@ mod tests {
             let ring = Ring::chained(3);
             let (x1, x2) = (ring.x(1), ring.x(2));
             let one = ring.rational(1, 1);
-            let m = PolyMatrix::from_rows(vec![vec![x1.clone(), x2.clone()], vec![x2.clone(), one]], 2);
+            let m =
+                PolyMatrix::from_rows(vec![vec![x1.clone(), x2.clone()], vec![x2.clone(), one]], 2);
             let det = m.determinant();
             assert_eq!(det, sub(&x1, &mul(&x2, &x2)));
             let prod = m.mul(&m.adjugate());

@@ -63,7 +63,12 @@ impl Ring {
             .iter()
             .map(|name| PolyVariable::Symbol(Self::symbol(name)))
             .collect();
-        Ring { nstate, parameters, names, vars: Arc::new(vars) }
+        Ring {
+            nstate,
+            parameters,
+            names,
+            vars: Arc::new(vars),
+        }
     }
 
     /// The ring of the chained-form design: `x1..xn`, `gamma > 0`, `beta >= 0`.
@@ -71,8 +76,16 @@ impl Ring {
         Ring::new(
             nstate,
             vec![
-                Parameter { name: "gamma".into(), math: "γ".into(), assumption: Assumption::Positive },
-                Parameter { name: "beta".into(), math: "β".into(), assumption: Assumption::Nonnegative },
+                Parameter {
+                    name: "gamma".into(),
+                    math: "γ".into(),
+                    assumption: Assumption::Positive,
+                },
+                Parameter {
+                    name: "beta".into(),
+                    math: "β".into(),
+                    assumption: Assumption::Nonnegative,
+                },
             ],
         )
     }
@@ -108,12 +121,16 @@ impl Ring {
 
     /// Index of the parameter called `name`.
     pub fn parameter_index(&self, name: &str) -> Option<usize> {
-        self.parameters.iter().position(|p| p.name == name).map(|k| self.nstate + k)
+        self.parameters
+            .iter()
+            .position(|p| p.name == name)
+            .map(|k| self.nstate + k)
     }
 
     /// The sign assumption on variable `i`, if it is a parameter.
     pub fn assumption(&self, i: usize) -> Option<Assumption> {
-        i.checked_sub(self.nstate).map(|k| self.parameters[k].assumption)
+        i.checked_sub(self.nstate)
+            .map(|k| self.parameters[k].assumption)
     }
 
     /// The shared Symbolica variable map.
@@ -145,7 +162,10 @@ impl Ring {
 
     /// The state coordinate `x_k`, **1-based** as in the paper (`x(1)` is `x1`).
     pub fn x(&self, k: usize) -> Poly {
-        assert!(k >= 1 && k <= self.nstate, "state coordinate x{k} out of range");
+        assert!(
+            k >= 1 && k <= self.nstate,
+            "state coordinate x{k} out of range"
+        );
         self.var(k - 1)
     }
 

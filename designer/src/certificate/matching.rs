@@ -9,8 +9,18 @@ use crate::plant::Plant;
 /// The `n − m` components of the matching-PDE residual, each a polynomial that
 /// must be identically zero.
 pub fn residual(plant: &Plant, design: &Design) -> Vec<Poly> {
-    let ell = plant.a_ell().transpose().mul_vec(&design.j_ell.sub(&design.r_ell).mul_vec(&design.grad_ell(plant)));
-    let zero = plant.a_zero().transpose().mul_vec(&design.j_zero.sub(&design.r_zero).mul_vec(&design.grad_zero(plant)));
+    let ell = plant.a_ell().transpose().mul_vec(
+        &design
+            .j_ell
+            .sub(&design.r_ell)
+            .mul_vec(&design.grad_ell(plant)),
+    );
+    let zero = plant.a_zero().transpose().mul_vec(
+        &design
+            .j_zero
+            .sub(&design.r_zero)
+            .mul_vec(&design.grad_zero(plant)),
+    );
     ell.iter().zip(&zero).map(|(a, b)| add(a, b)).collect()
 }
 
@@ -24,7 +34,9 @@ pub fn matching_pde(plant: &Plant, design: &Design) -> Check {
         "A_ℓᵀ(J_ℓ − R_ℓ)∇H_ℓ + A_0ᵀ(J_0 − R_0)∇H_0 = 0",
     )
     .zero_residuals(
-        r.iter().enumerate().map(|(k, p)| (format!("component {} of the matching PDE", k + 1), p)),
+        r.iter()
+            .enumerate()
+            .map(|(k, p)| (format!("component {} of the matching PDE", k + 1), p)),
         format!("all {count} components expand to the zero polynomial"),
     )
 }

@@ -26,7 +26,11 @@ pub fn minimum(plant: &Plant, design: &Design) -> Check {
         if !g0.is_zero() {
             return builder.fails(
                 format!("∂H/∂{} does not vanish at x = 0", plant.state_name(i)),
-                format!("∂H/∂{}(0) = {}", plant.state_name(i), display(&g0, RESIDUAL_TERMS)),
+                format!(
+                    "∂H/∂{}(0) = {}",
+                    plant.state_name(i),
+                    display(&g0, RESIDUAL_TERMS)
+                ),
             );
         }
     }

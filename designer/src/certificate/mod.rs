@@ -69,7 +69,11 @@ pub struct Check {
 
 impl Check {
     fn new(id: &'static str, source: &'static str, condition: impl Into<String>) -> CheckBuilder {
-        CheckBuilder { id, source, condition: condition.into() }
+        CheckBuilder {
+            id,
+            source,
+            condition: condition.into(),
+        }
     }
 }
 
@@ -93,7 +97,14 @@ impl CheckBuilder {
     }
 
     fn finish(self, verdict: Verdict, detail: String, residual: Option<String>) -> Check {
-        Check { id: self.id, condition: self.condition, source: self.source, verdict, detail, residual }
+        Check {
+            id: self.id,
+            condition: self.condition,
+            source: self.source,
+            verdict,
+            detail,
+            residual,
+        }
     }
 
     /// Holds when every `(label, residual)` is the zero polynomial; otherwise
@@ -103,13 +114,23 @@ impl CheckBuilder {
         residuals: impl IntoIterator<Item = (String, &'a Poly)>,
         holds: impl Into<String>,
     ) -> Check {
-        let mut nonzero = residuals.into_iter().filter(|(_, p)| !p.is_zero()).peekable();
+        let mut nonzero = residuals
+            .into_iter()
+            .filter(|(_, p)| !p.is_zero())
+            .peekable();
         match nonzero.next() {
             None => self.holds(holds),
             Some((label, p)) => {
                 let more = nonzero.count();
-                let also = if more > 0 { format!(" (and {more} more nonzero components)") } else { String::new() };
-                self.fails(format!("{label} is not the zero polynomial{also}"), format!("{label} = {}", display(p, RESIDUAL_TERMS)))
+                let also = if more > 0 {
+                    format!(" (and {more} more nonzero components)")
+                } else {
+                    String::new()
+                };
+                self.fails(
+                    format!("{label} is not the zero polynomial{also}"),
+                    format!("{label} = {}", display(p, RESIDUAL_TERMS)),
+                )
             }
         }
     }
@@ -127,13 +148,28 @@ pub struct Certificate {
 impl Certificate {
     /// Runs every check on `design` for `plant` with the derived `law`.
     pub fn certify(plant: &Plant, design: &Design, law: &ControlLaw) -> Certificate {
-        let derived = law.u.as_polynomial().map(|u| Derived::compute(plant, design, u));
+        let derived = law
+            .u
+            .as_polynomial()
+            .map(|u| Derived::compute(plant, design, u));
         let mut checks = vec![
             plant::annihilator(plant),
             plant::full_rank(plant),
             structure::partition(plant, design),
-            structure::skew("structure.j_ell_skew", "J_ℓ", &design.j_ell, plant, &plant.partition.ell),
-            structure::skew("structure.j_zero_skew", "J_0", &design.j_zero, plant, &plant.partition.zero),
+            structure::skew(
+                "structure.j_ell_skew",
+                "J_ℓ",
+                &design.j_ell,
+                plant,
+                &plant.partition.ell,
+            ),
+            structure::skew(
+                "structure.j_zero_skew",
+                "J_0",
+                &design.j_zero,
+                plant,
+                &plant.partition.zero,
+            ),
             structure::damping_zero(plant, design),
             structure::epd(plant, design),
             matching::matching_pde(plant, design),
@@ -141,7 +177,7 @@ impl Certificate {
             closed_loop::polynomial_law(law),
             closed_loop::closed_loop(plant, design, law),
         ];
-        checks.extend(closed_loop::claimed_split(design, law));
+        checks.extend(closed_loop::claimed_split(plant, design, law));
         checks.extend(identities::checks(plant, design, derived.as_ref(), &checks));
         Certificate { checks, derived }
     }

@@ -17,7 +17,11 @@ pub fn annihilator(plant: &Plant) -> Check {
         .collect::<Vec<_>>();
     Check::new("plant.annihilator", "eq. (constraint)", "A(x)ᵀ S(x) = 0").zero_residuals(
         residuals,
-        format!("all {}×{} entries of AᵀS expand to 0", product.rows(), product.cols()),
+        format!(
+            "all {}×{} entries of AᵀS expand to 0",
+            product.rows(),
+            product.cols()
+        ),
     )
 }
 
@@ -27,7 +31,11 @@ pub fn full_rank(plant: &Plant) -> Check {
     let builder = Check::new(
         "plant.rank",
         "eqs. (model_mech), (constraint)",
-        format!("rank S(x) = {} and rank A(x) = {} for all x", plant.m(), plant.n() - plant.m()),
+        format!(
+            "rank S(x) = {} and rank A(x) = {} for all x",
+            plant.m(),
+            plant.n() - plant.m()
+        ),
     );
     let s = constant_rows_rank(&plant.s);
     let a = constant_rows_rank(&plant.a);

@@ -44,8 +44,16 @@ pub struct Witness {
 
 impl std::fmt::Display for Witness {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let point: Vec<String> = self.point.iter().map(|(k, v)| format!("{k} = {v}")).collect();
-        let at = if point.is_empty() { "everywhere".to_string() } else { point.join(", ") };
+        let point: Vec<String> = self
+            .point
+            .iter()
+            .map(|(k, v)| format!("{k} = {v}"))
+            .collect();
+        let at = if point.is_empty() {
+            "everywhere".to_string()
+        } else {
+            point.join(", ")
+        };
         write!(f, "{} at {at}", self.value)
     }
 }
@@ -86,8 +94,15 @@ fn prove_nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Result<S
     for (var, exp) in monomial.iter().enumerate().filter(|(_, e)| **e > 0) {
         match ring.assumption(var) {
             Some(_) => argument.push(format!("{}^{exp} ≥ 0 (parameter)", ring.name(var))),
-            None if exp % 2 == 0 => argument.push(format!("{}^{exp} is an even power", ring.name(var))),
-            None => return Err(format!("odd power {}^{exp} of a state coordinate", ring.name(var))),
+            None if exp % 2 == 0 => {
+                argument.push(format!("{}^{exp} is an even power", ring.name(var)))
+            }
+            None => {
+                return Err(format!(
+                    "odd power {}^{exp} of a state coordinate",
+                    ring.name(var)
+                ));
+            }
         }
     }
     for &(name, hint, power) in &factors {
@@ -100,7 +115,11 @@ fn prove_nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Result<S
                     flips += 1;
                     argument.push(format!("{name} ≤ 0 as a sum of nonpositive terms"));
                 }
-                None => return Err(format!("odd power ({name})^{power} of an indefinite factor")),
+                None => {
+                    return Err(format!(
+                        "odd power ({name})^{power} of an indefinite factor"
+                    ));
+                }
             }
         }
     }
@@ -111,7 +130,11 @@ fn prove_nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Result<S
                 if rest.is_constant() {
                     argument.push(format!("constant factor {} > 0", rest.get_constant()));
                 } else {
-                    let what = if rest_positive { "nonnegative" } else { "nonpositive" };
+                    let what = if rest_positive {
+                        "nonnegative"
+                    } else {
+                        "nonpositive"
+                    };
                     argument.push(format!("remaining factor {rest} is a sum of {what} terms"));
                 }
                 Ok(argument.join("; "))
@@ -119,7 +142,10 @@ fn prove_nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Result<S
                 Err("the factors multiply to a nonpositive quantity".into())
             }
         }
-        None => Err(format!("remaining factor {} has terms of both signs", crate::algebra::display(&rest, 4))),
+        None => Err(format!(
+            "remaining factor {} has terms of both signs",
+            crate::algebra::display(&rest, 4)
+        )),
     }
 }
 
@@ -137,7 +163,11 @@ fn definite_sign(p: &Poly, ring: &Ring) -> Option<i8> {
         if !even {
             return None;
         }
-        let s = if term.coefficient.is_negative() { -1 } else { 1 };
+        let s = if term.coefficient.is_negative() {
+            -1
+        } else {
+            1
+        };
         if sign != 0 && s != sign {
             return None;
         }
@@ -158,7 +188,9 @@ fn split_monomial(p: &Poly, ring: &Ring) -> (Vec<u16>, Poly) {
         return (min, p.clone());
     }
     let divisor = p.zero().monomial(Rational::one(), min.clone());
-    let rest = p.try_div(&divisor).expect("a common monomial divides every term");
+    let rest = p
+        .try_div(&divisor)
+        .expect("a common monomial divides every term");
     (min, rest)
 }
 
@@ -177,7 +209,10 @@ fn witness(ring: &Ring, point: &[Rational], value: &Rational) -> Witness {
         .filter(|(_, v)| !v.is_zero())
         .map(|(i, v)| (ring.name(i).to_string(), v.to_string()))
         .collect();
-    Witness { point, value: value.to_string() }
+    Witness {
+        point,
+        value: value.to_string(),
+    }
 }
 
 /// The probe points: each state coordinate alone at ±1, all at 1, then a fixed
@@ -211,7 +246,9 @@ fn sample_points(ring: &Ring) -> Vec<Vec<Rational>> {
     for _ in 0..48 {
         let mut x = Vec::with_capacity(ring.nvars());
         for _ in 0..n {
-            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             let v = ((state >> 33) % 9) as i64 - 4;
             x.push(Rational::from((v, 2)));
         }
@@ -263,7 +300,10 @@ pub fn positive_semidefinite(m: &PolyMatrix, ring: &Ring, hints: &[(&str, &Poly)
         }
     }
     match unknown {
-        None => Sign::Nonnegative(format!("all {} principal minors are nonnegative", (1 << k) - 1)),
+        None => Sign::Nonnegative(format!(
+            "all {} principal minors are nonnegative",
+            (1 << k) - 1
+        )),
         Some(why) => Sign::Unknown(format!("a principal minor: {why}")),
     }
 }
@@ -313,7 +353,9 @@ pub fn constant_rank(rows: &[Vec<Rational>]) -> usize {
     let cols = a.first().map_or(0, Vec::len);
     let mut rank = 0;
     for col in 0..cols {
-        let Some(p) = (rank..a.len()).find(|&i| !a[i][col].is_zero()) else { continue };
+        let Some(p) = (rank..a.len()).find(|&i| !a[i][col].is_zero()) else {
+            continue;
+        };
         a.swap(rank, p);
         let pivot = a[rank][col].clone();
         for i in 0..a.len() {
@@ -357,7 +399,9 @@ mod tests {
         crate::engine::run(|| {
             let r = ring();
             let p = neg(&mul(&r.x(2), &r.x(2)));
-            let Sign::Negative(w) = nonnegative(&p, &r, &[]) else { panic!("not refuted") };
+            let Sign::Negative(w) = nonnegative(&p, &r, &[]) else {
+                panic!("not refuted")
+            };
             assert_eq!(w.value, "-1");
             assert!(w.point.iter().any(|(k, _)| k == "x2"));
         });
@@ -369,7 +413,10 @@ mod tests {
             let r = ring();
             let hs = sub(&mul(&r.x(1), &r.x(1)), &r.param("beta"));
             let p = mul(&mul(&r.param("gamma"), &hs), &hs);
-            assert!(matches!(nonnegative(&p, &r, &[("Hs", &hs)]), Sign::Nonnegative(_)));
+            assert!(matches!(
+                nonnegative(&p, &r, &[("Hs", &hs)]),
+                Sign::Nonnegative(_)
+            ));
             // Without the hint the expanded form has terms of both signs: not proven,
             // and no negative point exists, so it must not be refuted either.
             assert!(matches!(nonnegative(&p, &r, &[]), Sign::Unknown(_)));
@@ -392,16 +439,28 @@ mod tests {
             // [[x1², x1 x2], [x1 x2, x2²]] is PSD (rank one); its minors are x1², x2², 0.
             let (a, b) = (r.x(1), r.x(2));
             let m = PolyMatrix::from_rows(
-                vec![vec![mul(&a, &a), mul(&a, &b)], vec![mul(&a, &b), mul(&b, &b)]],
+                vec![
+                    vec![mul(&a, &a), mul(&a, &b)],
+                    vec![mul(&a, &b), mul(&b, &b)],
+                ],
                 2,
             );
-            assert!(matches!(positive_semidefinite(&m, &r, &[]), Sign::Nonnegative(_)));
+            assert!(matches!(
+                positive_semidefinite(&m, &r, &[]),
+                Sign::Nonnegative(_)
+            ));
             // [[1, 2], [2, 1]] is not: the determinant is −3.
             let c = PolyMatrix::from_rows(
-                vec![vec![r.rational(1, 1), r.rational(2, 1)], vec![r.rational(2, 1), r.rational(1, 1)]],
+                vec![
+                    vec![r.rational(1, 1), r.rational(2, 1)],
+                    vec![r.rational(2, 1), r.rational(1, 1)],
+                ],
                 2,
             );
-            assert!(matches!(positive_semidefinite(&c, &r, &[]), Sign::Negative(_)));
+            assert!(matches!(
+                positive_semidefinite(&c, &r, &[]),
+                Sign::Negative(_)
+            ));
         });
     }
 
@@ -410,12 +469,18 @@ mod tests {
         crate::engine::run(|| {
             let r = ring();
             let id = PolyMatrix::from_rows(
-                vec![vec![r.rational(2, 1), r.rational(1, 1)], vec![r.rational(1, 1), r.rational(2, 1)]],
+                vec![
+                    vec![r.rational(2, 1), r.rational(1, 1)],
+                    vec![r.rational(1, 1), r.rational(2, 1)],
+                ],
                 2,
             );
             assert_eq!(constant_positive_definite(&id), Some(Ok(())));
             let indef = PolyMatrix::from_rows(
-                vec![vec![r.rational(1, 1), r.rational(2, 1)], vec![r.rational(2, 1), r.rational(1, 1)]],
+                vec![
+                    vec![r.rational(1, 1), r.rational(2, 1)],
+                    vec![r.rational(2, 1), r.rational(1, 1)],
+                ],
                 2,
             );
             assert_eq!(constant_positive_definite(&indef), Some(Err(1)));

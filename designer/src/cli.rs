@@ -1,0 +1,149 @@
+//! The command line: a thin layer over [`crate::Config`].
+//!
+//! Exit codes: 0 when every condition holds (and, with `--check`, the files on
+//! disk match); 1 when a condition does not hold or `--check` finds a
+//! difference; 2 for bad input or an unusable output path.
+
+use std::ffi::OsString;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Args, Parser};
+
+use crate::config::Config;
+use crate::error::Error;
+use crate::report;
+
+/// Designs, certifies and emits energy pumping-and-damping IDA-PBC controllers
+/// for nonholonomic systems in chained form.
+#[derive(Debug, Parser)]
+#[command(name = "designer", version, about, long_about = None)]
+pub struct Cli {
+    #[command(flatten)]
+    design: DesignArgs,
+}
+
+/// Flags of the design step.
+#[derive(Debug, Args)]
+pub struct DesignArgs {
+    /// Order n of the chained form (3 ≤ n ≤ 200).
+    #[arg(long, value_name = "N", value_parser = parse_order, allow_negative_numbers = true, required = true)]
+    order: Option<usize>,
+    /// Directory for orderN.rs (and lib.rs) [default: generated/src of the workspace].
+    #[arg(long, value_name = "DIR")]
+    out_dir: Option<PathBuf>,
+    /// Certify and compare with the file on disk; write no code.
+    #[arg(long)]
+    check: bool,
+    /// Write the certificate as JSON to FILE.
+    #[arg(long, value_name = "FILE")]
+    report: Option<PathBuf>,
+}
+
+fn parse_order(s: &str) -> Result<usize, String> {
+    let n: i64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{s}` is not an integer; the order must be in 3..=200"))?;
+    if !(3..=200).contains(&n) {
+        return Err(format!("{n} is outside 3..=200"));
+    }
+    Ok(n as usize)
+}
+
+/// Parses `args` and runs; every error is one line on stderr.
+pub fn main_with(args: impl IntoIterator<Item = OsString>) -> ExitCode {
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => {
+            let _ = e.print();
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            let text = e.to_string();
+            let mut lines = text.lines().map(str::trim).filter(|l| !l.is_empty());
+            let mut first = lines.next().unwrap_or("invalid arguments").to_string();
+            if first.ends_with(':')
+                && let Some(next) = lines.next()
+            {
+                first = format!("{first} {next}");
+            }
+            let first = first.strip_prefix("error: ").unwrap_or(&first);
+            eprintln!("error: {first}");
+            return ExitCode::from(2);
+        }
+    };
+    match run(cli.design) {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn run(args: DesignArgs) -> Result<ExitCode, Error> {
+    let order = args.order.expect("clap requires --order");
+    let mut config = Config::new(order);
+    if let Some(dir) = args.out_dir {
+        config = config.out_dir(dir);
+    }
+    if let Some(path) = args.report {
+        config = config.report(path);
+    }
+    if args.check {
+        let drift = config.check()?;
+        print!("{}", report::text(&drift.controller));
+        if !drift.controller.holds() {
+            return Ok(certificate_failed(&drift.controller));
+        }
+        if drift.differences.is_empty() {
+            println!(
+                "check: {} matches the certified design",
+                config.controller_path().display()
+            );
+            return Ok(ExitCode::SUCCESS);
+        }
+        for d in &drift.differences {
+            println!("check: {} {}", d.path.display(), d.summary);
+        }
+        eprintln!(
+            "error: {} file(s) differ from the certified design; run without --check to regenerate",
+            drift.differences.len()
+        );
+        return Ok(ExitCode::from(1));
+    }
+    let emission = config.emit()?;
+    print!("{}", report::text(&emission.controller));
+    for path in &emission.written {
+        println!("wrote {}", path.display());
+    }
+    if let Some(why) = &emission.library_skipped {
+        println!("note: {why}; declare `pub mod order{order};` yourself");
+    }
+    if !emission.controller.holds() {
+        return Ok(certificate_failed(&emission.controller));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn certificate_failed(c: &crate::pipeline::Controller) -> ExitCode {
+    for check in c
+        .checks
+        .iter()
+        .filter(|k| k.verdict != crate::certificate::Verdict::Holds)
+    {
+        let residual = check
+            .residual
+            .as_deref()
+            .map(|r| format!("; {r}"))
+            .unwrap_or_default();
+        eprintln!(
+            "error: {} {} — {}{residual}",
+            check.id,
+            check.verdict.word(),
+            check.detail
+        );
+    }
+    ExitCode::from(1)
+}

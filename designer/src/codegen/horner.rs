@@ -1,0 +1,348 @@
+//! Polynomial → straight-line code: a greedy multivariate Horner scheme.
+//!
+//! At each step the largest common monomial and (when it pays) the common
+//! rational content are factored out, then the variable occurring in the most
+//! terms is pulled out, `p = v·q + r`, and both parts are factored again. For
+//! the chained-form law this turns the expanded `u2` into
+//! `x3·(x1 + x4·(x3 + x5) + …) − γ·x2·Hs`: `O(n)` operations.
+
+use super::expr::{Coef, Graph, Id};
+
+/// One term `(num/den) · Π x_v^{exps[v]}` of a polynomial.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Term {
+    /// Signed numerator.
+    pub num: i64,
+    /// Positive denominator.
+    pub den: i64,
+    /// Exponent of each program variable.
+    pub exps: Vec<u16>,
+}
+
+/// A node together with a pending sign: the value is `−node` when `negative`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Signed {
+    /// The node.
+    pub id: Id,
+    /// Whether the value is the negation of the node.
+    pub negative: bool,
+}
+
+impl Signed {
+    /// Materialises the sign as a negation node where needed.
+    pub fn resolve(self, g: &mut Graph) -> Id {
+        if self.negative {
+            g.neg(self.id)
+        } else {
+            self.id
+        }
+    }
+}
+
+fn gcd(a: i64, b: i64) -> i64 {
+    if b == 0 { a.abs() } else { gcd(b, a % b) }
+}
+
+/// Factors `terms` (their sum) into `g`.
+pub fn build(g: &mut Graph, terms: &[Term]) -> Signed {
+    match terms {
+        [] => Signed {
+            id: g.constant(Coef { num: 0, den: 1 }),
+            negative: false,
+        },
+        [t] => monomial(g, t),
+        _ => build_sum(g, terms),
+    }
+}
+
+fn build_sum(g: &mut Graph, terms: &[Term]) -> Signed {
+    let nvars = terms[0].exps.len();
+    // 1. The largest monomial dividing every term.
+    let common: Vec<u16> = (0..nvars)
+        .map(|v| terms.iter().map(|t| t.exps[v]).min().unwrap_or(0))
+        .collect();
+    if common.iter().any(|&e| e > 0) {
+        let rest: Vec<Term> = terms
+            .iter()
+            .map(|t| Term {
+                exps: t.exps.iter().zip(&common).map(|(e, c)| e - c).collect(),
+                ..t.clone()
+            })
+            .collect();
+        let factor = power_product(g, &common).expect("nonzero common monomial");
+        let inner = build(g, &rest);
+        return Signed {
+            id: g.mul(factor, inner.id),
+            negative: inner.negative,
+        };
+    }
+    // 2. A common sign, and the rational content when it saves multiplications.
+    if terms.iter().all(|t| t.num < 0) {
+        let flipped: Vec<Term> = terms
+            .iter()
+            .map(|t| Term {
+                num: -t.num,
+                ..t.clone()
+            })
+            .collect();
+        let inner = build(g, &flipped);
+        return Signed {
+            id: inner.id,
+            negative: !inner.negative,
+        };
+    }
+    let num_gcd = terms.iter().fold(0, |acc, t| gcd(acc, t.num));
+    let den_lcm = terms
+        .iter()
+        .fold(1i64, |acc, t| acc / gcd(acc, t.den) * t.den);
+    if num_gcd != 1 || den_lcm != 1 {
+        let scaled: Vec<Term> = terms
+            .iter()
+            .map(|t| {
+                let num = t.num / num_gcd * (den_lcm / t.den);
+                Term {
+                    num,
+                    den: 1,
+                    exps: t.exps.clone(),
+                }
+            })
+            .collect();
+        let non_unit = |ts: &[Term]| ts.iter().filter(|t| t.num.abs() != 1 || t.den != 1).count();
+        let grouped =
+            shared_coefficient(terms).map_or(usize::MAX, |(_, _, rest)| 1 + non_unit(&rest));
+        if non_unit(&scaled) + 1 < non_unit(terms) && non_unit(&scaled) < grouped {
+            let c = g.constant(Coef {
+                num: num_gcd,
+                den: den_lcm,
+            });
+            let inner = build(g, &scaled);
+            return Signed {
+                id: g.mul(c, inner.id),
+                negative: inner.negative,
+            };
+        }
+    }
+    // 2b. Terms sharing one non-unit coefficient: c·(a + b + …) + rest.
+    if let Some((c, group, rest)) = shared_coefficient(terms) {
+        let k = g.constant(c);
+        let inner = build(g, &group);
+        let head = Signed {
+            id: g.mul(k, inner.id),
+            negative: inner.negative,
+        };
+        if rest.is_empty() {
+            return head;
+        }
+        let tail = build(g, &rest);
+        return add_signed(g, head, tail);
+    }
+    // 3. Pull out the variable that occurs in the most terms.
+    let (best, count) = (0..nvars)
+        .map(|v| (v, terms.iter().filter(|t| t.exps[v] > 0).count()))
+        .fold((0, 0), |acc, cur| if cur.1 > acc.1 { cur } else { acc });
+    if count <= 1 {
+        return plain_sum(g, terms);
+    }
+    let (with, without): (Vec<Term>, Vec<Term>) =
+        terms.iter().cloned().partition(|t| t.exps[best] > 0);
+    let with: Vec<Term> = with
+        .into_iter()
+        .map(|mut t| {
+            t.exps[best] -= 1;
+            t
+        })
+        .collect();
+    let v = g.var(best);
+    let inner = build(g, &with);
+    let head = Signed {
+        id: g.mul(v, inner.id),
+        negative: inner.negative,
+    };
+    if without.is_empty() {
+        return head;
+    }
+    let tail = build(g, &without);
+    add_signed(g, head, tail)
+}
+
+/// The most frequent coefficient magnitude other than 1, when at least two
+/// terms share it: those terms divided by it, and the others.
+fn shared_coefficient(terms: &[Term]) -> Option<(Coef, Vec<Term>, Vec<Term>)> {
+    let mut best: Option<(Coef, usize)> = None;
+    for t in terms {
+        let c = Coef {
+            num: t.num.abs(),
+            den: t.den,
+        };
+        if c.is_one() {
+            continue;
+        }
+        let k = terms
+            .iter()
+            .filter(|u| u.num.abs() == c.num && u.den == c.den)
+            .count();
+        if k >= 2 && best.is_none_or(|(_, b)| k > b) {
+            best = Some((c, k));
+        }
+    }
+    let (c, _) = best?;
+    if terms.iter().all(|t| t.num.abs() == c.num && t.den == c.den) {
+        return None;
+    }
+    let (group, rest): (Vec<Term>, Vec<Term>) = terms
+        .iter()
+        .cloned()
+        .partition(|t| t.num.abs() == c.num && t.den == c.den);
+    let group = group
+        .into_iter()
+        .map(|t| Term {
+            num: t.num.signum(),
+            den: 1,
+            ..t
+        })
+        .collect();
+    Some((c, group, rest))
+}
+
+/// `a + b` for signed operands, as one `+` or `−` node.
+pub fn add_signed(g: &mut Graph, a: Signed, b: Signed) -> Signed {
+    match (a.negative, b.negative) {
+        (false, false) => Signed {
+            id: g.add(a.id, b.id),
+            negative: false,
+        },
+        (false, true) => Signed {
+            id: g.sub(a.id, b.id),
+            negative: false,
+        },
+        (true, false) => Signed {
+            id: g.sub(b.id, a.id),
+            negative: false,
+        },
+        (true, true) => Signed {
+            id: g.add(a.id, b.id),
+            negative: true,
+        },
+    }
+}
+
+/// A sum with no shared variable: positive terms first, then subtractions.
+fn plain_sum(g: &mut Graph, terms: &[Term]) -> Signed {
+    let mut signed: Vec<Signed> = terms.iter().map(|t| monomial(g, t)).collect();
+    signed.sort_by_key(|s| s.negative);
+    let mut acc = signed[0];
+    for &s in &signed[1..] {
+        acc = add_signed(g, acc, s);
+    }
+    acc
+}
+
+/// `c · Π x_v^{e_v}` for one term.
+pub fn monomial(g: &mut Graph, t: &Term) -> Signed {
+    let magnitude = Coef {
+        num: t.num.abs(),
+        den: t.den,
+    };
+    let product = power_product(g, &t.exps);
+    let id = match (product, magnitude.is_one()) {
+        (Some(p), true) => p,
+        (Some(p), false) => {
+            let c = g.constant(magnitude);
+            g.mul(c, p)
+        }
+        (None, _) => g.constant(magnitude),
+    };
+    Signed {
+        id,
+        negative: t.num < 0,
+    }
+}
+
+/// `Π x_v^{e_v}`, powers by repeated squaring, factors in variable order.
+fn power_product(g: &mut Graph, exps: &[u16]) -> Option<Id> {
+    let mut acc: Option<Id> = None;
+    for (v, &e) in exps.iter().enumerate() {
+        if e == 0 {
+            continue;
+        }
+        let base = g.var(v);
+        let p = power(g, base, e);
+        acc = Some(match acc {
+            None => p,
+            Some(a) => g.mul(a, p),
+        });
+    }
+    acc
+}
+
+fn power(g: &mut Graph, base: Id, e: u16) -> Id {
+    match e {
+        1 => base,
+        _ if e % 2 == 0 => {
+            let half = power(g, base, e / 2);
+            g.mul(half, half)
+        }
+        _ => {
+            let rest = power(g, base, e - 1);
+            g.mul(rest, base)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn term(num: i64, den: i64, exps: &[u16]) -> Term {
+        Term {
+            num,
+            den,
+            exps: exps.to_vec(),
+        }
+    }
+
+    #[test]
+    fn shared_variable_is_factored_out() {
+        // x0·x1 + x0·x2 = x0·(x1 + x2): one multiplication, one addition.
+        let mut g = Graph::new();
+        let s = build(&mut g, &[term(1, 1, &[1, 1, 0]), term(1, 1, &[1, 0, 1])]);
+        let id = s.resolve(&mut g);
+        assert_eq!(g.count(&[id]).mul, 1);
+        assert_eq!(g.count(&[id]).add, 1);
+    }
+
+    #[test]
+    fn half_sum_of_squares_factors_its_content() {
+        // ½x0² + ½x1² + ½x2² − x3 = ½·(x0² + x1² + x2² − 2·x3)
+        let mut g = Graph::new();
+        let terms = [
+            term(1, 2, &[2, 0, 0, 0]),
+            term(1, 2, &[0, 2, 0, 0]),
+            term(1, 2, &[0, 0, 2, 0]),
+            term(-1, 1, &[0, 0, 0, 1]),
+        ];
+        let id = build(&mut g, &terms).resolve(&mut g);
+        let c = g.count(&[id]);
+        assert_eq!(
+            c.mul,
+            3 + 1,
+            "three squares and the ½ of ½·(x0² + x1² + x2²) − x3"
+        );
+        assert_eq!(c.add, 3);
+    }
+
+    #[test]
+    fn all_negative_sum_is_one_negation() {
+        let mut g = Graph::new();
+        let s = build(&mut g, &[term(-1, 1, &[1, 0]), term(-1, 1, &[0, 1])]);
+        assert!(s.negative);
+        assert_eq!(g.count(&[s.id]).add, 1);
+    }
+
+    #[test]
+    fn powers_are_squared() {
+        let mut g = Graph::new();
+        let s = build(&mut g, &[term(1, 1, &[4])]);
+        assert_eq!(g.count(&[s.id]).mul, 2);
+    }
+}

@@ -1,0 +1,83 @@
+//! The expression graph in the paper's notation, for doc comments and reports:
+//! `x3·(x1 + x3·x4) − γ·x2·Hs`.
+
+use super::expr::{Coef, Id, Node};
+use super::program::Program;
+
+#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum Prec {
+    Sum = 1,
+    Product = 2,
+    Unary = 3,
+    Atom = 4,
+}
+
+/// Renders node `id` of `program` in math notation (named intermediates by name).
+pub fn render(program: &Program, id: Id) -> String {
+    expr(program, id, true).0
+}
+
+/// Renders node `id` without replacing it by its own name when it is a
+/// definition's root (for printing the definition itself).
+pub fn render_definition(program: &Program, id: Id) -> String {
+    expr(program, id, false).0
+}
+
+fn coef(c: Coef) -> String {
+    match (c.num, c.den) {
+        (1, 2) => "½".into(),
+        (n, 1) => n.to_string(),
+        (n, d) => format!("{n}/{d}"),
+    }
+}
+
+fn expr(p: &Program, id: Id, name_definitions: bool) -> (String, Prec) {
+    if name_definitions && let Some(d) = p.definitions.iter().find(|d| d.root == id) {
+        return (p.vars[d.var].math.clone(), Prec::Atom);
+    }
+    let g = &p.graph;
+    match g.node(id) {
+        Node::Var(v) => (p.vars[v].math.clone(), Prec::Atom),
+        Node::Const(c) => (coef(c), Prec::Atom),
+        Node::Add(a, b) => (
+            format!(
+                "{} + {}",
+                op(p, a, Prec::Sum, false),
+                op(p, b, Prec::Sum, false)
+            ),
+            Prec::Sum,
+        ),
+        Node::Sub(a, b) => (
+            format!(
+                "{} − {}",
+                op(p, a, Prec::Sum, false),
+                op(p, b, Prec::Sum, true)
+            ),
+            Prec::Sum,
+        ),
+        Node::Mul(a, b) if a == b && matches!(g.node(a), Node::Var(_)) => {
+            (format!("{}²", expr(p, a, true).0), Prec::Atom)
+        }
+        Node::Mul(a, b) => (
+            format!(
+                "{}·{}",
+                op(p, a, Prec::Product, false),
+                op(p, b, Prec::Product, false)
+            ),
+            Prec::Product,
+        ),
+        Node::Neg(a) if matches!(g.node(a), Node::Mul(..)) => {
+            (format!("−{}", expr(p, a, true).0), Prec::Product)
+        }
+        Node::Neg(a) => (format!("−{}", op(p, a, Prec::Unary, false)), Prec::Unary),
+    }
+}
+
+fn op(p: &Program, id: Id, min: Prec, right: bool) -> String {
+    let (s, prec) = expr(p, id, true);
+    if prec < min || (right && prec == min && min != Prec::Unary) {
+        format!("({s})")
+    } else {
+        s
+    }
+}

@@ -1,0 +1,191 @@
+//! A program: the functions of one generated controller, as roots in one
+//! shared expression [`Graph`], with the named intermediates they may use.
+
+use super::expr::{Graph, Id, Node, OpCount, Var, VarKind};
+
+/// The shape of a function's result.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shape {
+    /// One number.
+    Scalar,
+    /// `[T; len]`.
+    Array(usize),
+    /// `[T; ORDER]`.
+    State,
+}
+
+/// A named intermediate, e.g. `hs = ½·(x1² + …) − β`, computed once in every
+/// function that reads it.
+#[derive(Clone, Debug)]
+pub struct Definition {
+    /// The program variable that names it.
+    pub var: usize,
+    /// The root of its expression.
+    pub root: Id,
+}
+
+/// One generated function.
+#[derive(Clone, Debug)]
+pub struct Function {
+    /// Its Rust name (`control`).
+    pub name: &'static str,
+    /// Doc comment lines.
+    pub doc: Vec<String>,
+    /// Whether it takes `p: &Params`.
+    pub takes_params: bool,
+    /// The result shape.
+    pub shape: Shape,
+    /// The roots of its result components.
+    pub outputs: Vec<Id>,
+    /// The name of each result component in the paper's notation (`u1`, `ẋ3`).
+    pub output_names: Vec<String>,
+    /// The function whose result binds the `Input` variables (`control` for
+    /// `closed_loop`).
+    pub inputs_from: Option<&'static str>,
+}
+
+/// The functions of one controller and everything they share.
+#[derive(Clone, Debug)]
+pub struct Program {
+    /// The program variables, indexed by `Node::Var`.
+    pub vars: Vec<Var>,
+    /// The shared expression graph.
+    pub graph: Graph,
+    /// Named intermediates.
+    pub definitions: Vec<Definition>,
+    /// The functions, in file order.
+    pub functions: Vec<Function>,
+}
+
+/// One `let` statement of a function body.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Binding {
+    /// `let <name> = <definition>;` for a named intermediate.
+    Named { var: usize, root: Id },
+    /// `let t<k> = <node>;` for a shared subexpression.
+    Temp { id: Id, index: usize },
+}
+
+/// The straight-line schedule of one function: bindings in dependency order.
+#[derive(Clone, Debug)]
+pub struct Schedule {
+    /// Statements in order.
+    pub bindings: Vec<Binding>,
+    /// For each node, the temporary index bound to it (if any).
+    pub temp_of: Vec<Option<usize>>,
+}
+
+impl Program {
+    /// The definition named by program variable `v`, if any.
+    pub fn definition(&self, v: usize) -> Option<&Definition> {
+        self.definitions.iter().find(|d| d.var == v)
+    }
+
+    /// The function called `name`.
+    pub fn function(&self, name: &str) -> Option<&Function> {
+        self.functions.iter().find(|f| f.name == name)
+    }
+
+    /// All roots a function evaluates: its outputs and the definitions it
+    /// reads (transitively).
+    pub fn roots(&self, f: &Function) -> Vec<Id> {
+        let mut roots = f.outputs.clone();
+        let mut k = 0;
+        while k < roots.len() {
+            for v in self.graph.variables(&[roots[k]]) {
+                if let Some(d) = self.definition(v)
+                    && !roots.contains(&d.root)
+                {
+                    roots.push(d.root);
+                }
+            }
+            k += 1;
+        }
+        roots
+    }
+
+    /// Operation count of a function (shared nodes and definitions once; the
+    /// call that binds `Input` variables included).
+    pub fn count(&self, f: &Function) -> OpCount {
+        let own = self.graph.count(&self.roots(f));
+        match f.inputs_from.and_then(|name| self.function(name)) {
+            Some(callee) => own + self.count(callee),
+            None => own,
+        }
+    }
+
+    /// The variables of `kind` that a function reads.
+    pub fn reads(&self, f: &Function, kind: impl Fn(&VarKind) -> bool) -> Vec<usize> {
+        self.graph
+            .variables(&self.roots(f))
+            .into_iter()
+            .filter(|&v| kind(&self.vars[v].kind))
+            .collect()
+    }
+
+    /// Orders the `let` statements of `f`: a named intermediate after what it
+    /// reads, a shared node (used twice or more) as a temporary before its uses.
+    pub fn schedule(&self, f: &Function) -> Schedule {
+        let roots = self.roots(f);
+        let uses = self.graph.uses(&roots);
+        let def_roots: Vec<Id> = self.definitions.iter().map(|d| d.root).collect();
+        let mut temp_of = vec![None; self.graph.len()];
+        let mut bindings = Vec::new();
+        let mut done = vec![false; self.graph.len()];
+        let mut named_done = vec![false; self.vars.len()];
+        for &r in &f.outputs {
+            self.place(
+                r,
+                &uses,
+                &def_roots,
+                &mut done,
+                &mut named_done,
+                &mut temp_of,
+                &mut bindings,
+            );
+        }
+        Schedule { bindings, temp_of }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn place(
+        &self,
+        id: Id,
+        uses: &[usize],
+        def_roots: &[Id],
+        done: &mut [bool],
+        named_done: &mut [bool],
+        temp_of: &mut [Option<usize>],
+        out: &mut Vec<Binding>,
+    ) {
+        if done[id] {
+            return;
+        }
+        done[id] = true;
+        if let Node::Var(v) = self.graph.node(id) {
+            if let Some(d) = self.definition(v)
+                && !named_done[v]
+            {
+                named_done[v] = true;
+                self.place(d.root, uses, def_roots, done, named_done, temp_of, out);
+                out.push(Binding::Named {
+                    var: v,
+                    root: d.root,
+                });
+            }
+            return;
+        }
+        for c in self.graph.children(id) {
+            self.place(c, uses, def_roots, done, named_done, temp_of, out);
+        }
+        let leaf = matches!(self.graph.node(id), Node::Const(_));
+        if !leaf && uses[id] >= 2 && !def_roots.contains(&id) {
+            let index = out
+                .iter()
+                .filter(|b| matches!(b, Binding::Temp { .. }))
+                .count();
+            temp_of[id] = Some(index);
+            out.push(Binding::Temp { id, index });
+        }
+    }
+}

@@ -1,0 +1,87 @@
+//! The template layer: the file skeletons in `templates/` (tera), filled with
+//! the token trees of [`super::tokens`], parsed back with `syn::parse_file`
+//! (so a malformed file can never be written) and formatted with `prettyplease`.
+
+use serde::Serialize;
+use tera::{Context, Tera};
+
+/// The skeleton of one `orderN.rs`.
+pub const CONTROLLER: &str = include_str!("../../../templates/controller.rs.tera");
+/// The skeleton of the generated crate's `lib.rs`.
+pub const LIBRARY: &str = include_str!("../../../templates/lib.rs.tera");
+
+/// Why a template could not be turned into a Rust file.
+#[derive(Debug, thiserror::Error)]
+pub enum TemplateError {
+    /// tera failed to render.
+    #[error("template {name}: {message}")]
+    Render {
+        /// The template.
+        name: &'static str,
+        /// tera's message, with its causes.
+        message: String,
+    },
+    /// The rendered text is not a Rust file.
+    #[error("template {name} rendered invalid Rust: {message}")]
+    Parse {
+        /// The template.
+        name: &'static str,
+        /// syn's message.
+        message: String,
+    },
+}
+
+/// What fills the controller skeleton.
+#[derive(Clone, Debug, Serialize)]
+pub struct ControllerContext {
+    /// The order `n`.
+    pub order: usize,
+    /// The proposition the design instantiates.
+    pub source: String,
+    /// The emitted law, one formula per line.
+    pub law: Vec<String>,
+    /// One line per certificate condition.
+    pub certificate: Vec<String>,
+    /// The `f64` functions, as Rust source from token trees.
+    pub functions_f64: String,
+    /// The `f32` functions.
+    pub functions_f32: String,
+}
+
+fn render(name: &'static str, source: &str, context: &Context) -> Result<String, TemplateError> {
+    let mut tera = Tera::default();
+    tera.autoescape_on(vec![]);
+    let fail = |e: tera::Error| {
+        let mut message = e.to_string();
+        let mut cause = std::error::Error::source(&e);
+        while let Some(c) = cause {
+            message.push_str(": ");
+            message.push_str(&c.to_string());
+            cause = c.source();
+        }
+        TemplateError::Render { name, message }
+    };
+    tera.add_raw_template(name, source).map_err(fail)?;
+    let text = tera.render(name, context).map_err(fail)?;
+    let file = syn::parse_file(&text).map_err(|e| TemplateError::Parse {
+        name,
+        message: e.to_string(),
+    })?;
+    Ok(prettyplease::unparse(&file))
+}
+
+/// Renders, parses and formats an `orderN.rs`.
+pub fn controller(ctx: &ControllerContext) -> Result<String, TemplateError> {
+    let context = Context::from_serialize(ctx).map_err(|e| TemplateError::Render {
+        name: "controller.rs.tera",
+        message: e.to_string(),
+    })?;
+    render("controller.rs.tera", CONTROLLER, &context)
+}
+
+/// Renders, parses and formats the `lib.rs` that declares `orders`.
+pub fn library(orders: &[usize]) -> Result<String, TemplateError> {
+    let mut context = Context::new();
+    context.insert("orders", orders);
+    render("lib.rs.tera", LIBRARY, &context)
+}

@@ -1,0 +1,269 @@
+//! The token layer: a [`Program`] becomes Rust items as `quote` token trees.
+//!
+//! Precedence is structural: every operand whose precedence is lower than its
+//! position requires is wrapped in a parenthesised token group, never pasted
+//! from strings.
+
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::{format_ident, quote};
+
+use super::expr::{Id, Node, VarKind};
+use super::program::{Binding, Function, Program, Schedule, Shape};
+
+/// The floating-point type of an emitted function.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Float {
+    /// Double precision.
+    F64,
+    /// Single precision.
+    F32,
+}
+
+impl Float {
+    fn ty(self) -> TokenStream {
+        match self {
+            Float::F64 => quote!(f64),
+            Float::F32 => quote!(f32),
+        }
+    }
+
+    fn literal(self, value: f64) -> Literal {
+        match self {
+            Float::F64 => Literal::f64_unsuffixed(value),
+            Float::F32 => Literal::f32_unsuffixed(value as f32),
+        }
+    }
+}
+
+/// Binding strength of an emitted expression.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum Prec {
+    Sum = 1,
+    Product = 2,
+    Unary = 3,
+    Atom = 4,
+}
+
+struct Emitter<'a> {
+    program: &'a Program,
+    schedule: &'a Schedule,
+    float: Float,
+}
+
+impl Emitter<'_> {
+    fn ident(&self, v: usize) -> Ident {
+        Ident::new(&self.program.vars[v].ident, Span::call_site())
+    }
+
+    fn expr(&self, id: Id) -> (TokenStream, Prec) {
+        if let Some(k) = self.schedule.temp_of[id] {
+            let t = format_ident!("t{}", k);
+            return (quote!(#t), Prec::Atom);
+        }
+        let named = self.schedule.bindings.iter().find_map(|b| match *b {
+            Binding::Named { var, root } if root == id => Some(var),
+            _ => None,
+        });
+        if let Some(var) = named {
+            let name = self.ident(var);
+            return (quote!(#name), Prec::Atom);
+        }
+        self.inline(id)
+    }
+
+    /// The node itself, without looking up a binding for it.
+    fn inline(&self, id: Id) -> (TokenStream, Prec) {
+        match self.program.graph.node(id) {
+            Node::Var(v) => {
+                let name = self.ident(v);
+                (quote!(#name), Prec::Atom)
+            }
+            Node::Const(c) => {
+                let lit = self.float.literal(c.to_f64());
+                (quote!(#lit), Prec::Atom)
+            }
+            Node::Add(a, b) => {
+                let (l, r) = (
+                    self.operand(a, Prec::Sum, false),
+                    self.operand(b, Prec::Sum, true),
+                );
+                (quote!(#l + #r), Prec::Sum)
+            }
+            Node::Sub(a, b) => {
+                let (l, r) = (
+                    self.operand(a, Prec::Sum, false),
+                    self.operand(b, Prec::Sum, true),
+                );
+                (quote!(#l - #r), Prec::Sum)
+            }
+            Node::Mul(a, b) => {
+                let (l, r) = (
+                    self.operand(a, Prec::Product, false),
+                    self.operand(b, Prec::Product, true),
+                );
+                (quote!(#l * #r), Prec::Product)
+            }
+            Node::Neg(a) => {
+                let inner = self.operand(a, Prec::Unary, false);
+                (quote!(-#inner), Prec::Unary)
+            }
+        }
+    }
+
+    /// An operand at a position needing `min` precedence; a right operand of a
+    /// left-associative operator also needs strictly higher precedence.
+    fn operand(&self, id: Id, min: Prec, right: bool) -> TokenStream {
+        let (tokens, prec) = self.expr(id);
+        let needs_parens = prec < min || (right && prec == min && min != Prec::Unary);
+        if needs_parens {
+            quote!((#tokens))
+        } else {
+            tokens
+        }
+    }
+}
+
+/// The `fn` item for `f` in the given precision, with its doc comment.
+pub fn function(program: &Program, f: &Function, float: Float) -> TokenStream {
+    let schedule = program.schedule(f);
+    let e = Emitter {
+        program,
+        schedule: &schedule,
+        float,
+    };
+    let ty = float.ty();
+    let name = format_ident!("{}", f.name);
+    let docs = f.doc.iter().map(|line| {
+        let line = format!(" {line}");
+        quote!(#[doc = #line])
+    });
+
+    let n = program
+        .vars
+        .iter()
+        .filter(|v| matches!(v.kind, VarKind::State(_)))
+        .count();
+    let state_reads = program.reads(f, |k| matches!(k, VarKind::State(_)));
+    let pattern = (0..n).map(|i| {
+        match state_reads
+            .iter()
+            .find(|&&v| program.vars[v].kind == VarKind::State(i))
+        {
+            Some(&v) => {
+                let id = e.ident(v);
+                quote!(#id)
+            }
+            None => quote!(_),
+        }
+    });
+    let state_binding = quote!(let [#(#pattern),*] = *x;);
+
+    let params = program.reads(f, |k| *k == VarKind::Param);
+    let (param_arg, param_binding) = if f.takes_params {
+        let fields = params.iter().map(|&v| e.ident(v));
+        let rest = if params.len()
+            < program
+                .vars
+                .iter()
+                .filter(|v| v.kind == VarKind::Param)
+                .count()
+        {
+            quote!(..)
+        } else {
+            quote!()
+        };
+        let sep = if params.is_empty() || rest.is_empty() {
+            quote!()
+        } else {
+            quote!(,)
+        };
+        let binding = if params.is_empty() {
+            quote!()
+        } else {
+            quote!(let Params { #(#fields),* #sep #rest } = *p;)
+        };
+        let callee_needs_p = f
+            .inputs_from
+            .and_then(|c| program.function(c))
+            .is_some_and(|c| c.takes_params);
+        let arg = if params.is_empty() && !callee_needs_p {
+            quote!(_p: &Params)
+        } else {
+            quote!(p: &Params)
+        };
+        (quote!(, #arg), binding)
+    } else {
+        (quote!(), quote!())
+    };
+
+    let inputs = program.reads(f, |k| *k == VarKind::Input);
+    let input_binding = match (f.inputs_from, inputs.is_empty()) {
+        (Some(callee), false) => {
+            let callee = format_ident!("{}", callee);
+            let names = program
+                .vars
+                .iter()
+                .enumerate()
+                .filter(|(_, v)| v.kind == VarKind::Input)
+                .map(|(i, _)| {
+                    if inputs.contains(&i) {
+                        e.ident(i)
+                    } else {
+                        format_ident!("_")
+                    }
+                });
+            let pass_p = if f.takes_params {
+                quote!(, p)
+            } else {
+                quote!()
+            };
+            quote!(let [#(#names),*] = #callee(x #pass_p);)
+        }
+        _ => quote!(),
+    };
+
+    let statements = schedule.bindings.iter().map(|b| match *b {
+        Binding::Named { var, root } => {
+            let name = e.ident(var);
+            let (value, _) = e.inline(root);
+            quote!(let #name = #value;)
+        }
+        Binding::Temp { id, index } => {
+            let t = format_ident!("t{}", index);
+            let (value, _) = e.inline(id);
+            quote!(let #t = #value;)
+        }
+    });
+
+    let outputs: Vec<TokenStream> = f.outputs.iter().map(|&o| e.expr(o).0).collect();
+    let (ret, body) = match f.shape {
+        Shape::Scalar => (quote!(#ty), quote!(#(#outputs)*)),
+        Shape::Array(k) => {
+            let k = Literal::usize_unsuffixed(k);
+            (quote!([#ty; #k]), quote!([#(#outputs),*]))
+        }
+        Shape::State => (quote!([#ty; ORDER]), quote!([#(#outputs),*])),
+    };
+    let x_arg = if state_reads.is_empty() && input_binding.is_empty() {
+        quote!(_x)
+    } else {
+        quote!(x)
+    };
+    let state_binding = if state_reads.is_empty() {
+        quote!()
+    } else {
+        state_binding
+    };
+    quote! {
+        #(#docs)*
+        #[inline]
+        #[must_use]
+        pub fn #name(#x_arg: &[#ty; ORDER] #param_arg) -> #ret {
+            #state_binding
+            #param_binding
+            #input_binding
+            #(#statements)*
+            #body
+        }
+    }
+}
