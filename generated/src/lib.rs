@@ -11,18 +11,26 @@
 //! ```
 #![no_std]
 #![forbid(unsafe_code)]
+#[rustfmt::skip]
 pub mod order3;
+#[rustfmt::skip]
 pub mod order4;
+#[rustfmt::skip]
 pub mod order5;
+#[rustfmt::skip]
 pub mod order6;
+#[rustfmt::skip]
 pub mod order7;
+#[rustfmt::skip]
 pub mod order8;
 /// The orders compiled into this crate, ascending.
+#[rustfmt::skip]
 pub const ORDERS: &[usize] = &[3, 4, 5, 6, 7, 8];
 /// Invokes `$callback!(N, orderN)` once for every order in this crate (refer to
 /// the module as `generated::orderN`),
 /// so tests and dispatch tables follow the files present.
 #[macro_export]
+#[rustfmt::skip]
 macro_rules! for_each_order {
     ($callback:ident) => {
         $callback ! (3, order3); $callback ! (4, order4); $callback ! (5, order5);
