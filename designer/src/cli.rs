@@ -41,10 +41,7 @@ pub struct DesignArgs {
 }
 
 fn parse_order(s: &str) -> Result<usize, String> {
-    let n: i64 = s
-        .trim()
-        .parse()
-        .map_err(|_| format!("`{s}` is not an integer; the order must be in 3..=200"))?;
+    let n: i64 = s.trim().parse().map_err(|_| format!("`{s}` is not an integer; the order must be in 3..=200"))?;
     if !(3..=200).contains(&n) {
         return Err(format!("{n} is outside 3..=200"));
     }
@@ -98,10 +95,7 @@ fn run(args: DesignArgs) -> Result<ExitCode, Error> {
             return Ok(certificate_failed(&drift.controller));
         }
         if drift.differences.is_empty() {
-            println!(
-                "check: {} matches the certified design",
-                config.controller_path().display()
-            );
+            println!("check: {} matches the certified design", config.controller_path().display());
             return Ok(ExitCode::SUCCESS);
         }
         for d in &drift.differences {
@@ -128,22 +122,9 @@ fn run(args: DesignArgs) -> Result<ExitCode, Error> {
 }
 
 fn certificate_failed(c: &crate::pipeline::Controller) -> ExitCode {
-    for check in c
-        .checks
-        .iter()
-        .filter(|k| k.verdict != crate::certificate::Verdict::Holds)
-    {
-        let residual = check
-            .residual
-            .as_deref()
-            .map(|r| format!("; {r}"))
-            .unwrap_or_default();
-        eprintln!(
-            "error: {} {} — {}{residual}",
-            check.id,
-            check.verdict.word(),
-            check.detail
-        );
+    for check in c.checks.iter().filter(|k| k.verdict != crate::certificate::Verdict::Holds) {
+        let residual = check.residual.as_deref().map(|r| format!("; {r}")).unwrap_or_default();
+        eprintln!("error: {} {} — {}{residual}", check.id, check.verdict.word(), check.detail);
     }
     ExitCode::from(1)
 }

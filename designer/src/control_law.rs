@@ -25,10 +25,7 @@ impl RationalVector {
     /// A polynomial vector (denominator 1).
     pub fn polynomial(entries: Vec<Poly>) -> RationalVector {
         let denominator = entries.first().expect("empty vector").one();
-        RationalVector {
-            numerators: entries,
-            denominator,
-        }
+        RationalVector { numerators: entries, denominator }
     }
 }
 
@@ -50,11 +47,7 @@ impl ControlLaw {
         let energy_shaping = least_squares(&plant.s, &field.shaping);
         let pumping_damping = least_squares(&plant.s, &field.epd);
         let u = least_squares(&plant.s, &field.total());
-        ControlLaw {
-            u,
-            energy_shaping,
-            pumping_damping,
-        }
+        ControlLaw { u, energy_shaping, pumping_damping }
     }
 }
 
@@ -67,8 +60,7 @@ pub fn least_squares(s: &PolyMatrix, v: &[Poly]) -> RationalVector {
     let rhs = st.mul_vec(v);
     let m = gram.rows();
     if gram.is_diagonal() {
-        let quotients: Option<Vec<Poly>> =
-            (0..m).map(|i| divide(&rhs[i], gram.get(i, i))).collect();
+        let quotients: Option<Vec<Poly>> = (0..m).map(|i| divide(&rhs[i], gram.get(i, i))).collect();
         if let Some(u) = quotients {
             return RationalVector::polynomial(u);
         }
@@ -78,10 +70,7 @@ pub fn least_squares(s: &PolyMatrix, v: &[Poly]) -> RationalVector {
     let exact: Option<Vec<Poly>> = numerators.iter().map(|p| divide(p, &denominator)).collect();
     match exact {
         Some(u) => RationalVector::polynomial(u),
-        None => RationalVector {
-            numerators,
-            denominator,
-        },
+        None => RationalVector { numerators, denominator },
     }
 }
 
@@ -104,10 +93,7 @@ pub fn apply(s: &PolyMatrix, u: &[Poly]) -> Vec<Poly> {
 /// `S(x) · N(x) − d(x) · v(x)`: zero exactly when `S (N/d) = v`.
 pub fn closed_loop_residual(s: &PolyMatrix, u: &RationalVector, v: &[Poly]) -> Vec<Poly> {
     let su = s.mul_vec(&u.numerators);
-    su.iter()
-        .zip(v)
-        .map(|(a, b)| crate::algebra::sub(a, &mul(&u.denominator, b)))
-        .collect()
+    su.iter().zip(v).map(|(a, b)| crate::algebra::sub(a, &mul(&u.denominator, b))).collect()
 }
 
 #[cfg(test)]
@@ -124,10 +110,8 @@ mod tests {
             let u = law.u.as_polynomial().expect("polynomial law");
             let r = &plant.ring;
             assert_eq!(u[0], neg(&mul(&r.x(2), &r.x(3))));
-            let expected_u2 = sub(
-                &mul(&r.x(1), &r.x(3)),
-                &mul(&mul(&r.param("gamma"), &design.shifted_energy()), &r.x(2)),
-            );
+            let expected_u2 =
+                sub(&mul(&r.x(1), &r.x(3)), &mul(&mul(&r.param("gamma"), &design.shifted_energy()), &r.x(2)));
             assert_eq!(u[1], expected_u2);
         });
     }

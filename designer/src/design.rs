@@ -60,11 +60,8 @@ impl Design {
         let n = plant.n();
         let ell = &plant.partition.ell;
         let half = Rational::from((1, 2));
-        let sum_squares = |idx: &[usize]| {
-            idx.iter().fold(ring.zero(), |acc, &i| {
-                add(&acc, &mul(&ring.var(i), &ring.var(i)))
-            })
-        };
+        let sum_squares =
+            |idx: &[usize]| idx.iter().fold(ring.zero(), |acc, &i| add(&acc, &mul(&ring.var(i), &ring.var(i))));
         let h_ell = scale(&sum_squares(ell), &half);
         let h_zero = scale(&sum_squares(&plant.partition.zero), &half);
         let beta = ring.param("beta");
@@ -88,22 +85,8 @@ impl Design {
         let r_zero = PolyMatrix::from_rows(vec![vec![mul(&x2, &x2)]], 1);
 
         let claims = Self::proposition4_claims(ring, n, &hs);
-        let source = if n == 3 {
-            "Proposition 2"
-        } else {
-            "Proposition 4"
-        };
-        Design {
-            source: source.into(),
-            h_ell,
-            h_zero,
-            beta,
-            j_ell,
-            r_ell,
-            j_zero,
-            r_zero,
-            claims,
-        }
+        let source = if n == 3 { "Proposition 2" } else { "Proposition 4" };
+        Design { source: source.into(), h_ell, h_zero, beta, j_ell, r_ell, j_zero, r_zero, claims }
     }
 
     /// The closed forms stated by Proposition 4 (S2, S3 with the sign of
@@ -151,10 +134,7 @@ impl Design {
     /// The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)).
     pub fn lyapunov(&self) -> Poly {
         let hs = self.shifted_energy();
-        add(
-            &scale(&mul(&hs, &hs), &Rational::from((1, 2))),
-            &self.h_zero,
-        )
+        add(&scale(&mul(&hs, &hs), &Rational::from((1, 2))), &self.h_zero)
     }
 
     /// `Q(x) = ‖∇H_0‖²_{R_0} + ½ Hs ‖∇H_ℓ‖²_{R_ℓ + R_ℓᵀ}` (eq. (q)).
@@ -203,11 +183,7 @@ pub struct TargetField {
 impl TargetField {
     /// The whole field `(J − R)∇H`.
     pub fn total(&self) -> Vec<Poly> {
-        self.shaping
-            .iter()
-            .zip(&self.epd)
-            .map(|(a, b)| add(a, b))
-            .collect()
+        self.shaping.iter().zip(&self.epd).map(|(a, b)| add(a, b)).collect()
     }
 }
 

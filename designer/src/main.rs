@@ -11,12 +11,8 @@ fn main() -> ExitCode {
             .map(|s| (*s).to_string())
             .or_else(|| info.payload().downcast_ref::<String>().cloned())
             .unwrap_or_else(|| "unknown panic".into());
-        let at = info
-            .location()
-            .map(|l| format!(" at {}:{}", l.file(), l.line()))
-            .unwrap_or_default();
+        let at = info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
         eprintln!("error: internal error (please report): {message}{at}");
     }));
-    std::panic::catch_unwind(|| designer::cli::main_with(std::env::args_os()))
-        .unwrap_or(ExitCode::from(3))
+    std::panic::catch_unwind(|| designer::cli::main_with(std::env::args_os())).unwrap_or(ExitCode::from(3))
 }

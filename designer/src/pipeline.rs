@@ -70,6 +70,11 @@ impl Controller {
     pub fn holds(&self) -> bool {
         self.checks.iter().all(|c| c.verdict == Verdict::Holds)
     }
+
+    /// The checks that do not hold.
+    pub fn failures(&self) -> impl Iterator<Item = &Check> {
+        self.checks.iter().filter(|c| c.verdict != Verdict::Holds)
+    }
 }
 
 /// Designs, certifies and emits the chained-form controller of order `n`.
@@ -112,9 +117,7 @@ pub fn finish(
     let ring = &plant.ring;
     let hs = design.shifted_energy();
     let pretty = |p: &crate::algebra::Poly| codegen::pretty(ring, &hs, p);
-    let polynomial = |v: &crate::control_law::RationalVector| {
-        v.as_polynomial().map(<[_]>::to_vec).unwrap_or_default()
-    };
+    let polynomial = |v: &crate::control_law::RationalVector| v.as_polynomial().map(<[_]>::to_vec).unwrap_or_default();
     let es = polynomial(&law.energy_shaping);
     let epd = polynomial(&law.pumping_damping);
     let formulas = Formulas {
@@ -134,9 +137,7 @@ pub fn finish(
     };
     let errata = paper::errata(plant, design, &derived);
 
-    let s = (0..plant.n())
-        .map(|i| (0..plant.m()).map(|j| plant.s.get(i, j).clone()).collect())
-        .collect();
+    let s = (0..plant.n()).map(|i| (0..plant.m()).map(|j| plant.s.get(i, j).clone()).collect()).collect();
     let law_polys = Law {
         ring: ring.clone(),
         s,
@@ -152,18 +153,10 @@ pub fn finish(
     };
     let mut emitted = codegen::lower(&law_polys);
     checks.push(faithfulness(&emitted.verify()));
-    let costs: Vec<FunctionCost> = emitted
-        .counts()
-        .into_iter()
-        .map(|(function, ops)| FunctionCost { function, ops })
-        .collect();
-    let docs: Vec<Vec<String>> = emitted
-        .program
-        .functions
-        .iter()
-        .zip(&costs)
-        .map(|(f, c)| function_doc(&emitted.program, f, c.ops))
-        .collect();
+    let costs: Vec<FunctionCost> =
+        emitted.counts().into_iter().map(|(function, ops)| FunctionCost { function, ops }).collect();
+    let docs: Vec<Vec<String>> =
+        emitted.program.functions.iter().zip(&costs).map(|(f, c)| function_doc(&emitted.program, f, c.ops)).collect();
     for (f, doc) in emitted.program.functions.iter_mut().zip(docs) {
         f.doc.extend(doc);
     }
@@ -186,20 +179,13 @@ pub fn finish(
             .map(|(k, &o)| format!("u{} = {}", k + 1, math::render(program, o)))
             .collect();
         for d in &program.definitions {
-            lines.push(format!(
-                "{} = {}",
-                program.vars[d.var].math,
-                math::render_definition(program, d.root)
-            ));
+            lines.push(format!("{} = {}", program.vars[d.var].math, math::render_definition(program, d.root)));
         }
         let ctx = ControllerContext {
             order,
             source: source.clone(),
             law: lines,
-            certificate: checks
-                .iter()
-                .map(|c| format!("{}: {} — {}", c.id, c.condition, c.verdict.word()))
-                .collect(),
+            certificate: checks.iter().map(|c| format!("{}: {} — {}", c.id, c.condition, c.verdict.word())).collect(),
             functions_f64: items(Float::F64),
             functions_f32: items(Float::F32),
         };
@@ -209,39 +195,19 @@ pub fn finish(
     };
     let summary = summary(plant, design);
     let parameters = plant.ring.parameters().to_vec();
-    Ok(Controller {
-        order,
-        source,
-        checks,
-        formulas,
-        errata,
-        parameters,
-        summary,
-        code,
-        costs,
-    })
+    Ok(Controller { order, source, checks, formulas, errata, parameters, summary, code, costs })
 }
 
 /// The plant and the design in a few lines.
 fn summary(plant: &Plant, design: &Design) -> Vec<(String, String)> {
     let hs = design.shifted_energy();
     let pretty = |p: &crate::algebra::Poly| codegen::pretty(&plant.ring, &hs, p);
-    let names = |idx: &[usize]| {
-        idx.iter()
-            .map(|&i| plant.state_name(i))
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
+    let names = |idx: &[usize]| idx.iter().map(|&i| plant.state_name(i)).collect::<Vec<_>>().join(", ");
     let entries = |name: &str, m: &crate::algebra::PolyMatrix, idx: &[usize]| {
         let all: Vec<String> = m
             .nonzero_entries()
             .map(|(i, j, p)| {
-                format!(
-                    "{name}[{},{}] = {}",
-                    plant.state_name(idx[i]),
-                    plant.state_name(idx[j]),
-                    pretty(p)
-                )
+                format!("{name}[{},{}] = {}", plant.state_name(idx[i]), plant.state_name(idx[j]), pretty(p))
             })
             .collect();
         match all.len() {
@@ -257,39 +223,20 @@ fn summary(plant: &Plant, design: &Design) -> Vec<(String, String)> {
                 .filter(|&j| !plant.s.get(i, j).is_zero())
                 .map(|j| {
                     let e = plant.s.get(i, j);
-                    if e.is_one() {
-                        format!("u{}", j + 1)
-                    } else {
-                        format!("{}·u{}", pretty(e), j + 1)
-                    }
+                    if e.is_one() { format!("u{}", j + 1) } else { format!("{}·u{}", pretty(e), j + 1) }
                 })
                 .collect();
-            format!(
-                "ẋ{} = {}",
-                i + 1,
-                if terms.is_empty() {
-                    "0".into()
-                } else {
-                    terms.join(" + ")
-                }
-            )
+            format!("ẋ{} = {}", i + 1, if terms.is_empty() { "0".into() } else { terms.join(" + ") })
         })
         .collect();
     let plant_line = if s_rows.len() <= 6 {
         s_rows.join(", ")
     } else {
-        format!(
-            "{}, …, {}",
-            s_rows[..4].join(", "),
-            s_rows[s_rows.len() - 1]
-        )
+        format!("{}, …, {}", s_rows[..4].join(", "), s_rows[s_rows.len() - 1])
     };
     vec![
         ("plant".into(), plant_line),
-        (
-            "partition".into(),
-            format!("x_ℓ = ({}), x_0 = ({})", names(ell), names(zero)),
-        ),
+        ("partition".into(), format!("x_ℓ = ({}), x_0 = ({})", names(ell), names(zero))),
         (
             "energies".into(),
             format!(
@@ -302,45 +249,26 @@ fn summary(plant: &Plant, design: &Design) -> Vec<(String, String)> {
         ("R_ℓ".into(), entries("R_ℓ", &design.r_ell, ell)),
         (
             "J_0, R_0".into(),
-            format!(
-                "{}; {}",
-                entries("J_0", &design.j_zero, zero),
-                entries("R_0", &design.r_zero, zero)
-            ),
+            format!("{}; {}", entries("J_0", &design.j_zero, zero), entries("R_0", &design.r_zero, zero)),
         ),
     ]
 }
 
-fn function_doc(
-    program: &codegen::program::Program,
-    f: &codegen::program::Function,
-    cost: OpCount,
-) -> Vec<String> {
+fn function_doc(program: &codegen::program::Program, f: &codegen::program::Function, cost: OpCount) -> Vec<String> {
     let mut doc = vec![String::new(), "```text".to_string()];
     for (name, &o) in f.output_names.iter().zip(&f.outputs) {
         doc.push(format!("{name} = {}", math::render(program, o)));
     }
-    let reads_hs = program
-        .roots(f)
-        .iter()
-        .any(|&r| program.definitions.iter().any(|d| d.root == r));
+    let reads_hs = program.roots(f).iter().any(|&r| program.definitions.iter().any(|d| d.root == r));
     if reads_hs {
         for d in &program.definitions {
-            doc.push(format!(
-                "{} = {}",
-                program.vars[d.var].math,
-                math::render_definition(program, d.root)
-            ));
+            doc.push(format!("{} = {}", program.vars[d.var].math, math::render_definition(program, d.root)));
         }
     }
     doc.push("```".to_string());
     doc.push(String::new());
     let plural = |k: usize, word: &str| {
-        if k == 1 {
-            format!("{k} {word}")
-        } else {
-            format!("{k} {word}s")
-        }
+        if k == 1 { format!("{k} {word}") } else { format!("{k} {word}s") }
     };
     doc.push(format!(
         "Cost: {}, {}, {}.",
@@ -357,24 +285,12 @@ fn faithfulness(results: &[codegen::Faithfulness]) -> Check {
     let (verdict, detail, residual) = match failed.first() {
         None => (
             Verdict::Holds,
-            format!(
-                "all {} functions re-expanded exactly (Hs and u substituted)",
-                results.len()
-            ),
+            format!("all {} functions re-expanded exactly (Hs and u substituted)", results.len()),
             None,
         ),
-        Some(r) => (
-            Verdict::Fails,
-            format!("{} does not compute the derived polynomial", r.function),
-            r.mismatch.clone(),
-        ),
+        Some(r) => {
+            (Verdict::Fails, format!("{} does not compute the derived polynomial", r.function), r.mismatch.clone())
+        }
     };
-    Check {
-        id: "emit.faithful",
-        condition,
-        source: "code generation",
-        verdict,
-        detail,
-        residual,
-    }
+    Check { id: "emit.faithful", condition, source: "code generation", verdict, detail, residual }
 }

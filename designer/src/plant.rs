@@ -17,10 +17,7 @@ pub struct Partition {
 impl Partition {
     /// The partition of Proposition 4: `x_ℓ = (x1, x2, x4, …, xn)`, `x_0 = x3`.
     pub fn chained(n: usize) -> Partition {
-        Partition {
-            ell: (0..n).filter(|&i| i != 2).collect(),
-            zero: vec![2],
-        }
+        Partition { ell: (0..n).filter(|&i| i != 2).collect(), zero: vec![2] }
     }
 
     /// Whether `(x_ℓ, x_0)` is a permutation of `x1..xn`.
@@ -75,12 +72,7 @@ impl Plant {
             a.set(0, column, ring.x(k - 1));
             a.set(k - 1, column, neg(&one));
         }
-        Plant {
-            partition: Partition::chained(n),
-            ring,
-            s,
-            a,
-        }
+        Plant { partition: Partition::chained(n), ring, s, a }
     }
 
     /// The order `n` (number of state coordinates).
@@ -130,10 +122,7 @@ mod tests {
     fn partition_must_be_a_permutation() {
         crate::engine::run(|| {
             assert!(Partition::chained(6).is_permutation_of(6));
-            let bad = Partition {
-                ell: vec![0, 1, 1],
-                zero: vec![2],
-            };
+            let bad = Partition { ell: vec![0, 1, 1], zero: vec![2] };
             assert!(!bad.is_permutation_of(4));
         });
     }

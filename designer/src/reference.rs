@@ -53,12 +53,7 @@ impl Chained {
 
     /// `H_ℓ = ½|x_ℓ|²`.
     pub fn partial_energy(&self, x: &[f64]) -> f64 {
-        0.5 * x
-            .iter()
-            .enumerate()
-            .filter(|(i, _)| *i != 2)
-            .map(|(_, v)| v * v)
-            .sum::<f64>()
+        0.5 * x.iter().enumerate().filter(|(i, _)| *i != 2).map(|(_, v)| v * v).sum::<f64>()
     }
 
     /// `H = ½|x|²`.
@@ -107,10 +102,7 @@ impl Chained {
         let rhs = &st * v;
         let u = match gram.clone().cholesky() {
             Some(ch) => ch.solve(&rhs),
-            None => gram
-                .lu()
-                .solve(&rhs)
-                .unwrap_or_else(|| DVector::from_element(2, f64::NAN)),
+            None => gram.lu().solve(&rhs).unwrap_or_else(|| DVector::from_element(2, f64::NAN)),
         };
         [u[0], u[1]]
     }
@@ -136,10 +128,7 @@ impl Chained {
     /// `ẋ = S(x) u(x)`.
     pub fn closed_loop(&self, x: &[f64], gamma: f64, beta: f64) -> Vec<f64> {
         let u = self.control(x, gamma, beta);
-        (self.s(x) * DVector::from_column_slice(&u))
-            .iter()
-            .copied()
-            .collect()
+        (self.s(x) * DVector::from_column_slice(&u)).iter().copied().collect()
     }
 
     /// `V = Hs²/2 + H_0` (eq. (v)).

@@ -14,23 +14,10 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
     (a - b).abs() <= tol * b.abs().max(1.0)
 }
 
-fn assert_close(
-    what: &str,
-    n: usize,
-    got: &[f64],
-    want: &[f64],
-    tol: f64,
-    at: &(Vec<f64>, f64, f64),
-) {
+fn assert_close(what: &str, n: usize, got: &[f64], want: &[f64], tol: f64, at: &(Vec<f64>, f64, f64)) {
     assert_eq!(got.len(), want.len(), "order {n} {what}: length");
     for (k, (a, b)) in got.iter().zip(want).enumerate() {
-        assert!(
-            close(*a, *b, tol),
-            "order {n} {what}[{k}] at x = {:?}, γ = {}, β = {}: {a} vs {b}",
-            at.0,
-            at.1,
-            at.2
-        );
+        assert!(close(*a, *b, tol), "order {n} {what}[{k}] at x = {:?}, γ = {}, β = {}: {a} vs {b}", at.0, at.1, at.2);
     }
 }
 
@@ -52,10 +39,7 @@ macro_rules! evaluate {
         use $m as g;
         let (x, gamma, beta) = $s;
         let x: [$float; g::ORDER] = core::array::from_fn(|i| x[i] as $float);
-        let p = g::Params {
-            gamma: *gamma as $float,
-            beta: *beta as $float,
-        };
+        let p = g::Params { gamma: *gamma as $float, beta: *beta as $float };
         let wide = |v: &[$float]| v.iter().map(|&e| e as f64).collect::<Vec<f64>>();
         [
             ("control", wide(&g::control(&x, &p))),
@@ -76,10 +60,7 @@ fn reference(c: &Chained, s: &(Vec<f64>, f64, f64)) -> [(&'static str, Vec<f64>)
     [
         ("control", c.control(x, gamma, beta).to_vec()),
         ("energy_shaping", c.energy_shaping(x).to_vec()),
-        (
-            "pumping_damping",
-            c.pumping_damping(x, gamma, beta).to_vec(),
-        ),
+        ("pumping_damping", c.pumping_damping(x, gamma, beta).to_vec()),
         ("closed_loop", c.closed_loop(x, gamma, beta)),
         ("partial_energy", vec![c.partial_energy(x)]),
         ("total_energy", vec![c.total_energy(x)]),
@@ -105,10 +86,7 @@ fn every_function_matches_the_nalgebra_reference() {
     }
     generated::for_each_order!(check);
     assert_eq!(orders, generated::ORDERS, "every order present was checked");
-    assert!(
-        (3..=8).all(|n| orders.contains(&n)),
-        "orders 3..=8 are checked in"
-    );
+    assert!((3..=8).all(|n| orders.contains(&n)), "orders 3..=8 are checked in");
 }
 
 #[test]
@@ -136,11 +114,7 @@ fn closed_loop_lies_in_the_image_of_s() {
                 let f = evaluate!(generated::$m, f64, &s)[3].1.clone();
                 let f = DVector::from_vec(f);
                 let residual = (c.a(&s.0).transpose() * &f).amax();
-                assert!(
-                    residual <= 4e-12 * f.amax().max(1.0),
-                    "order {}: Aᵀẋ = {residual}",
-                    $n
-                );
+                assert!(residual <= 4e-12 * f.amax().max(1.0), "order {}: Aᵀẋ = {residual}", $n);
             }
         }};
     }
@@ -157,23 +131,10 @@ fn dissipation_is_the_decrease_of_the_lyapunov_function() {
                 let (x, beta) = (&s.0, s.2);
                 let f = &out[3].1;
                 let hs = out[4].1[0] - beta;
-                let vdot: f64 = (0..$n)
-                    .map(|i| {
-                        if i == 2 {
-                            x[i] * f[i]
-                        } else {
-                            hs * x[i] * f[i]
-                        }
-                    })
-                    .sum();
+                let vdot: f64 = (0..$n).map(|i| if i == 2 { x[i] * f[i] } else { hs * x[i] * f[i] }).sum();
                 let q = out[7].1[0];
                 assert!(q >= 0.0, "order {}: Q = {q} < 0", $n);
-                assert!(
-                    close(vdot, -q, 1e-10),
-                    "order {}: dV/dt = {vdot}, −Q = {}",
-                    $n,
-                    -q
-                );
+                assert!(close(vdot, -q, 1e-10), "order {}: dV/dt = {vdot}, −Q = {}", $n, -q);
             }
         }};
     }

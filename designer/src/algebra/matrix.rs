@@ -16,20 +16,12 @@ pub struct PolyMatrix {
 impl PolyMatrix {
     /// The `rows × cols` zero matrix.
     pub fn zeros(ring: &Ring, rows: usize, cols: usize) -> PolyMatrix {
-        PolyMatrix {
-            rows,
-            cols,
-            entries: vec![ring.zero(); rows * cols],
-        }
+        PolyMatrix { rows, cols, entries: vec![ring.zero(); rows * cols] }
     }
 
     /// A column vector from its entries.
     pub fn column(entries: Vec<Poly>) -> PolyMatrix {
-        PolyMatrix {
-            rows: entries.len(),
-            cols: 1,
-            entries,
-        }
+        PolyMatrix { rows: entries.len(), cols: 1, entries }
     }
 
     /// Builds a matrix from its rows; every row must have `cols` entries.
@@ -40,11 +32,7 @@ impl PolyMatrix {
             assert_eq!(row.len(), cols, "ragged matrix");
             entries.extend(row);
         }
-        PolyMatrix {
-            rows: nrows,
-            cols,
-            entries,
-        }
+        PolyMatrix { rows: nrows, cols, entries }
     }
 
     /// Number of rows.
@@ -80,11 +68,7 @@ impl PolyMatrix {
                 entries.push(self.get(i, j).clone());
             }
         }
-        PolyMatrix {
-            rows: self.cols,
-            cols: self.rows,
-            entries,
-        }
+        PolyMatrix { rows: self.cols, cols: self.rows, entries }
     }
 
     /// `M · N`, skipping zero entries of `M`.
@@ -108,11 +92,7 @@ impl PolyMatrix {
                 }
             }
         }
-        PolyMatrix {
-            rows: self.rows,
-            cols: other.cols,
-            entries,
-        }
+        PolyMatrix { rows: self.rows, cols: other.cols, entries }
     }
 
     /// `M · v` for a vector given by its entries.
@@ -137,37 +117,17 @@ impl PolyMatrix {
 
     /// Applies `f` to every entry.
     pub fn map(&self, f: impl Fn(&Poly) -> Poly) -> PolyMatrix {
-        PolyMatrix {
-            rows: self.rows,
-            cols: self.cols,
-            entries: self.entries.iter().map(f).collect(),
-        }
+        PolyMatrix { rows: self.rows, cols: self.cols, entries: self.entries.iter().map(f).collect() }
     }
 
     fn zip(&self, other: &PolyMatrix, f: impl Fn(&Poly, &Poly) -> Poly) -> PolyMatrix {
-        assert_eq!(
-            (self.rows, self.cols),
-            (other.rows, other.cols),
-            "dimension mismatch"
-        );
-        let entries = self
-            .entries
-            .iter()
-            .zip(&other.entries)
-            .map(|(a, b)| f(a, b))
-            .collect();
-        PolyMatrix {
-            rows: self.rows,
-            cols: self.cols,
-            entries,
-        }
+        assert_eq!((self.rows, self.cols), (other.rows, other.cols), "dimension mismatch");
+        let entries = self.entries.iter().zip(&other.entries).map(|(a, b)| f(a, b)).collect();
+        PolyMatrix { rows: self.rows, cols: self.cols, entries }
     }
 
     fn zero_entry(&self) -> Poly {
-        self.entries
-            .first()
-            .map(|p| p.zero())
-            .expect("empty matrix")
+        self.entries.first().map(|p| p.zero()).expect("empty matrix")
     }
 
     /// Whether every entry is the zero polynomial.
@@ -177,11 +137,7 @@ impl PolyMatrix {
 
     /// The nonzero entries as `(i, j, entry)`.
     pub fn nonzero_entries(&self) -> impl Iterator<Item = (usize, usize, &Poly)> {
-        self.entries
-            .iter()
-            .enumerate()
-            .filter(|(_, p)| !p.is_zero())
-            .map(|(k, p)| (k / self.cols, k % self.cols, p))
+        self.entries.iter().enumerate().filter(|(_, p)| !p.is_zero()).map(|(k, p)| (k / self.cols, k % self.cols, p))
     }
 
     /// Whether every entry is a constant.
@@ -191,15 +147,8 @@ impl PolyMatrix {
 
     /// The submatrix of the given rows and columns.
     pub fn submatrix(&self, rows: &[usize], cols: &[usize]) -> PolyMatrix {
-        let entries = rows
-            .iter()
-            .flat_map(|&i| cols.iter().map(move |&j| self.get(i, j).clone()))
-            .collect();
-        PolyMatrix {
-            rows: rows.len(),
-            cols: cols.len(),
-            entries,
-        }
+        let entries = rows.iter().flat_map(|&i| cols.iter().map(move |&j| self.get(i, j).clone())).collect();
+        PolyMatrix { rows: rows.len(), cols: cols.len(), entries }
     }
 
     /// The rows with the given indices.
@@ -216,9 +165,7 @@ impl PolyMatrix {
             0 => panic!("determinant of an empty matrix"),
             1 => self.get(0, 0).clone(),
             k => {
-                let row = (0..k)
-                    .min_by_key(|&i| (0..k).filter(|&j| !self.get(i, j).is_zero()).count())
-                    .unwrap_or(0);
+                let row = (0..k).min_by_key(|&i| (0..k).filter(|&j| !self.get(i, j).is_zero()).count()).unwrap_or(0);
                 let mut det = self.zero_entry();
                 for j in 0..k {
                     let a = self.get(row, j);
@@ -227,11 +174,7 @@ impl PolyMatrix {
                     }
                     let minor = self.minor(row, j).determinant();
                     let term = mul(a, &minor);
-                    det = if (row + j) % 2 == 0 {
-                        add(&det, &term)
-                    } else {
-                        sub(&det, &term)
-                    };
+                    det = if (row + j) % 2 == 0 { add(&det, &term) } else { sub(&det, &term) };
                 }
                 det
             }
@@ -249,11 +192,7 @@ impl PolyMatrix {
     pub fn adjugate(&self) -> PolyMatrix {
         assert_eq!(self.rows, self.cols, "adjugate of a non-square matrix");
         let k = self.rows;
-        let mut adj = PolyMatrix {
-            rows: k,
-            cols: k,
-            entries: vec![self.zero_entry(); k * k],
-        };
+        let mut adj = PolyMatrix { rows: k, cols: k, entries: vec![self.zero_entry(); k * k] };
         if k == 1 {
             adj.set(0, 0, self.zero_entry().one());
             return adj;
@@ -261,15 +200,7 @@ impl PolyMatrix {
         for i in 0..k {
             for j in 0..k {
                 let cofactor = self.minor(i, j).determinant();
-                adj.set(
-                    j,
-                    i,
-                    if (i + j) % 2 == 0 {
-                        cofactor
-                    } else {
-                        neg(&cofactor)
-                    },
-                );
+                adj.set(j, i, if (i + j) % 2 == 0 { cofactor } else { neg(&cofactor) });
             }
         }
         adj
@@ -297,9 +228,7 @@ pub fn hessian(f: &Poly, vars: &[usize]) -> PolyMatrix {
 pub fn dot(a: &[Poly], b: &[Poly]) -> Poly {
     assert_eq!(a.len(), b.len(), "dimension mismatch in dot product");
     let zero = a.first().map(|p| p.zero()).expect("empty vector");
-    a.iter()
-        .zip(b)
-        .fold(zero, |acc, (x, y)| add(&acc, &mul(x, y)))
+    a.iter().zip(b).fold(zero, |acc, (x, y)| add(&acc, &mul(x, y)))
 }
 
 #[cfg(test)]
@@ -312,8 +241,7 @@ mod tests {
             let ring = Ring::chained(3);
             let (x1, x2) = (ring.x(1), ring.x(2));
             let one = ring.rational(1, 1);
-            let m =
-                PolyMatrix::from_rows(vec![vec![x1.clone(), x2.clone()], vec![x2.clone(), one]], 2);
+            let m = PolyMatrix::from_rows(vec![vec![x1.clone(), x2.clone()], vec![x2.clone(), one]], 2);
             let det = m.determinant();
             assert_eq!(det, sub(&x1, &mul(&x2, &x2)));
             let prod = m.mul(&m.adjugate());

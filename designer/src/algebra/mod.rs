@@ -59,16 +59,8 @@ impl Ring {
     pub fn new(nstate: usize, parameters: Vec<Parameter>) -> Ring {
         let mut names: Vec<String> = (1..=nstate).map(|i| format!("x{i}")).collect();
         names.extend(parameters.iter().map(|p| p.name.clone()));
-        let vars = names
-            .iter()
-            .map(|name| PolyVariable::Symbol(Self::symbol(name)))
-            .collect();
-        Ring {
-            nstate,
-            parameters,
-            names,
-            vars: Arc::new(vars),
-        }
+        let vars = names.iter().map(|name| PolyVariable::Symbol(Self::symbol(name))).collect();
+        Ring { nstate, parameters, names, vars: Arc::new(vars) }
     }
 
     /// The ring of the chained-form design: `x1..xn`, `gamma > 0`, `beta >= 0`.
@@ -76,16 +68,8 @@ impl Ring {
         Ring::new(
             nstate,
             vec![
-                Parameter {
-                    name: "gamma".into(),
-                    math: "γ".into(),
-                    assumption: Assumption::Positive,
-                },
-                Parameter {
-                    name: "beta".into(),
-                    math: "β".into(),
-                    assumption: Assumption::Nonnegative,
-                },
+                Parameter { name: "gamma".into(), math: "γ".into(), assumption: Assumption::Positive },
+                Parameter { name: "beta".into(), math: "β".into(), assumption: Assumption::Nonnegative },
             ],
         )
     }
@@ -114,6 +98,14 @@ impl Ring {
         &self.names[i]
     }
 
+    /// Name of variable `i` in the paper's notation (`x3`, `γ`).
+    pub fn math_name(&self, i: usize) -> &str {
+        match i.checked_sub(self.nstate) {
+            Some(k) => &self.parameters[k].math,
+            None => &self.names[i],
+        }
+    }
+
     /// All variable names in order.
     pub fn names(&self) -> &[String] {
         &self.names
@@ -121,16 +113,12 @@ impl Ring {
 
     /// Index of the parameter called `name`.
     pub fn parameter_index(&self, name: &str) -> Option<usize> {
-        self.parameters
-            .iter()
-            .position(|p| p.name == name)
-            .map(|k| self.nstate + k)
+        self.parameters.iter().position(|p| p.name == name).map(|k| self.nstate + k)
     }
 
     /// The sign assumption on variable `i`, if it is a parameter.
     pub fn assumption(&self, i: usize) -> Option<Assumption> {
-        i.checked_sub(self.nstate)
-            .map(|k| self.parameters[k].assumption)
+        i.checked_sub(self.nstate).map(|k| self.parameters[k].assumption)
     }
 
     /// The shared Symbolica variable map.
@@ -162,10 +150,7 @@ impl Ring {
 
     /// The state coordinate `x_k`, **1-based** as in the paper (`x(1)` is `x1`).
     pub fn x(&self, k: usize) -> Poly {
-        assert!(
-            k >= 1 && k <= self.nstate,
-            "state coordinate x{k} out of range"
-        );
+        assert!(k >= 1 && k <= self.nstate, "state coordinate x{k} out of range");
         self.var(k - 1)
     }
 
@@ -219,6 +204,16 @@ pub fn scale(a: &Poly, c: &Rational) -> Poly {
 /// The value of `p` at an exact rational point (one value per ring variable).
 pub fn eval(p: &Poly, point: &[Rational]) -> Rational {
     p.replace_all(point)
+}
+
+/// `base` raised to `exp`, with a superscript exponent (`x2²`, `γ`).
+pub fn power(base: &str, exp: u32) -> String {
+    if exp == 1 {
+        return base.to_string();
+    }
+    const DIGITS: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
+    let sup: String = exp.to_string().chars().map(|c| DIGITS[c as usize - '0' as usize]).collect();
+    format!("{base}{sup}")
 }
 
 /// Renders `p` for a human, cutting it after `max_terms` terms.

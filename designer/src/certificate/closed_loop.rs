@@ -10,22 +10,11 @@ use crate::plant::Plant;
 /// The law `(SᵀS)⁻¹Sᵀ(J − R)∇H` simplifies to a polynomial, and so do its
 /// parts `u_ES` and `u_EPD`.
 pub fn polynomial_law(law: &ControlLaw) -> Check {
-    let builder = Check::new(
-        "law.polynomial",
-        "eq. (u)",
-        "u = (SᵀS)⁻¹Sᵀ[(J_ℓ − R_ℓ)∇H_ℓ ; (J_0 − R_0)∇H_0] is a polynomial",
-    );
-    for (name, part) in [
-        ("u", &law.u),
-        ("u_ES", &law.energy_shaping),
-        ("u_EPD", &law.pumping_damping),
-    ] {
+    let builder =
+        Check::new("law.polynomial", "eq. (u)", "u = (SᵀS)⁻¹Sᵀ[(J_ℓ − R_ℓ)∇H_ℓ ; (J_0 − R_0)∇H_0] is a polynomial");
+    for (name, part) in [("u", &law.u), ("u_ES", &law.energy_shaping), ("u_EPD", &law.pumping_damping)] {
         if part.as_polynomial().is_none() {
-            let k = part
-                .numerators
-                .iter()
-                .position(|p| p.try_div(&part.denominator).is_none())
-                .unwrap_or(0);
+            let k = part.numerators.iter().position(|p| p.try_div(&part.denominator).is_none()).unwrap_or(0);
             return builder.fails(
                 format!("{name} is a rational function, not a polynomial"),
                 format!(
@@ -37,8 +26,7 @@ pub fn polynomial_law(law: &ControlLaw) -> Check {
             );
         }
     }
-    builder
-        .holds("every component of (SᵀS)⁻¹Sᵀv divides exactly; u, u_ES and u_EPD are polynomials")
+    builder.holds("every component of (SᵀS)⁻¹Sᵀv divides exactly; u, u_ES and u_EPD are polynomials")
 }
 
 /// `S(x)·u(x) − (J − R)∇H ≡ 0` (for a rational law `u = N/d`, the residual is
@@ -47,78 +35,37 @@ pub fn closed_loop(plant: &Plant, design: &Design, law: &ControlLaw) -> Check {
     let target = design.target_field(plant).total();
     let residual = closed_loop_residual(&plant.s, &law.u, &target);
     Check::new("law.closed_loop", "eq. (cloloo)", "S(x)·u(x) = (J − R)∇H").zero_residuals(
-        residual
-            .iter()
-            .enumerate()
-            .map(|(i, p)| (format!("row {} of S·u − (J − R)∇H", plant.state_name(i)), p)),
+        residual.iter().enumerate().map(|(i, p)| (format!("row {} of S·u − (J − R)∇H", plant.state_name(i)), p)),
         format!("all {} rows of S·u − (J − R)∇H expand to 0", plant.n()),
     )
 }
 
 /// `u = u_ES + u_EPD`, and each part equals what the proposition states (S2).
 pub fn claimed_split(plant: &Plant, design: &Design, law: &ControlLaw) -> Vec<Check> {
-    let (Some(u), Some(es), Some(epd)) = (
-        law.u.as_polynomial(),
-        law.energy_shaping.as_polynomial(),
-        law.pumping_damping.as_polynomial(),
-    ) else {
+    let (Some(u), Some(es), Some(epd)) =
+        (law.u.as_polynomial(), law.energy_shaping.as_polynomial(), law.pumping_damping.as_polynomial())
+    else {
         return Vec::new();
     };
-    let sum: Vec<_> = u
-        .iter()
-        .zip(es.iter().zip(epd))
-        .map(|(u, (a, b))| sub(u, &add(a, b)))
-        .collect();
-    let mut checks = vec![
-        Check::new("law.split", "footnote to P2", "u = u_ES + u_EPD").zero_residuals(
-            sum.iter()
-                .enumerate()
-                .map(|(i, p)| (format!("u{} − u_ES{} − u_EPD{}", i + 1, i + 1, i + 1), p)),
-            "the energy-shaping and pumping-and-damping parts add up to u",
-        ),
-    ];
+    let sum: Vec<_> = u.iter().zip(es.iter().zip(epd)).map(|(u, (a, b))| sub(u, &add(a, b))).collect();
+    let mut checks = vec![Check::new("law.split", "footnote to P2", "u = u_ES + u_EPD").zero_residuals(
+        sum.iter().enumerate().map(|(i, p)| (format!("u{} − u_ES{} − u_EPD{}", i + 1, i + 1, i + 1), p)),
+        "the energy-shaping and pumping-and-damping parts add up to u",
+    )];
     for (id, name, derived, claimed) in [
-        (
-            "law.energy_shaping",
-            "u_ES",
-            es,
-            &design.claims.energy_shaping,
-        ),
-        (
-            "law.pumping_damping",
-            "u_EPD",
-            epd,
-            &design.claims.pumping_damping,
-        ),
+        ("law.energy_shaping", "u_ES", es, &design.claims.energy_shaping),
+        ("law.pumping_damping", "u_EPD", epd, &design.claims.pumping_damping),
     ] {
         let Some(claimed) = claimed else { continue };
-        let residuals: Vec<_> = derived
-            .iter()
-            .zip(claimed)
-            .map(|(d, c)| sub(d, c))
-            .collect();
+        let residuals: Vec<_> = derived.iter().zip(claimed).map(|(d, c)| sub(d, c)).collect();
         let hs = design.shifted_energy();
-        let shown: Vec<String> = claimed
-            .iter()
-            .map(|c| crate::codegen::pretty(&plant.ring, &hs, c))
-            .collect();
+        let shown: Vec<String> = claimed.iter().map(|c| crate::codegen::pretty(&plant.ring, &hs, c)).collect();
         checks.push(
-            Check::new(
-                id,
-                "S2 / P2",
-                format!(
-                    "{name} as stated by {}: ({})",
-                    design.source,
-                    shown.join(", ")
+            Check::new(id, "S2 / P2", format!("{name} as stated by {}: ({})", design.source, shown.join(", ")))
+                .zero_residuals(
+                    residuals.iter().enumerate().map(|(i, p)| (format!("derived {name}{} − stated", i + 1), p)),
+                    format!("the derived {name} equals the stated one"),
                 ),
-            )
-            .zero_residuals(
-                residuals
-                    .iter()
-                    .enumerate()
-                    .map(|(i, p)| (format!("derived {name}{} − stated", i + 1), p)),
-                format!("the derived {name} equals the stated one"),
-            ),
         );
     }
     checks

@@ -4,7 +4,7 @@
 
 use super::{Check, RESIDUAL_TERMS, Verdict};
 use crate::algebra::matrix::dot;
-use crate::algebra::{Poly, display, neg, sub};
+use crate::algebra::{Poly, add, display, mul, neg, sub};
 use crate::design::Design;
 use crate::plant::Plant;
 
@@ -32,61 +32,31 @@ impl Derived {
         let state: Vec<usize> = (0..plant.n()).collect();
         let rate = |f: &Poly| dot(&crate::algebra::matrix::gradient(f, &state), &xdot);
         let shifted_energy_rate = rate(&design.shifted_energy());
-        let zero_dynamics = plant
-            .partition
-            .zero
-            .iter()
-            .map(|&i| xdot[i].clone())
-            .collect();
-        let lyapunov_rate = rate(&design.lyapunov());
+        let zero_dynamics = plant.partition.zero.iter().map(|&i| xdot[i].clone()).collect();
+        // V = ½Hs² + H_0, so V̇ = Hs·Ḣs + Ḣ_0 (chain rule; avoids differentiating
+        // the O(n²)-term expansion of Hs²).
+        let lyapunov_rate = add(&mul(&design.shifted_energy(), &shifted_energy_rate), &rate(&design.h_zero));
         let dissipation = neg(&lyapunov_rate);
-        Derived {
-            u: u.to_vec(),
-            xdot,
-            shifted_energy_rate,
-            zero_dynamics,
-            lyapunov_rate,
-            dissipation,
-        }
+        Derived { u: u.to_vec(), xdot, shifted_energy_rate, zero_dynamics, lyapunov_rate, dissipation }
     }
 }
 
 /// The identity checks; `earlier` are the checks already made (the sign of `Q`
 /// rests on `R_0 ⪰ 0` and C2).
-pub fn checks(
-    plant: &Plant,
-    design: &Design,
-    derived: Option<&Derived>,
-    earlier: &[Check],
-) -> Vec<Check> {
+pub fn checks(plant: &Plant, design: &Design, derived: Option<&Derived>, earlier: &[Check]) -> Vec<Check> {
     let builders = [
-        Check::new(
-            "identity.shifted_energy_rate",
-            "eq. (dottilhell), proof of Prop. 4",
-            "Ḣs = −γ·x2²·Hs",
-        ),
-        Check::new(
-            "identity.zero_dynamics",
-            "proof of Props. 2 and 4",
-            "ẋ_0 = −x2²·x3",
-        ),
+        Check::new("identity.shifted_energy_rate", "eq. (dottilhell), proof of Prop. 4", "Ḣs = −γ·x2²·Hs"),
+        Check::new("identity.zero_dynamics", "proof of Props. 2 and 4", "ẋ_0 = −x2²·x3"),
         Check::new(
             "identity.lyapunov_rate",
             "eqs. (v), (dotv), (q)",
             "V̇ = −Q, Q = ‖∇H_0‖²_{R_0} + ½Hs‖∇H_ℓ‖²_{R_ℓ+R_ℓᵀ}",
         ),
-        Check::new(
-            "identity.dissipation",
-            "S3, eq. (qexa_prop3), sign corrected",
-            "Q = x2²·(x3² + γ·Hs²)",
-        ),
+        Check::new("identity.dissipation", "S3, eq. (qexa_prop3), sign corrected", "Q = x2²·(x3² + γ·Hs²)"),
         Check::new("identity.q_nonnegative", "eq. (dotv)", "Q ≥ 0"),
     ];
     let Some(d) = derived else {
-        return builders
-            .into_iter()
-            .map(|b| b.not_proven("the control law is not a polynomial"))
-            .collect();
+        return builders.into_iter().map(|b| b.not_proven("the control law is not a polynomial")).collect();
     };
     let [hs_rate, zero_dyn, v_rate, q_claim, q_sign] = builders;
     let mut out = Vec::new();
@@ -99,10 +69,7 @@ pub fn checks(
         None => (structural, relabel(hs_rate, "Ḣs = −∇H_ℓᵀ R_ℓ ∇H_ℓ")),
     };
     let r = sub(&d.shifted_energy_rate, &expected);
-    out.push(hs_rate.zero_residuals(
-        [("Ḣs − stated".to_string(), &r)],
-        "the derived Ḣs equals the stated form",
-    ));
+    out.push(hs_rate.zero_residuals([("Ḣs − stated".to_string(), &r)], "the derived Ḣs equals the stated form"));
 
     let g0 = design.grad_zero(plant);
     let structural = design.j_zero.sub(&design.r_zero).mul_vec(&g0);
@@ -110,37 +77,22 @@ pub fn checks(
         Some(c) => (c.clone(), zero_dyn),
         None => (structural, relabel(zero_dyn, "ẋ_0 = (J_0 − R_0)∇H_0")),
     };
-    let residuals: Vec<Poly> = d
-        .zero_dynamics
-        .iter()
-        .zip(&expected)
-        .map(|(a, b)| sub(a, b))
-        .collect();
-    out.push(
-        zero_dyn.zero_residuals(
-            residuals
-                .iter()
-                .enumerate()
-                .map(|(i, p)| (format!("ẋ_0[{}] − stated", i + 1), p)),
-            "the derived ẋ_0 equals the stated form",
-        ),
-    );
+    let residuals: Vec<Poly> = d.zero_dynamics.iter().zip(&expected).map(|(a, b)| sub(a, b)).collect();
+    out.push(zero_dyn.zero_residuals(
+        residuals.iter().enumerate().map(|(i, p)| (format!("ẋ_0[{}] − stated", i + 1), p)),
+        "the derived ẋ_0 equals the stated form",
+    ));
 
     let q_def = design.dissipation_definition(plant);
     let r = sub(&d.dissipation, &q_def);
-    let rate_check = v_rate.zero_residuals(
-        [("−V̇ − Q".to_string(), &r)],
-        "−V̇ computed along S·u equals Q of eq. (q) exactly",
-    );
+    let rate_check =
+        v_rate.zero_residuals([("−V̇ − Q".to_string(), &r)], "−V̇ computed along S·u equals Q of eq. (q) exactly");
     let rate_holds = rate_check.verdict == Verdict::Holds;
     out.push(rate_check);
 
     if let Some(c) = &design.claims.dissipation {
         let r = sub(&d.dissipation, c);
-        out.push(q_claim.zero_residuals(
-            [("Q − stated".to_string(), &r)],
-            "the derived Q equals the stated form",
-        ));
+        out.push(q_claim.zero_residuals([("Q − stated".to_string(), &r)], "the derived Q equals the stated form"));
     }
 
     let premise = |id: &str| earlier.iter().find(|c| c.id == id).map(|c| c.verdict);
@@ -164,8 +116,5 @@ pub fn checks(
 }
 
 fn relabel(builder: super::CheckBuilder, condition: &str) -> super::CheckBuilder {
-    super::CheckBuilder {
-        condition: condition.into(),
-        ..builder
-    }
+    super::CheckBuilder { condition: condition.into(), ..builder }
 }

@@ -1,7 +1,5 @@
 //! C3, the minimum condition (eq. (minconh)): `∇H(0) = 0` and `∇²H > 0`.
 
-use symbolica::domains::rational::Rational;
-
 use super::sign::constant_positive_definite;
 use super::{Check, RESIDUAL_TERMS};
 use crate::algebra::display;
@@ -18,19 +16,20 @@ pub fn minimum(plant: &Plant, design: &Design) -> Check {
     let h = design.total_energy();
     let n = plant.n();
     let state: Vec<usize> = (0..n).collect();
+    // p(0, γ, β): the terms in which no state coordinate occurs.
     let at_origin = |p: &crate::algebra::Poly| {
-        (0..n).fold(p.clone(), |acc, i| acc.replace(i, &Rational::zero()))
+        let mut out = p.zero();
+        for t in p.into_iter().filter(|t| t.exponents[..n].iter().all(|&e| e == 0)) {
+            out.append_monomial(t.coefficient.clone(), t.exponents);
+        }
+        out
     };
     for (i, g) in gradient(&h, &state).iter().enumerate() {
         let g0 = at_origin(g);
         if !g0.is_zero() {
             return builder.fails(
                 format!("∂H/∂{} does not vanish at x = 0", plant.state_name(i)),
-                format!(
-                    "∂H/∂{}(0) = {}",
-                    plant.state_name(i),
-                    display(&g0, RESIDUAL_TERMS)
-                ),
+                format!("∂H/∂{}(0) = {}", plant.state_name(i), display(&g0, RESIDUAL_TERMS)),
             );
         }
     }

@@ -7,13 +7,13 @@
 //! certificates of [`sign`]: they hold only with a proof, fail only with a
 //! counterexample, and are otherwise *not proven*.
 
-mod closed_loop;
-mod identities;
-mod matching;
-mod minimum;
-mod plant;
+pub mod closed_loop;
+pub mod identities;
+pub mod matching;
+pub mod minimum;
+pub mod plant;
 pub mod sign;
-mod structure;
+pub mod structure;
 
 use serde::Serialize;
 
@@ -69,11 +69,7 @@ pub struct Check {
 
 impl Check {
     fn new(id: &'static str, source: &'static str, condition: impl Into<String>) -> CheckBuilder {
-        CheckBuilder {
-            id,
-            source,
-            condition: condition.into(),
-        }
+        CheckBuilder { id, source, condition: condition.into() }
     }
 }
 
@@ -97,14 +93,7 @@ impl CheckBuilder {
     }
 
     fn finish(self, verdict: Verdict, detail: String, residual: Option<String>) -> Check {
-        Check {
-            id: self.id,
-            condition: self.condition,
-            source: self.source,
-            verdict,
-            detail,
-            residual,
-        }
+        Check { id: self.id, condition: self.condition, source: self.source, verdict, detail, residual }
     }
 
     /// Holds when every `(label, residual)` is the zero polynomial; otherwise
@@ -114,19 +103,12 @@ impl CheckBuilder {
         residuals: impl IntoIterator<Item = (String, &'a Poly)>,
         holds: impl Into<String>,
     ) -> Check {
-        let mut nonzero = residuals
-            .into_iter()
-            .filter(|(_, p)| !p.is_zero())
-            .peekable();
+        let mut nonzero = residuals.into_iter().filter(|(_, p)| !p.is_zero()).peekable();
         match nonzero.next() {
             None => self.holds(holds),
             Some((label, p)) => {
                 let more = nonzero.count();
-                let also = if more > 0 {
-                    format!(" (and {more} more nonzero components)")
-                } else {
-                    String::new()
-                };
+                let also = if more > 0 { format!(" (and {more} more nonzero components)") } else { String::new() };
                 self.fails(
                     format!("{label} is not the zero polynomial{also}"),
                     format!("{label} = {}", display(p, RESIDUAL_TERMS)),
@@ -148,28 +130,13 @@ pub struct Certificate {
 impl Certificate {
     /// Runs every check on `design` for `plant` with the derived `law`.
     pub fn certify(plant: &Plant, design: &Design, law: &ControlLaw) -> Certificate {
-        let derived = law
-            .u
-            .as_polynomial()
-            .map(|u| Derived::compute(plant, design, u));
+        let derived = law.u.as_polynomial().map(|u| Derived::compute(plant, design, u));
         let mut checks = vec![
             plant::annihilator(plant),
             plant::full_rank(plant),
             structure::partition(plant, design),
-            structure::skew(
-                "structure.j_ell_skew",
-                "J_ℓ",
-                &design.j_ell,
-                plant,
-                &plant.partition.ell,
-            ),
-            structure::skew(
-                "structure.j_zero_skew",
-                "J_0",
-                &design.j_zero,
-                plant,
-                &plant.partition.zero,
-            ),
+            structure::skew("structure.j_ell_skew", "J_ℓ", &design.j_ell, plant, &plant.partition.ell),
+            structure::skew("structure.j_zero_skew", "J_0", &design.j_zero, plant, &plant.partition.zero),
             structure::damping_zero(plant, design),
             structure::epd(plant, design),
             matching::matching_pde(plant, design),

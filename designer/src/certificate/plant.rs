@@ -11,18 +11,10 @@ use crate::plant::Plant;
 /// `Aᵀ(x) S(x) = 0`: every entry of the `(n−m) × m` product is the zero polynomial.
 pub fn annihilator(plant: &Plant) -> Check {
     let product = plant.a.transpose().mul(&plant.s);
-    let residuals = product
-        .nonzero_entries()
-        .map(|(i, j, p)| (format!("(AᵀS)[{},{}]", i + 1, j + 1), p))
-        .collect::<Vec<_>>();
-    Check::new("plant.annihilator", "eq. (constraint)", "A(x)ᵀ S(x) = 0").zero_residuals(
-        residuals,
-        format!(
-            "all {}×{} entries of AᵀS expand to 0",
-            product.rows(),
-            product.cols()
-        ),
-    )
+    let residuals =
+        product.nonzero_entries().map(|(i, j, p)| (format!("(AᵀS)[{},{}]", i + 1, j + 1), p)).collect::<Vec<_>>();
+    Check::new("plant.annihilator", "eq. (constraint)", "A(x)ᵀ S(x) = 0")
+        .zero_residuals(residuals, format!("all {}×{} entries of AᵀS expand to 0", product.rows(), product.cols()))
 }
 
 /// `rank S(x) = m` and `rank A(x) = n − m` for every `x`, shown by rows that
@@ -31,11 +23,7 @@ pub fn full_rank(plant: &Plant) -> Check {
     let builder = Check::new(
         "plant.rank",
         "eqs. (model_mech), (constraint)",
-        format!(
-            "rank S(x) = {} and rank A(x) = {} for all x",
-            plant.m(),
-            plant.n() - plant.m()
-        ),
+        format!("rank S(x) = {} and rank A(x) = {} for all x", plant.m(), plant.n() - plant.m()),
     );
     let s = constant_rows_rank(&plant.s);
     let a = constant_rows_rank(&plant.a);

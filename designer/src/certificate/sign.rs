@@ -20,7 +20,7 @@
 
 use symbolica::domains::rational::Rational;
 
-use crate::algebra::{Assumption, Poly, PolyMatrix, Ring, eval};
+use crate::algebra::{Assumption, Poly, PolyMatrix, Ring, eval, power};
 
 /// The sign of a quantity, as far as it can be shown.
 #[derive(Clone, Debug, PartialEq)]
@@ -44,16 +44,8 @@ pub struct Witness {
 
 impl std::fmt::Display for Witness {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let point: Vec<String> = self
-            .point
-            .iter()
-            .map(|(k, v)| format!("{k} = {v}"))
-            .collect();
-        let at = if point.is_empty() {
-            "everywhere".to_string()
-        } else {
-            point.join(", ")
-        };
+        let point: Vec<String> = self.point.iter().map(|(k, v)| format!("{k} = {v}")).collect();
+        let at = if point.is_empty() { "everywhere".to_string() } else { point.join(", ") };
         write!(f, "{} at {at}", self.value)
     }
 }
@@ -80,61 +72,49 @@ fn prove_nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Result<S
         if hint.is_constant() {
             continue;
         }
-        let mut power = 0;
+        let mut k = 0u32;
         while let Some(q) = rest.try_div(hint) {
             rest = q;
-            power += 1;
+            k += 1;
         }
-        if power > 0 {
-            factors.push((name, hint, power));
+        if k > 0 {
+            factors.push((name, hint, k));
         }
     }
     let mut argument = Vec::new();
     let mut flips = 0usize;
-    for (var, exp) in monomial.iter().enumerate().filter(|(_, e)| **e > 0) {
+    for (var, &exp) in monomial.iter().enumerate().filter(|(_, e)| **e > 0) {
+        let p = power(ring.math_name(var), u32::from(exp));
         match ring.assumption(var) {
-            Some(_) => argument.push(format!("{}^{exp} ≥ 0 (parameter)", ring.name(var))),
-            None if exp % 2 == 0 => {
-                argument.push(format!("{}^{exp} is an even power", ring.name(var)))
-            }
-            None => {
-                return Err(format!(
-                    "odd power {}^{exp} of a state coordinate",
-                    ring.name(var)
-                ));
-            }
+            Some(Assumption::Positive) => argument.push(format!("{p} > 0")),
+            Some(Assumption::Nonnegative) => argument.push(format!("{p} ≥ 0")),
+            None if exp.is_multiple_of(2) => argument.push(format!("{p} ≥ 0 (even power)")),
+            None => return Err(format!("odd power {p} of a state coordinate")),
         }
     }
-    for &(name, hint, power) in &factors {
-        if power % 2 == 0 {
-            argument.push(format!("({name})^{power} is an even power"));
+    for &(name, hint, k) in &factors {
+        let p = power(name, k);
+        if k.is_multiple_of(2) {
+            argument.push(format!("{p} ≥ 0 (even power)"));
         } else {
             match definite_sign(hint, ring) {
-                Some(1) => argument.push(format!("{name} ≥ 0 as a sum of nonnegative terms")),
+                Some(1) => argument.push(format!("{p} ≥ 0 (a sum of nonnegative terms)")),
                 Some(_) => {
                     flips += 1;
-                    argument.push(format!("{name} ≤ 0 as a sum of nonpositive terms"));
+                    argument.push(format!("{p} ≤ 0 (a sum of nonpositive terms)"));
                 }
-                None => {
-                    return Err(format!(
-                        "odd power ({name})^{power} of an indefinite factor"
-                    ));
-                }
+                None => return Err(format!("odd power {p} of an indefinite factor")),
             }
         }
     }
     match definite_sign(&rest, ring) {
         Some(sign) => {
             let rest_positive = sign > 0;
-            if rest_positive == (flips % 2 == 0) {
+            if rest_positive == flips.is_multiple_of(2) {
                 if rest.is_constant() {
-                    argument.push(format!("constant factor {} > 0", rest.get_constant()));
+                    argument.push(format!("the constant {} > 0", rest.get_constant()));
                 } else {
-                    let what = if rest_positive {
-                        "nonnegative"
-                    } else {
-                        "nonpositive"
-                    };
+                    let what = if rest_positive { "nonnegative" } else { "nonpositive" };
                     argument.push(format!("remaining factor {rest} is a sum of {what} terms"));
                 }
                 Ok(argument.join("; "))
@@ -142,10 +122,7 @@ fn prove_nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Result<S
                 Err("the factors multiply to a nonpositive quantity".into())
             }
         }
-        None => Err(format!(
-            "remaining factor {} has terms of both signs",
-            crate::algebra::display(&rest, 4)
-        )),
+        None => Err(format!("remaining factor {} has terms of both signs", crate::algebra::display(&rest, 4))),
     }
 }
 
@@ -155,19 +132,11 @@ fn prove_nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Result<S
 fn definite_sign(p: &Poly, ring: &Ring) -> Option<i8> {
     let mut sign = 0i8;
     for term in p.into_iter() {
-        let even = term
-            .exponents
-            .iter()
-            .enumerate()
-            .all(|(v, e)| e % 2 == 0 || ring.assumption(v).is_some());
+        let even = term.exponents.iter().enumerate().all(|(v, e)| e % 2 == 0 || ring.assumption(v).is_some());
         if !even {
             return None;
         }
-        let s = if term.coefficient.is_negative() {
-            -1
-        } else {
-            1
-        };
+        let s = if term.coefficient.is_negative() { -1 } else { 1 };
         if sign != 0 && s != sign {
             return None;
         }
@@ -188,9 +157,7 @@ fn split_monomial(p: &Poly, ring: &Ring) -> (Vec<u16>, Poly) {
         return (min, p.clone());
     }
     let divisor = p.zero().monomial(Rational::one(), min.clone());
-    let rest = p
-        .try_div(&divisor)
-        .expect("a common monomial divides every term");
+    let rest = p.try_div(&divisor).expect("a common monomial divides every term");
     (min, rest)
 }
 
@@ -209,10 +176,7 @@ fn witness(ring: &Ring, point: &[Rational], value: &Rational) -> Witness {
         .filter(|(_, v)| !v.is_zero())
         .map(|(i, v)| (ring.name(i).to_string(), v.to_string()))
         .collect();
-    Witness {
-        point,
-        value: value.to_string(),
-    }
+    Witness { point, value: value.to_string() }
 }
 
 /// The probe points: each state coordinate alone at ±1, all at 1, then a fixed
@@ -246,9 +210,7 @@ fn sample_points(ring: &Ring) -> Vec<Vec<Rational>> {
     for _ in 0..48 {
         let mut x = Vec::with_capacity(ring.nvars());
         for _ in 0..n {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
             let v = ((state >> 33) % 9) as i64 - 4;
             x.push(Rational::from((v, 2)));
         }
@@ -260,10 +222,11 @@ fn sample_points(ring: &Ring) -> Vec<Vec<Rational>> {
 
 /// Proves `M(x) ⪰ 0` for a symmetric polynomial matrix, or refutes it with a
 /// negative diagonal entry or principal minor at an exact point.
-pub fn positive_semidefinite(m: &PolyMatrix, ring: &Ring, hints: &[(&str, &Poly)]) -> Sign {
-    let active: Vec<usize> = (0..m.rows())
-        .filter(|&i| (0..m.cols()).any(|j| !m.get(i, j).is_zero() || !m.get(j, i).is_zero()))
-        .collect();
+/// `labels` name the rows and columns (e.g. `x2`) in the proof text.
+pub fn positive_semidefinite(m: &PolyMatrix, ring: &Ring, hints: &[(&str, &Poly)], labels: &[&str]) -> Sign {
+    let label = |i: usize| labels.get(i).map_or_else(|| (i + 1).to_string(), |l| (*l).to_string());
+    let active: Vec<usize> =
+        (0..m.rows()).filter(|&i| (0..m.cols()).any(|j| !m.get(i, j).is_zero() || !m.get(j, i).is_zero())).collect();
     if active.is_empty() {
         return Sign::Nonnegative("the zero matrix".into());
     }
@@ -272,15 +235,12 @@ pub fn positive_semidefinite(m: &PolyMatrix, ring: &Ring, hints: &[(&str, &Poly)
         let mut proofs = Vec::new();
         for (k, &i) in active.iter().enumerate() {
             match nonnegative(sub.get(k, k), ring, hints) {
-                Sign::Nonnegative(proof) => proofs.push(format!("entry {}: {proof}", i + 1)),
+                Sign::Nonnegative(proof) => proofs.push(format!("entry [{0},{0}]: {proof}", label(i))),
                 Sign::Negative(w) => return Sign::Negative(w),
-                Sign::Unknown(why) => return Sign::Unknown(format!("entry {}: {why}", i + 1)),
+                Sign::Unknown(why) => return Sign::Unknown(format!("entry [{0},{0}]: {why}", label(i))),
             }
         }
-        return Sign::Nonnegative(format!(
-            "diagonal after removing zero rows and columns; {}",
-            proofs.join("; ")
-        ));
+        return Sign::Nonnegative(format!("diagonal once zero rows and columns are dropped; {}", proofs.join("; ")));
     }
     if active.len() > 4 {
         return Sign::Unknown(format!(
@@ -300,10 +260,7 @@ pub fn positive_semidefinite(m: &PolyMatrix, ring: &Ring, hints: &[(&str, &Poly)
         }
     }
     match unknown {
-        None => Sign::Nonnegative(format!(
-            "all {} principal minors are nonnegative",
-            (1 << k) - 1
-        )),
+        None => Sign::Nonnegative(format!("all {} principal minors are nonnegative", (1 << k) - 1)),
         Some(why) => Sign::Unknown(format!("a principal minor: {why}")),
     }
 }
@@ -399,9 +356,7 @@ mod tests {
         crate::engine::run(|| {
             let r = ring();
             let p = neg(&mul(&r.x(2), &r.x(2)));
-            let Sign::Negative(w) = nonnegative(&p, &r, &[]) else {
-                panic!("not refuted")
-            };
+            let Sign::Negative(w) = nonnegative(&p, &r, &[]) else { panic!("not refuted") };
             assert_eq!(w.value, "-1");
             assert!(w.point.iter().any(|(k, _)| k == "x2"));
         });
@@ -413,10 +368,7 @@ mod tests {
             let r = ring();
             let hs = sub(&mul(&r.x(1), &r.x(1)), &r.param("beta"));
             let p = mul(&mul(&r.param("gamma"), &hs), &hs);
-            assert!(matches!(
-                nonnegative(&p, &r, &[("Hs", &hs)]),
-                Sign::Nonnegative(_)
-            ));
+            assert!(matches!(nonnegative(&p, &r, &[("Hs", &hs)]), Sign::Nonnegative(_)));
             // Without the hint the expanded form has terms of both signs: not proven,
             // and no negative point exists, so it must not be refuted either.
             assert!(matches!(nonnegative(&p, &r, &[]), Sign::Unknown(_)));
@@ -438,29 +390,14 @@ mod tests {
             let r = ring();
             // [[x1², x1 x2], [x1 x2, x2²]] is PSD (rank one); its minors are x1², x2², 0.
             let (a, b) = (r.x(1), r.x(2));
-            let m = PolyMatrix::from_rows(
-                vec![
-                    vec![mul(&a, &a), mul(&a, &b)],
-                    vec![mul(&a, &b), mul(&b, &b)],
-                ],
-                2,
-            );
-            assert!(matches!(
-                positive_semidefinite(&m, &r, &[]),
-                Sign::Nonnegative(_)
-            ));
+            let m = PolyMatrix::from_rows(vec![vec![mul(&a, &a), mul(&a, &b)], vec![mul(&a, &b), mul(&b, &b)]], 2);
+            assert!(matches!(positive_semidefinite(&m, &r, &[], &[]), Sign::Nonnegative(_)));
             // [[1, 2], [2, 1]] is not: the determinant is −3.
             let c = PolyMatrix::from_rows(
-                vec![
-                    vec![r.rational(1, 1), r.rational(2, 1)],
-                    vec![r.rational(2, 1), r.rational(1, 1)],
-                ],
+                vec![vec![r.rational(1, 1), r.rational(2, 1)], vec![r.rational(2, 1), r.rational(1, 1)]],
                 2,
             );
-            assert!(matches!(
-                positive_semidefinite(&c, &r, &[]),
-                Sign::Negative(_)
-            ));
+            assert!(matches!(positive_semidefinite(&c, &r, &[], &[]), Sign::Negative(_)));
         });
     }
 
@@ -469,25 +406,16 @@ mod tests {
         crate::engine::run(|| {
             let r = ring();
             let id = PolyMatrix::from_rows(
-                vec![
-                    vec![r.rational(2, 1), r.rational(1, 1)],
-                    vec![r.rational(1, 1), r.rational(2, 1)],
-                ],
+                vec![vec![r.rational(2, 1), r.rational(1, 1)], vec![r.rational(1, 1), r.rational(2, 1)]],
                 2,
             );
             assert_eq!(constant_positive_definite(&id), Some(Ok(())));
             let indef = PolyMatrix::from_rows(
-                vec![
-                    vec![r.rational(1, 1), r.rational(2, 1)],
-                    vec![r.rational(2, 1), r.rational(1, 1)],
-                ],
+                vec![vec![r.rational(1, 1), r.rational(2, 1)], vec![r.rational(2, 1), r.rational(1, 1)]],
                 2,
             );
             assert_eq!(constant_positive_definite(&indef), Some(Err(1)));
-            let rows = vec![
-                vec![Rational::from(1), Rational::from(2)],
-                vec![Rational::from(2), Rational::from(4)],
-            ];
+            let rows = vec![vec![Rational::from(1), Rational::from(2)], vec![Rational::from(2), Rational::from(4)]];
             assert_eq!(constant_rank(&rows), 1);
         });
     }

@@ -17,43 +17,24 @@ pub fn partition(plant: &Plant, design: &Design) -> Check {
     );
     let p = &plant.partition;
     if !p.is_permutation_of(plant.n()) {
-        return builder.fails(
-            "the partition is not a permutation of the state",
-            format!("{p:?}"),
-        );
+        return builder.fails("the partition is not a permutation of the state", format!("{p:?}"));
     }
-    let stray = |h: &crate::algebra::Poly, allowed: &[usize]| {
-        (0..plant.n()).find(|i| !allowed.contains(i) && h.contains(*i))
-    };
+    let stray =
+        |h: &crate::algebra::Poly, allowed: &[usize]| (0..plant.n()).find(|i| !allowed.contains(i) && h.contains(*i));
     if let Some(i) = stray(&design.h_ell, &p.ell) {
         return builder.fails(
-            format!(
-                "H_ℓ depends on {}, which is not in x_ℓ",
-                plant.state_name(i)
-            ),
+            format!("H_ℓ depends on {}, which is not in x_ℓ", plant.state_name(i)),
             format!("H_ℓ = {}", display(&design.h_ell, RESIDUAL_TERMS)),
         );
     }
     if let Some(i) = stray(&design.h_zero, &p.zero) {
         return builder.fails(
-            format!(
-                "H_0 depends on {}, which is not in x_0",
-                plant.state_name(i)
-            ),
+            format!("H_0 depends on {}, which is not in x_0", plant.state_name(i)),
             format!("H_0 = {}", display(&design.h_zero, RESIDUAL_TERMS)),
         );
     }
-    let names = |idx: &[usize]| {
-        idx.iter()
-            .map(|&i| plant.state_name(i))
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
-    builder.holds(format!(
-        "x_ℓ = ({}), x_0 = ({})",
-        names(&p.ell),
-        names(&p.zero)
-    ))
+    let names = |idx: &[usize]| idx.iter().map(|&i| plant.state_name(i)).collect::<Vec<_>>().join(", ");
+    builder.holds(format!("x_ℓ = ({}), x_0 = ({})", names(&p.ell), names(&p.zero)))
 }
 
 /// `J = −Jᵀ`: every entry of `J + Jᵀ` is the zero polynomial.
@@ -63,11 +44,8 @@ pub fn skew(id: &'static str, name: &str, j: &PolyMatrix, plant: &Plant, idx: &[
         let (xa, xb) = (plant.state_name(idx[a]), plant.state_name(idx[b]));
         format!("{name}[{xa},{xb}] + {name}[{xb},{xa}]")
     };
-    let residuals: Vec<_> = sum
-        .nonzero_entries()
-        .filter(|(a, b, _)| a <= b)
-        .map(|(a, b, p)| (label(a, b), p))
-        .collect();
+    let residuals: Vec<_> =
+        sum.nonzero_entries().filter(|(a, b, _)| a <= b).map(|(a, b, p)| (label(a, b), p)).collect();
     Check::new(id, "eq. (conintdam)", format!("{name} = −{name}ᵀ")).zero_residuals(
         residuals,
         format!(
@@ -83,52 +61,30 @@ pub fn damping_zero(plant: &Plant, design: &Design) -> Check {
     let r = &design.r_zero;
     let asym = r.sub(&r.transpose());
     if let Some((a, b, p)) = asym.nonzero_entries().next() {
-        let (xa, xb) = (
-            plant.state_name(plant.partition.zero[a]),
-            plant.state_name(plant.partition.zero[b]),
-        );
+        let (xa, xb) = (plant.state_name(plant.partition.zero[a]), plant.state_name(plant.partition.zero[b]));
         return builder.fails(
             "R_0 is not symmetric",
-            format!(
-                "R_0[{xa},{xb}] − R_0[{xb},{xa}] = {}",
-                display(p, RESIDUAL_TERMS)
-            ),
+            format!("R_0[{xa},{xb}] − R_0[{xb},{xa}] = {}", display(p, RESIDUAL_TERMS)),
         );
     }
     let hs = design.shifted_energy();
-    sign_verdict(
-        builder,
-        positive_semidefinite(r, &plant.ring, &[("Hs", &hs)]),
-        "R_0",
-    )
+    let labels: Vec<&str> = plant.partition.zero.iter().map(|&i| plant.state_name(i)).collect();
+    sign_verdict(builder, positive_semidefinite(r, &plant.ring, &[("Hs", &hs)], &labels), "R_0")
 }
 
 /// C2, the EPD condition `(R_ℓ + R_ℓᵀ)·Hs ⪰ 0` (eq. (sigrl)), with `γ > 0`.
 pub fn epd(plant: &Plant, design: &Design) -> Check {
-    let builder = Check::new(
-        "C2.epd",
-        "C2, eq. (sigrl)",
-        "(R_ℓ + R_ℓᵀ)·Hs ⪰ 0 for γ > 0, β ≥ 0",
-    );
+    let builder = Check::new("C2.epd", "C2, eq. (sigrl)", "(R_ℓ + R_ℓᵀ)·Hs ⪰ 0 for γ > 0, β ≥ 0");
     let hs = design.shifted_energy();
-    let m = design
-        .r_ell
-        .add(&design.r_ell.transpose())
-        .map(|p| mul(p, &hs));
-    sign_verdict(
-        builder,
-        positive_semidefinite(&m, &plant.ring, &[("Hs", &hs)]),
-        "(R_ℓ + R_ℓᵀ)·Hs",
-    )
+    let m = design.r_ell.add(&design.r_ell.transpose()).map(|p| mul(p, &hs));
+    let labels: Vec<&str> = plant.partition.ell.iter().map(|&i| plant.state_name(i)).collect();
+    sign_verdict(builder, positive_semidefinite(&m, &plant.ring, &[("Hs", &hs)], &labels), "(R_ℓ + R_ℓᵀ)·Hs")
 }
 
 pub(super) fn sign_verdict(builder: super::CheckBuilder, sign: Sign, what: &str) -> Check {
     match sign {
         Sign::Nonnegative(proof) => builder.holds(proof),
-        Sign::Negative(w) => builder.fails(
-            format!("{what} is not positive semidefinite"),
-            format!("negative: {w}"),
-        ),
+        Sign::Negative(w) => builder.fails(format!("{what} is not positive semidefinite"), format!("negative: {w}")),
         Sign::Unknown(why) => builder.not_proven(why),
     }
 }

@@ -93,11 +93,7 @@ impl OpCount {
 impl std::ops::Add for OpCount {
     type Output = OpCount;
     fn add(self, o: OpCount) -> OpCount {
-        OpCount {
-            mul: self.mul + o.mul,
-            add: self.add + o.add,
-            neg: self.neg + o.neg,
-        }
+        OpCount { mul: self.mul + o.mul, add: self.add + o.add, neg: self.neg + o.neg }
     }
 }
 
@@ -266,14 +262,7 @@ mod tests {
         assert_eq!(a, b);
         let s = g.add(a, x);
         let t = g.sub(s, b);
-        assert_eq!(
-            g.count(&[t]),
-            OpCount {
-                mul: 1,
-                add: 2,
-                neg: 0
-            }
-        );
+        assert_eq!(g.count(&[t]), OpCount { mul: 1, add: 2, neg: 0 });
         assert_eq!(g.uses(&[t])[a], 2);
         assert_eq!(g.variables(&[t]), vec![0, 1]);
     }

@@ -31,11 +31,7 @@ pub struct Signed {
 impl Signed {
     /// Materialises the sign as a negation node where needed.
     pub fn resolve(self, g: &mut Graph) -> Id {
-        if self.negative {
-            g.neg(self.id)
-        } else {
-            self.id
-        }
+        if self.negative { g.neg(self.id) } else { self.id }
     }
 }
 
@@ -46,10 +42,7 @@ fn gcd(a: i64, b: i64) -> i64 {
 /// Factors `terms` (their sum) into `g`.
 pub fn build(g: &mut Graph, terms: &[Term]) -> Signed {
     match terms {
-        [] => Signed {
-            id: g.constant(Coef { num: 0, den: 1 }),
-            negative: false,
-        },
+        [] => Signed { id: g.constant(Coef { num: 0, den: 1 }), negative: false },
         [t] => monomial(g, t),
         _ => build_sum(g, terms),
     }
@@ -58,78 +51,45 @@ pub fn build(g: &mut Graph, terms: &[Term]) -> Signed {
 fn build_sum(g: &mut Graph, terms: &[Term]) -> Signed {
     let nvars = terms[0].exps.len();
     // 1. The largest monomial dividing every term.
-    let common: Vec<u16> = (0..nvars)
-        .map(|v| terms.iter().map(|t| t.exps[v]).min().unwrap_or(0))
-        .collect();
+    let common: Vec<u16> = (0..nvars).map(|v| terms.iter().map(|t| t.exps[v]).min().unwrap_or(0)).collect();
     if common.iter().any(|&e| e > 0) {
         let rest: Vec<Term> = terms
             .iter()
-            .map(|t| Term {
-                exps: t.exps.iter().zip(&common).map(|(e, c)| e - c).collect(),
-                ..t.clone()
-            })
+            .map(|t| Term { exps: t.exps.iter().zip(&common).map(|(e, c)| e - c).collect(), ..t.clone() })
             .collect();
         let factor = power_product(g, &common).expect("nonzero common monomial");
         let inner = build(g, &rest);
-        return Signed {
-            id: g.mul(factor, inner.id),
-            negative: inner.negative,
-        };
+        return Signed { id: g.mul(factor, inner.id), negative: inner.negative };
     }
     // 2. A common sign, and the rational content when it saves multiplications.
     if terms.iter().all(|t| t.num < 0) {
-        let flipped: Vec<Term> = terms
-            .iter()
-            .map(|t| Term {
-                num: -t.num,
-                ..t.clone()
-            })
-            .collect();
+        let flipped: Vec<Term> = terms.iter().map(|t| Term { num: -t.num, ..t.clone() }).collect();
         let inner = build(g, &flipped);
-        return Signed {
-            id: inner.id,
-            negative: !inner.negative,
-        };
+        return Signed { id: inner.id, negative: !inner.negative };
     }
     let num_gcd = terms.iter().fold(0, |acc, t| gcd(acc, t.num));
-    let den_lcm = terms
-        .iter()
-        .fold(1i64, |acc, t| acc / gcd(acc, t.den) * t.den);
+    let den_lcm = terms.iter().fold(1i64, |acc, t| acc / gcd(acc, t.den) * t.den);
     if num_gcd != 1 || den_lcm != 1 {
         let scaled: Vec<Term> = terms
             .iter()
             .map(|t| {
                 let num = t.num / num_gcd * (den_lcm / t.den);
-                Term {
-                    num,
-                    den: 1,
-                    exps: t.exps.clone(),
-                }
+                Term { num, den: 1, exps: t.exps.clone() }
             })
             .collect();
         let non_unit = |ts: &[Term]| ts.iter().filter(|t| t.num.abs() != 1 || t.den != 1).count();
-        let grouped =
-            shared_coefficient(terms).map_or(usize::MAX, |(_, _, rest)| 1 + non_unit(&rest));
+        let grouped = shared_coefficient(terms).map_or(usize::MAX, |(_, _, rest)| 1 + non_unit(&rest));
         if non_unit(&scaled) + 1 < non_unit(terms) && non_unit(&scaled) < grouped {
-            let c = g.constant(Coef {
-                num: num_gcd,
-                den: den_lcm,
-            });
+            let c = g.constant(Coef { num: num_gcd, den: den_lcm });
             let inner = build(g, &scaled);
-            return Signed {
-                id: g.mul(c, inner.id),
-                negative: inner.negative,
-            };
+            return Signed { id: g.mul(c, inner.id), negative: inner.negative };
         }
     }
     // 2b. Terms sharing one non-unit coefficient: c·(a + b + …) + rest.
     if let Some((c, group, rest)) = shared_coefficient(terms) {
         let k = g.constant(c);
         let inner = build(g, &group);
-        let head = Signed {
-            id: g.mul(k, inner.id),
-            negative: inner.negative,
-        };
+        let head = Signed { id: g.mul(k, inner.id), negative: inner.negative };
         if rest.is_empty() {
             return head;
         }
@@ -143,8 +103,7 @@ fn build_sum(g: &mut Graph, terms: &[Term]) -> Signed {
     if count <= 1 {
         return plain_sum(g, terms);
     }
-    let (with, without): (Vec<Term>, Vec<Term>) =
-        terms.iter().cloned().partition(|t| t.exps[best] > 0);
+    let (with, without): (Vec<Term>, Vec<Term>) = terms.iter().cloned().partition(|t| t.exps[best] > 0);
     let with: Vec<Term> = with
         .into_iter()
         .map(|mut t| {
@@ -154,10 +113,7 @@ fn build_sum(g: &mut Graph, terms: &[Term]) -> Signed {
         .collect();
     let v = g.var(best);
     let inner = build(g, &with);
-    let head = Signed {
-        id: g.mul(v, inner.id),
-        negative: inner.negative,
-    };
+    let head = Signed { id: g.mul(v, inner.id), negative: inner.negative };
     if without.is_empty() {
         return head;
     }
@@ -170,17 +126,11 @@ fn build_sum(g: &mut Graph, terms: &[Term]) -> Signed {
 fn shared_coefficient(terms: &[Term]) -> Option<(Coef, Vec<Term>, Vec<Term>)> {
     let mut best: Option<(Coef, usize)> = None;
     for t in terms {
-        let c = Coef {
-            num: t.num.abs(),
-            den: t.den,
-        };
+        let c = Coef { num: t.num.abs(), den: t.den };
         if c.is_one() {
             continue;
         }
-        let k = terms
-            .iter()
-            .filter(|u| u.num.abs() == c.num && u.den == c.den)
-            .count();
+        let k = terms.iter().filter(|u| u.num.abs() == c.num && u.den == c.den).count();
         if k >= 2 && best.is_none_or(|(_, b)| k > b) {
             best = Some((c, k));
         }
@@ -189,40 +139,19 @@ fn shared_coefficient(terms: &[Term]) -> Option<(Coef, Vec<Term>, Vec<Term>)> {
     if terms.iter().all(|t| t.num.abs() == c.num && t.den == c.den) {
         return None;
     }
-    let (group, rest): (Vec<Term>, Vec<Term>) = terms
-        .iter()
-        .cloned()
-        .partition(|t| t.num.abs() == c.num && t.den == c.den);
-    let group = group
-        .into_iter()
-        .map(|t| Term {
-            num: t.num.signum(),
-            den: 1,
-            ..t
-        })
-        .collect();
+    let (group, rest): (Vec<Term>, Vec<Term>) =
+        terms.iter().cloned().partition(|t| t.num.abs() == c.num && t.den == c.den);
+    let group = group.into_iter().map(|t| Term { num: t.num.signum(), den: 1, ..t }).collect();
     Some((c, group, rest))
 }
 
 /// `a + b` for signed operands, as one `+` or `−` node.
 pub fn add_signed(g: &mut Graph, a: Signed, b: Signed) -> Signed {
     match (a.negative, b.negative) {
-        (false, false) => Signed {
-            id: g.add(a.id, b.id),
-            negative: false,
-        },
-        (false, true) => Signed {
-            id: g.sub(a.id, b.id),
-            negative: false,
-        },
-        (true, false) => Signed {
-            id: g.sub(b.id, a.id),
-            negative: false,
-        },
-        (true, true) => Signed {
-            id: g.add(a.id, b.id),
-            negative: true,
-        },
+        (false, false) => Signed { id: g.add(a.id, b.id), negative: false },
+        (false, true) => Signed { id: g.sub(a.id, b.id), negative: false },
+        (true, false) => Signed { id: g.sub(b.id, a.id), negative: false },
+        (true, true) => Signed { id: g.add(a.id, b.id), negative: true },
     }
 }
 
@@ -239,10 +168,7 @@ fn plain_sum(g: &mut Graph, terms: &[Term]) -> Signed {
 
 /// `c · Π x_v^{e_v}` for one term.
 pub fn monomial(g: &mut Graph, t: &Term) -> Signed {
-    let magnitude = Coef {
-        num: t.num.abs(),
-        den: t.den,
-    };
+    let magnitude = Coef { num: t.num.abs(), den: t.den };
     let product = power_product(g, &t.exps);
     let id = match (product, magnitude.is_one()) {
         (Some(p), true) => p,
@@ -252,10 +178,7 @@ pub fn monomial(g: &mut Graph, t: &Term) -> Signed {
         }
         (None, _) => g.constant(magnitude),
     };
-    Signed {
-        id,
-        negative: t.num < 0,
-    }
+    Signed { id, negative: t.num < 0 }
 }
 
 /// `Π x_v^{e_v}`, powers by repeated squaring, factors in variable order.
@@ -294,11 +217,7 @@ mod tests {
     use super::*;
 
     fn term(num: i64, den: i64, exps: &[u16]) -> Term {
-        Term {
-            num,
-            den,
-            exps: exps.to_vec(),
-        }
+        Term { num, den, exps: exps.to_vec() }
     }
 
     #[test]
@@ -323,11 +242,7 @@ mod tests {
         ];
         let id = build(&mut g, &terms).resolve(&mut g);
         let c = g.count(&[id]);
-        assert_eq!(
-            c.mul,
-            3 + 1,
-            "three squares and the ½ of ½·(x0² + x1² + x2²) − x3"
-        );
+        assert_eq!(c.mul, 3 + 1, "three squares and the ½ of ½·(x0² + x1² + x2²) − x3");
         assert_eq!(c.add, 3);
     }
 

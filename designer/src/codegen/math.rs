@@ -39,45 +39,20 @@ fn expr(p: &Program, id: Id, name_definitions: bool) -> (String, Prec) {
     match g.node(id) {
         Node::Var(v) => (p.vars[v].math.clone(), Prec::Atom),
         Node::Const(c) => (coef(c), Prec::Atom),
-        Node::Add(a, b) => (
-            format!(
-                "{} + {}",
-                op(p, a, Prec::Sum, false),
-                op(p, b, Prec::Sum, false)
-            ),
-            Prec::Sum,
-        ),
-        Node::Sub(a, b) => (
-            format!(
-                "{} − {}",
-                op(p, a, Prec::Sum, false),
-                op(p, b, Prec::Sum, true)
-            ),
-            Prec::Sum,
-        ),
+        Node::Add(a, b) => (format!("{} + {}", op(p, a, Prec::Sum, false), op(p, b, Prec::Sum, false)), Prec::Sum),
+        Node::Sub(a, b) => (format!("{} − {}", op(p, a, Prec::Sum, false), op(p, b, Prec::Sum, true)), Prec::Sum),
         Node::Mul(a, b) if a == b && matches!(g.node(a), Node::Var(_)) => {
             (format!("{}²", expr(p, a, true).0), Prec::Atom)
         }
-        Node::Mul(a, b) => (
-            format!(
-                "{}·{}",
-                op(p, a, Prec::Product, false),
-                op(p, b, Prec::Product, false)
-            ),
-            Prec::Product,
-        ),
-        Node::Neg(a) if matches!(g.node(a), Node::Mul(..)) => {
-            (format!("−{}", expr(p, a, true).0), Prec::Product)
+        Node::Mul(a, b) => {
+            (format!("{}·{}", op(p, a, Prec::Product, false), op(p, b, Prec::Product, false)), Prec::Product)
         }
+        Node::Neg(a) if matches!(g.node(a), Node::Mul(..)) => (format!("−{}", expr(p, a, true).0), Prec::Product),
         Node::Neg(a) => (format!("−{}", op(p, a, Prec::Unary, false)), Prec::Unary),
     }
 }
 
 fn op(p: &Program, id: Id, min: Prec, right: bool) -> String {
     let (s, prec) = expr(p, id, true);
-    if prec < min || (right && prec == min && min != Prec::Unary) {
-        format!("({s})")
-    } else {
-        s
-    }
+    if prec < min || (right && prec == min && min != Prec::Unary) { format!("({s})") } else { s }
 }

@@ -101,11 +101,7 @@ impl Lowering {
     fn new(ring: &Ring, shifted_energy: &Poly, inputs: usize) -> Lowering {
         let n = ring.nstate();
         let mut vars: Vec<Var> = (0..n)
-            .map(|i| Var {
-                ident: format!("x{}", i + 1),
-                math: format!("x{}", i + 1),
-                kind: VarKind::State(i),
-            })
+            .map(|i| Var { ident: format!("x{}", i + 1), math: format!("x{}", i + 1), kind: VarKind::State(i) })
             .collect();
         vars.extend(ring.parameters().iter().map(|p| Var {
             ident: p.name.clone(),
@@ -113,41 +109,20 @@ impl Lowering {
             kind: VarKind::Param,
         }));
         let hs_var = vars.len();
-        vars.push(Var {
-            ident: "hs".into(),
-            math: "Hs".into(),
-            kind: VarKind::Named,
-        });
+        vars.push(Var { ident: "hs".into(), math: "Hs".into(), kind: VarKind::Named });
         let first_input = vars.len();
-        vars.extend((1..=inputs).map(|j| Var {
-            ident: format!("u{j}"),
-            math: format!("u{j}"),
-            kind: VarKind::Input,
-        }));
+        vars.extend((1..=inputs).map(|j| Var { ident: format!("u{j}"), math: format!("u{j}"), kind: VarKind::Input }));
 
         let mut symbols: Vec<PolyVariable> = ring.variables().iter().cloned().collect();
         symbols.push(PolyVariable::Symbol(symbol!("designer_codegen_hs")));
-        symbols.extend(
-            (1..=inputs).map(|j| PolyVariable::Symbol(symbol!(format!("designer_codegen_u{j}")))),
-        );
+        symbols.extend((1..=inputs).map(|j| PolyVariable::Symbol(symbol!(format!("designer_codegen_u{j}")))));
         let ext = Arc::new(symbols);
         let hs = extend(shifted_energy, &ext);
         let hs_relation = &hs - &ext_var(&ext, hs_var);
         let mut graph = Graph::new();
         let hs_root = horner::build(&mut graph, &terms(&hs)).resolve(&mut graph);
         let hs_cost = graph.count(&[hs_root]);
-        Lowering {
-            ext,
-            vars,
-            hs_var,
-            first_input,
-            hs,
-            hs_relation,
-            hs_root,
-            hs_cost,
-            graph,
-            prefer_named: false,
-        }
+        Lowering { ext, vars, hs_var, first_input, hs, hs_relation, hs_root, hs_cost, graph, prefer_named: false }
     }
 
     fn lift(&self, p: &Poly) -> Poly {
@@ -163,7 +138,7 @@ impl Lowering {
             direct
         } else if self.prefer_named && reduced.nterms() <= direct.nterms() {
             reduced
-        } else if direct.nterms() > 64 && 2 * reduced.nterms() < direct.nterms() {
+        } else if direct.nterms() > 4 * self.hs.nterms() && 2 * reduced.nterms() < direct.nterms() {
             // Far shorter once written in Hs (Q, V): skip costing the expansion.
             reduced
         } else if self.cost(&reduced).arithmetic() <= self.cost(&direct).arithmetic() {
@@ -184,11 +159,7 @@ impl Lowering {
         let mut scratch = Graph::new();
         let id = horner::build(&mut scratch, &terms(q)).resolve(&mut scratch);
         let own = scratch.count(&[id]);
-        if q.contains(self.hs_var) {
-            own + self.hs_cost
-        } else {
-            own
-        }
+        if q.contains(self.hs_var) { own + self.hs_cost } else { own }
     }
 
     fn input(&self, j: usize) -> Poly {
@@ -196,16 +167,8 @@ impl Lowering {
     }
 
     fn program(self, functions: Vec<Function>) -> Program {
-        let definitions = vec![Definition {
-            var: self.hs_var,
-            root: self.hs_root,
-        }];
-        Program {
-            vars: self.vars,
-            graph: self.graph,
-            definitions,
-            functions,
-        }
+        let definitions = vec![Definition { var: self.hs_var, root: self.hs_root }];
+        Program { vars: self.vars, graph: self.graph, definitions, functions }
     }
 }
 
@@ -219,8 +182,7 @@ fn ext_var(ext: &Arc<Vec<PolyVariable>>, v: usize) -> Poly {
 pub fn lower(law: &Law) -> Emitted {
     let m = law.u.len();
     let mut l = Lowering::new(&law.ring, &law.shifted_energy, m);
-    let place_all =
-        |l: &mut Lowering, ps: &[Poly]| ps.iter().map(|p| l.place(p)).collect::<Vec<_>>();
+    let place_all = |l: &mut Lowering, ps: &[Poly]| ps.iter().map(|p| l.place(p)).collect::<Vec<_>>();
     let u = place_all(&mut l, &law.u);
     let es = place_all(&mut l, &law.energy_shaping);
     let epd = place_all(&mut l, &law.pumping_damping);
@@ -231,9 +193,7 @@ pub fn lower(law: &Law) -> Emitted {
         .map(|row| {
             row.iter()
                 .enumerate()
-                .fold(Poly::new(&Q, None, l.ext.clone()), |acc, (j, s)| {
-                    &acc + &(&l.lift(s) * &l.input(j))
-                })
+                .fold(Poly::new(&Q, None, l.ext.clone()), |acc, (j, s)| &acc + &(&l.lift(s) * &l.input(j)))
         })
         .collect();
     let xdot: Vec<usize> = rows.iter().map(|r| l.place_exact(r)).collect();
@@ -243,20 +203,8 @@ pub fn lower(law: &Law) -> Emitted {
     let q = l.place(&law.dissipation);
 
     let functions = vec![
-        function(
-            "control",
-            "The control law `u = u_ES + u_EPD` (eq. (u)).",
-            true,
-            Shape::Array(m),
-            u,
-        ),
-        function(
-            "energy_shaping",
-            "The energy-shaping part `u_ES` of the law.",
-            false,
-            Shape::Array(m),
-            es,
-        ),
+        function("control", "The control law `u = u_ES + u_EPD` (eq. (u)).", true, Shape::Array(m), u),
+        function("energy_shaping", "The energy-shaping part `u_ES` of the law.", false, Shape::Array(m), es),
         function(
             "pumping_damping",
             "The energy pumping-and-damping part `u_EPD` of the law.",
@@ -266,35 +214,11 @@ pub fn lower(law: &Law) -> Emitted {
         ),
         Function {
             inputs_from: Some("control"),
-            ..function(
-                "closed_loop",
-                "The closed-loop vector field `ẋ = S(x)·u(x)`.",
-                true,
-                Shape::State,
-                xdot,
-            )
+            ..function("closed_loop", "The closed-loop vector field `ẋ = S(x)·u(x)`.", true, Shape::State, xdot)
         },
-        function(
-            "partial_energy",
-            "The energy `H_ℓ(x_ℓ)` regulated to `β`.",
-            false,
-            Shape::Scalar,
-            vec![h_ell],
-        ),
-        function(
-            "total_energy",
-            "The total energy `H = H_ℓ + H_0`.",
-            false,
-            Shape::Scalar,
-            vec![h],
-        ),
-        function(
-            "lyapunov",
-            "The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)).",
-            true,
-            Shape::Scalar,
-            vec![v],
-        ),
+        function("partial_energy", "The energy `H_ℓ(x_ℓ)` regulated to `β`.", false, Shape::Scalar, vec![h_ell]),
+        function("total_energy", "The total energy `H = H_ℓ + H_0`.", false, Shape::Scalar, vec![h]),
+        function("lyapunov", "The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)).", true, Shape::Scalar, vec![v]),
         function(
             "dissipation",
             "The dissipation `Q`, with `dV/dt = −Q ≤ 0` along the closed loop (eq. (dotv)).",
@@ -320,35 +244,16 @@ pub fn lower(law: &Law) -> Emitted {
         vec![l.lift(&law.dissipation)],
     ];
     let vars = l.ext.clone();
-    Emitted {
-        program: l.program(functions),
-        vars,
-        meaning,
-        expected,
-    }
+    Emitted { program: l.program(functions), vars, meaning, expected }
 }
 
-fn function(
-    name: &'static str,
-    summary: &str,
-    takes_params: bool,
-    shape: Shape,
-    outputs: Vec<usize>,
-) -> Function {
+fn function(name: &'static str, summary: &str, takes_params: bool, shape: Shape, outputs: Vec<usize>) -> Function {
     let output_names = match shape {
         Shape::Scalar => vec![name.to_string()],
         Shape::Array(_) => (1..=outputs.len()).map(|k| format!("u{k}")).collect(),
         Shape::State => (1..=outputs.len()).map(|k| format!("ẋ{k}")).collect(),
     };
-    Function {
-        name,
-        doc: vec![summary.to_string()],
-        takes_params,
-        shape,
-        outputs,
-        output_names,
-        inputs_from: None,
-    }
+    Function { name, doc: vec![summary.to_string()], takes_params, shape, outputs, output_names, inputs_from: None }
 }
 
 /// `p` over the extended variable map (same leading variables, zeros appended).
@@ -368,21 +273,9 @@ fn terms(p: &Poly) -> Vec<Term> {
     let mut terms: Vec<Term> = p
         .into_iter()
         .map(|t| {
-            let num = t
-                .coefficient
-                .numerator()
-                .to_i64()
-                .expect("coefficient numerator fits in i64");
-            let den = t
-                .coefficient
-                .denominator()
-                .to_i64()
-                .expect("coefficient denominator fits in i64");
-            Term {
-                num,
-                den,
-                exps: t.exponents.to_vec(),
-            }
+            let num = t.coefficient.numerator().to_i64().expect("coefficient numerator fits in i64");
+            let den = t.coefficient.denominator().to_i64().expect("coefficient denominator fits in i64");
+            Term { num, den, exps: t.exponents.to_vec() }
         })
         .collect();
     // Leading terms first, x1 before x2: the order a reader writes them in.
@@ -420,36 +313,19 @@ impl Emitted {
             .iter()
             .zip(&self.expected)
             .map(|(f, expected)| {
-                let mismatch =
-                    f.outputs
-                        .iter()
-                        .zip(expected)
-                        .enumerate()
-                        .find_map(|(k, (&o, e))| {
-                            let diff = &value[o] - e;
-                            (!diff.is_zero()).then(|| {
-                                format!(
-                                    "output {}: emitted − derived = {}",
-                                    k + 1,
-                                    crate::algebra::display(&diff, 6)
-                                )
-                            })
-                        });
-                Faithfulness {
-                    function: f.name,
-                    mismatch,
-                }
+                let mismatch = f.outputs.iter().zip(expected).enumerate().find_map(|(k, (&o, e))| {
+                    let diff = &value[o] - e;
+                    (!diff.is_zero())
+                        .then(|| format!("output {}: emitted − derived = {}", k + 1, crate::algebra::display(&diff, 6)))
+                });
+                Faithfulness { function: f.name, mismatch }
             })
             .collect()
     }
 
     /// Operation counts per function.
     pub fn counts(&self) -> Vec<(&'static str, OpCount)> {
-        self.program
-            .functions
-            .iter()
-            .map(|f| (f.name, self.program.count(f)))
-            .collect()
+        self.program.functions.iter().map(|f| (f.name, self.program.count(f))).collect()
     }
 }
 

@@ -116,11 +116,7 @@ impl Program {
 
     /// The variables of `kind` that a function reads.
     pub fn reads(&self, f: &Function, kind: impl Fn(&VarKind) -> bool) -> Vec<usize> {
-        self.graph
-            .variables(&self.roots(f))
-            .into_iter()
-            .filter(|&v| kind(&self.vars[v].kind))
-            .collect()
+        self.graph.variables(&self.roots(f)).into_iter().filter(|&v| kind(&self.vars[v].kind)).collect()
     }
 
     /// Orders the `let` statements of `f`: a named intermediate after what it
@@ -134,15 +130,7 @@ impl Program {
         let mut done = vec![false; self.graph.len()];
         let mut named_done = vec![false; self.vars.len()];
         for &r in &f.outputs {
-            self.place(
-                r,
-                &uses,
-                &def_roots,
-                &mut done,
-                &mut named_done,
-                &mut temp_of,
-                &mut bindings,
-            );
+            self.place(r, &uses, &def_roots, &mut done, &mut named_done, &mut temp_of, &mut bindings);
         }
         Schedule { bindings, temp_of }
     }
@@ -168,10 +156,7 @@ impl Program {
             {
                 named_done[v] = true;
                 self.place(d.root, uses, def_roots, done, named_done, temp_of, out);
-                out.push(Binding::Named {
-                    var: v,
-                    root: d.root,
-                });
+                out.push(Binding::Named { var: v, root: d.root });
             }
             return;
         }
@@ -180,10 +165,7 @@ impl Program {
         }
         let leaf = matches!(self.graph.node(id), Node::Const(_));
         if !leaf && uses[id] >= 2 && !def_roots.contains(&id) {
-            let index = out
-                .iter()
-                .filter(|b| matches!(b, Binding::Temp { .. }))
-                .count();
+            let index = out.iter().filter(|b| matches!(b, Binding::Temp { .. })).count();
             temp_of[id] = Some(index);
             out.push(Binding::Temp { id, index });
         }

@@ -63,19 +63,14 @@ fn render(name: &'static str, source: &str, context: &Context) -> Result<String,
     };
     tera.add_raw_template(name, source).map_err(fail)?;
     let text = tera.render(name, context).map_err(fail)?;
-    let file = syn::parse_file(&text).map_err(|e| TemplateError::Parse {
-        name,
-        message: e.to_string(),
-    })?;
+    let file = syn::parse_file(&text).map_err(|e| TemplateError::Parse { name, message: e.to_string() })?;
     Ok(prettyplease::unparse(&file))
 }
 
 /// Renders, parses and formats an `orderN.rs`.
 pub fn controller(ctx: &ControllerContext) -> Result<String, TemplateError> {
-    let context = Context::from_serialize(ctx).map_err(|e| TemplateError::Render {
-        name: "controller.rs.tera",
-        message: e.to_string(),
-    })?;
+    let context = Context::from_serialize(ctx)
+        .map_err(|e| TemplateError::Render { name: "controller.rs.tera", message: e.to_string() })?;
     render("controller.rs.tera", CONTROLLER, &context)
 }
 

@@ -83,24 +83,15 @@ impl Emitter<'_> {
                 (quote!(#lit), Prec::Atom)
             }
             Node::Add(a, b) => {
-                let (l, r) = (
-                    self.operand(a, Prec::Sum, false),
-                    self.operand(b, Prec::Sum, true),
-                );
+                let (l, r) = (self.operand(a, Prec::Sum, false), self.operand(b, Prec::Sum, true));
                 (quote!(#l + #r), Prec::Sum)
             }
             Node::Sub(a, b) => {
-                let (l, r) = (
-                    self.operand(a, Prec::Sum, false),
-                    self.operand(b, Prec::Sum, true),
-                );
+                let (l, r) = (self.operand(a, Prec::Sum, false), self.operand(b, Prec::Sum, true));
                 (quote!(#l - #r), Prec::Sum)
             }
             Node::Mul(a, b) => {
-                let (l, r) = (
-                    self.operand(a, Prec::Product, false),
-                    self.operand(b, Prec::Product, true),
-                );
+                let (l, r) = (self.operand(a, Prec::Product, false), self.operand(b, Prec::Product, true));
                 (quote!(#l * #r), Prec::Product)
             }
             Node::Neg(a) => {
@@ -115,22 +106,14 @@ impl Emitter<'_> {
     fn operand(&self, id: Id, min: Prec, right: bool) -> TokenStream {
         let (tokens, prec) = self.expr(id);
         let needs_parens = prec < min || (right && prec == min && min != Prec::Unary);
-        if needs_parens {
-            quote!((#tokens))
-        } else {
-            tokens
-        }
+        if needs_parens { quote!((#tokens)) } else { tokens }
     }
 }
 
 /// The `fn` item for `f` in the given precision, with its doc comment.
 pub fn function(program: &Program, f: &Function, float: Float) -> TokenStream {
     let schedule = program.schedule(f);
-    let e = Emitter {
-        program,
-        schedule: &schedule,
-        float,
-    };
+    let e = Emitter { program, schedule: &schedule, float };
     let ty = float.ty();
     let name = format_ident!("{}", f.name);
     let docs = f.doc.iter().map(|line| {
@@ -138,59 +121,29 @@ pub fn function(program: &Program, f: &Function, float: Float) -> TokenStream {
         quote!(#[doc = #line])
     });
 
-    let n = program
-        .vars
-        .iter()
-        .filter(|v| matches!(v.kind, VarKind::State(_)))
-        .count();
+    let n = program.vars.iter().filter(|v| matches!(v.kind, VarKind::State(_))).count();
     let state_reads = program.reads(f, |k| matches!(k, VarKind::State(_)));
-    let pattern = (0..n).map(|i| {
-        match state_reads
-            .iter()
-            .find(|&&v| program.vars[v].kind == VarKind::State(i))
-        {
-            Some(&v) => {
-                let id = e.ident(v);
-                quote!(#id)
-            }
-            None => quote!(_),
+    let pattern = (0..n).map(|i| match state_reads.iter().find(|&&v| program.vars[v].kind == VarKind::State(i)) {
+        Some(&v) => {
+            let id = e.ident(v);
+            quote!(#id)
         }
+        None => quote!(_),
     });
     let state_binding = quote!(let [#(#pattern),*] = *x;);
 
     let params = program.reads(f, |k| *k == VarKind::Param);
     let (param_arg, param_binding) = if f.takes_params {
         let fields = params.iter().map(|&v| e.ident(v));
-        let rest = if params.len()
-            < program
-                .vars
-                .iter()
-                .filter(|v| v.kind == VarKind::Param)
-                .count()
-        {
+        let rest = if params.len() < program.vars.iter().filter(|v| v.kind == VarKind::Param).count() {
             quote!(..)
         } else {
             quote!()
         };
-        let sep = if params.is_empty() || rest.is_empty() {
-            quote!()
-        } else {
-            quote!(,)
-        };
-        let binding = if params.is_empty() {
-            quote!()
-        } else {
-            quote!(let Params { #(#fields),* #sep #rest } = *p;)
-        };
-        let callee_needs_p = f
-            .inputs_from
-            .and_then(|c| program.function(c))
-            .is_some_and(|c| c.takes_params);
-        let arg = if params.is_empty() && !callee_needs_p {
-            quote!(_p: &Params)
-        } else {
-            quote!(p: &Params)
-        };
+        let sep = if params.is_empty() || rest.is_empty() { quote!() } else { quote!(,) };
+        let binding = if params.is_empty() { quote!() } else { quote!(let Params { #(#fields),* #sep #rest } = *p;) };
+        let callee_needs_p = f.inputs_from.and_then(|c| program.function(c)).is_some_and(|c| c.takes_params);
+        let arg = if params.is_empty() && !callee_needs_p { quote!(_p: &Params) } else { quote!(p: &Params) };
         (quote!(, #arg), binding)
     } else {
         (quote!(), quote!())
@@ -205,18 +158,8 @@ pub fn function(program: &Program, f: &Function, float: Float) -> TokenStream {
                 .iter()
                 .enumerate()
                 .filter(|(_, v)| v.kind == VarKind::Input)
-                .map(|(i, _)| {
-                    if inputs.contains(&i) {
-                        e.ident(i)
-                    } else {
-                        format_ident!("_")
-                    }
-                });
-            let pass_p = if f.takes_params {
-                quote!(, p)
-            } else {
-                quote!()
-            };
+                .map(|(i, _)| if inputs.contains(&i) { e.ident(i) } else { format_ident!("_") });
+            let pass_p = if f.takes_params { quote!(, p) } else { quote!() };
             quote!(let [#(#names),*] = #callee(x #pass_p);)
         }
         _ => quote!(),
@@ -244,16 +187,8 @@ pub fn function(program: &Program, f: &Function, float: Float) -> TokenStream {
         }
         Shape::State => (quote!([#ty; ORDER]), quote!([#(#outputs),*])),
     };
-    let x_arg = if state_reads.is_empty() && input_binding.is_empty() {
-        quote!(_x)
-    } else {
-        quote!(x)
-    };
-    let state_binding = if state_reads.is_empty() {
-        quote!()
-    } else {
-        state_binding
-    };
+    let x_arg = if state_reads.is_empty() && input_binding.is_empty() { quote!(_x) } else { quote!(x) };
+    let state_binding = if state_reads.is_empty() { quote!() } else { state_binding };
     quote! {
         #(#docs)*
         #[inline]

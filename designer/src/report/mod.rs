@@ -11,35 +11,16 @@ use crate::pipeline::Controller;
 pub fn text(c: &Controller) -> String {
     let mut out = String::new();
     let w = &mut out;
-    let _ = writeln!(
-        w,
-        "EPD IDA-PBC design for the chained form of order {} ({})",
-        c.order, c.source
-    );
+    let _ = writeln!(w, "EPD IDA-PBC design for the chained form of order {} ({})", c.order, c.source);
     let _ = writeln!(w);
-    let width = c
-        .summary
-        .iter()
-        .map(|(k, _)| k.chars().count())
-        .max()
-        .unwrap_or(0);
+    let width = c.summary.iter().map(|(k, _)| k.chars().count()).max().unwrap_or(0);
     for (key, value) in &c.summary {
         let _ = writeln!(w, "  {key:<width$}  {value}");
     }
     let _ = writeln!(w);
-    let _ = writeln!(
-        w,
-        "Certificate (exact identities over ℚ[x, γ, β], γ > 0, β ≥ 0)"
-    );
+    let _ = writeln!(w, "Certificate (exact identities over ℚ[x, γ, β], γ > 0, β ≥ 0)");
     for check in &c.checks {
-        let _ = writeln!(
-            w,
-            "  {:<10}  {}  [{}; {}]",
-            check.verdict.word(),
-            check.condition,
-            check.id,
-            check.source
-        );
+        let _ = writeln!(w, "  {:<10}  {}  [{}; {}]", check.verdict.word(), check.condition, check.id, check.source);
         let _ = writeln!(w, "              {}", check.detail);
         if let Some(r) = &check.residual {
             let _ = writeln!(w, "              residual: {r}");
@@ -54,22 +35,12 @@ pub fn text(c: &Controller) -> String {
             rows.push((format!("u{}", k + 1), u.clone()));
         }
         rows.push(("u_ES".into(), format!("({})", f.energy_shaping.join(", "))));
-        rows.push((
-            "u_EPD".into(),
-            format!("({})", f.pumping_damping.join(", ")),
-        ));
+        rows.push(("u_EPD".into(), format!("({})", f.pumping_damping.join(", "))));
         rows.push(("Hs".into(), f.shifted_energy.clone()));
         rows.push(("Ḣs".into(), f.shifted_energy_rate.clone()));
         rows.extend(f.zero_dynamics.iter().cloned());
-        rows.push((
-            "Q".into(),
-            format!("{}    (V = Hs²/2 + H_0, V̇ = −Q)", f.dissipation),
-        ));
-        let width = rows
-            .iter()
-            .map(|(k, _)| k.chars().count())
-            .max()
-            .unwrap_or(0);
+        rows.push(("Q".into(), format!("{}    (V = Hs²/2 + H_0, V̇ = −Q)", f.dissipation)));
+        let width = rows.iter().map(|(k, _)| k.chars().count()).max().unwrap_or(0);
         for (k, v) in rows {
             let pad = width - k.chars().count();
             let _ = writeln!(w, "  {k}{} = {v}", " ".repeat(pad));
@@ -84,10 +55,7 @@ pub fn text(c: &Controller) -> String {
     }
     if !c.costs.is_empty() {
         let _ = writeln!(w);
-        let _ = writeln!(
-            w,
-            "Emitted code, operations per call (shared subexpressions once)"
-        );
+        let _ = writeln!(w, "Emitted code, operations per call (shared subexpressions once)");
         for cost in &c.costs {
             let _ = writeln!(
                 w,
@@ -98,21 +66,11 @@ pub fn text(c: &Controller) -> String {
     }
     let _ = writeln!(w);
     let total = c.checks.len();
-    let bad: Vec<&str> = c
-        .checks
-        .iter()
-        .filter(|k| k.verdict != Verdict::Holds)
-        .map(|k| k.id)
-        .collect();
+    let bad: Vec<&str> = c.checks.iter().filter(|k| k.verdict != Verdict::Holds).map(|k| k.id).collect();
     if bad.is_empty() {
         let _ = writeln!(w, "Result: all {total} conditions hold.");
     } else {
-        let _ = writeln!(
-            w,
-            "Result: {} of {total} conditions do not hold: {}.",
-            bad.len(),
-            bad.join(", ")
-        );
+        let _ = writeln!(w, "Result: {} of {total} conditions do not hold: {}.", bad.len(), bad.join(", "));
     }
     out
 }

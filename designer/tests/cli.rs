@@ -1,0 +1,192 @@
+//! The `designer` binary: exit codes, one-line errors, nothing half-written.
+//!
+//! Each test starts `designer` processes. Symbolica (restricted mode) allows one
+//! Symbolica thread per user at a time, so this binary does no symbolic work
+//! in-process and runs its processes one at a time.
+
+use std::path::Path;
+use std::process::{Command, Output};
+use std::sync::Mutex;
+
+static SERIAL: Mutex<()> = Mutex::new(());
+
+fn designer(args: &[&str]) -> Output {
+    let _one_at_a_time = SERIAL.lock().unwrap_or_else(|p| p.into_inner());
+    Command::new(env!("CARGO_BIN_EXE_designer")).args(args).output().expect("run designer")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn files(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> =
+        std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn bad_orders_get_one_line_and_exit_code_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    for (order, needle) in [
+        ("2", "outside 3..=200"),
+        ("0", "outside 3..=200"),
+        ("1", "outside 3..=200"),
+        ("201", "outside 3..=200"),
+        ("100000", "outside 3..=200"),
+        ("-3", "outside 3..=200"),
+        ("six", "not an integer"),
+        ("6.5", "not an integer"),
+        ("", "not an integer"),
+    ] {
+        let o = designer(&["--order", order, "--out-dir", out]);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "--order {order:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "--order {order:?}: one line, got {err:?}");
+        assert!(err.starts_with("error: ") && err.contains("--order") && err.contains(needle), "{err}");
+        assert!(!err.contains("panicked") && !err.contains("backtrace"), "{err}");
+    }
+    assert!(files(dir.path()).is_empty(), "nothing was written");
+}
+
+#[test]
+fn missing_order_and_unknown_flags_are_one_line_errors() {
+    for args in [&[][..], &["--bogus"][..], &["--order"][..]] {
+        let o = designer(args);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err:?}");
+    }
+}
+
+#[test]
+fn unusable_output_paths_are_rejected_before_any_work() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("a-file");
+    std::fs::write(&file, "").unwrap();
+    let missing = dir.path().join("missing");
+    for (args, needle) in [
+        (vec!["--out-dir", missing.to_str().unwrap()], "does not exist"),
+        (vec!["--out-dir", file.to_str().unwrap()], "not a directory"),
+        (vec!["--out-dir", "/proc"], "not writable"),
+        (vec!["--out-dir", dir.path().to_str().unwrap(), "--report", dir.path().to_str().unwrap()], "is a directory"),
+        (
+            vec!["--out-dir", dir.path().to_str().unwrap(), "--report", missing.join("r.json").to_str().unwrap()],
+            "--report",
+        ),
+    ] {
+        let mut full = vec!["--order", "4"];
+        full.extend(args.iter().copied());
+        let o = designer(&full);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{full:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{err:?}");
+        assert!(err.contains(needle), "{full:?}: {err}");
+        assert!(!stdout(&o).contains("Symbolica"), "no symbolic work was started: {full:?}");
+    }
+    assert_eq!(files(dir.path()), vec!["a-file".to_string()], "nothing else was written");
+}
+
+#[test]
+fn order_6_designs_reports_and_writes_code_and_library() {
+    let dir = tempfile::tempdir().unwrap();
+    let report = dir.path().join("certificate.json");
+    let o =
+        designer(&["--order", "6", "--out-dir", dir.path().to_str().unwrap(), "--report", report.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(text.contains("Result: all 20 conditions hold."), "{text}");
+    assert!(text.contains("u2    = x3·("), "{text}");
+    assert!(text.contains("has the wrong sign"), "the printed Q slip is shown: {text}");
+    assert_eq!(files(dir.path()), vec!["certificate.json", "lib.rs", "order6.rs"]);
+    let lib = std::fs::read_to_string(dir.path().join("lib.rs")).unwrap();
+    assert!(lib.contains("pub mod order6;"));
+    let json: serde_json::Value = serde_json::from_slice(&std::fs::read(&report).unwrap()).unwrap();
+    assert_eq!(json["holds"], true);
+    assert_eq!(json["order"], 6);
+}
+
+#[test]
+fn library_lists_every_order_present() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    for n in ["9", "4"] {
+        assert_eq!(designer(&["--order", n, "--out-dir", out]).status.code(), Some(0));
+    }
+    let lib = std::fs::read_to_string(dir.path().join("lib.rs")).unwrap();
+    let four = lib.find("pub mod order4;").expect("order4 declared");
+    let nine = lib.find("pub mod order9;").expect("order9 declared");
+    assert!(four < nine, "ascending order");
+    assert!(lib.contains("pub const ORDERS: &[usize] = &[4, 9];"), "{lib}");
+}
+
+#[test]
+fn foreign_lib_rs_is_left_alone() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("lib.rs"), "// mine\n").unwrap();
+    let o = designer(&["--order", "3", "--out-dir", dir.path().to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0));
+    assert_eq!(std::fs::read_to_string(dir.path().join("lib.rs")).unwrap(), "// mine\n");
+    assert!(stdout(&o).contains("declare `pub mod order3;` yourself"));
+}
+
+#[test]
+fn check_mode_writes_nothing_and_exits_1_on_a_difference() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    // Nothing on disk yet: a difference, and nothing is written.
+    let o = designer(&["--order", "5", "--out-dir", out, "--check"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stdout(&o).contains("missing on disk"));
+    assert!(files(dir.path()).is_empty());
+    // After writing, the check passes.
+    assert_eq!(designer(&["--order", "5", "--out-dir", out]).status.code(), Some(0));
+    let o = designer(&["--order", "5", "--out-dir", out, "--check"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    // A hand edit is found, and the file is not touched.
+    let path = dir.path().join("order5.rs");
+    let edited = std::fs::read_to_string(&path).unwrap().replacen(
+        "pub const ORDER: usize = 5;",
+        "pub const ORDER: usize = 5; // edited",
+        1,
+    );
+    std::fs::write(&path, &edited).unwrap();
+    let o = designer(&["--order", "5", "--out-dir", out, "--check"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stdout(&o).contains("order5.rs differs"), "{}", stdout(&o));
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), edited);
+}
+
+#[test]
+fn checked_in_files_pass_the_check() {
+    let o = designer(&["--order", "8", "--check"]);
+    assert_eq!(o.status.code(), Some(0), "{}{}", stdout(&o), stderr(&o));
+}
+
+#[test]
+fn order_30_succeeds() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = designer(&["--order", "30", "--out-dir", dir.path().to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let code = std::fs::read_to_string(dir.path().join("order30.rs")).unwrap();
+    assert!(code.contains("pub const ORDER: usize = 30;"));
+}
+
+#[test]
+fn outputs_are_byte_identical_across_runs() {
+    let (a, b) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    for d in [&a, &b] {
+        let r = d.path().join("r.json");
+        let o = designer(&["--order", "7", "--out-dir", d.path().to_str().unwrap(), "--report", r.to_str().unwrap()]);
+        assert_eq!(o.status.code(), Some(0));
+    }
+    for f in ["order7.rs", "lib.rs", "r.json"] {
+        assert_eq!(std::fs::read(a.path().join(f)).unwrap(), std::fs::read(b.path().join(f)).unwrap(), "{f}");
+    }
+}
