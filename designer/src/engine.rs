@@ -12,10 +12,17 @@
 //! threads (tests, a GUI, rayon) therefore never abort. Results cross back to
 //! the caller as plain data; Symbolica values never leave the job.
 //!
+//! Across processes, a job also holds an advisory file lock per user
+//! ([`lock_path`]) from before its thread starts until after it has exited: a
+//! second `designer` (or a build script, or a test binary) started meanwhile
+//! waits, saying so once on stderr, instead of aborting.
+//!
 //! This respects the restriction — it only ever uses one thread — it does not
 //! work around it.
 
+use std::fs::{File, OpenOptions};
 use std::panic::{self, AssertUnwindSafe};
+use std::path::PathBuf;
 use std::sync::Mutex;
 
 static JOBS: Mutex<()> = Mutex::new(());
@@ -31,6 +38,7 @@ pub fn run<R: Send + 'static>(job: impl FnOnce() -> R + Send + 'static) -> R {
         return job();
     }
     let _serial = JOBS.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+    let _across_processes = ProcessLock::acquire();
     let worker = std::thread::Builder::new()
         .name("symbolica".into())
         .stack_size(64 << 20)
@@ -42,6 +50,69 @@ pub fn run<R: Send + 'static>(job: impl FnOnce() -> R + Send + 'static) -> R {
     match worker.join() {
         Ok(Ok(value)) => value,
         Ok(Err(payload)) | Err(payload) => panic::resume_unwind(payload),
+    }
+}
+
+/// The per-user lock file: `$XDG_RUNTIME_DIR` if set, else the temporary
+/// directory, named after the user.
+pub fn lock_path() -> PathBuf {
+    #[cfg(unix)]
+    let user = {
+        use std::os::unix::fs::MetadataExt;
+        std::fs::metadata("/proc/self").map(|m| format!("uid{}", m.uid())).ok()
+    };
+    #[cfg(not(unix))]
+    let user: Option<String> = None;
+    let user = user
+        .or_else(|| std::env::var("USER").ok())
+        .or_else(|| std::env::var("USERNAME").ok())
+        .unwrap_or_else(|| "user".into());
+    let user: String = user.chars().filter(|c| c.is_ascii_alphanumeric() || *c == '-' || *c == '_').collect();
+    let dir = std::env::var_os("XDG_RUNTIME_DIR").map(PathBuf::from).unwrap_or_else(std::env::temp_dir);
+    dir.join(format!("designer-symbolica-{user}.lock"))
+}
+
+/// An exclusive advisory lock on [`lock_path`], released on drop. If the lock
+/// file cannot be opened at all, the job runs unlocked (as before the lock
+/// existed) rather than failing.
+struct ProcessLock(Option<File>);
+
+impl ProcessLock {
+    fn acquire() -> ProcessLock {
+        let path = lock_path();
+        let file = OpenOptions::new()
+            .read(true)
+            .write(true)
+            .create(true)
+            .truncate(false)
+            .open(&path)
+            .or_else(|_| File::open(&path));
+        let Ok(file) = file else { return ProcessLock(None) };
+        match file.try_lock() {
+            Ok(()) => {}
+            Err(std::fs::TryLockError::WouldBlock) => {
+                static SAID: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+                if !SAID.swap(true, std::sync::atomic::Ordering::Relaxed) {
+                    eprintln!(
+                        "designer: waiting for another design to finish (Symbolica allows one at a time per user; lock {})",
+                        path.display()
+                    );
+                }
+                if file.lock().is_err() {
+                    return ProcessLock(None);
+                }
+            }
+            Err(std::fs::TryLockError::Error(_)) => return ProcessLock(None),
+        }
+        ProcessLock(Some(file))
+    }
+}
+
+impl Drop for ProcessLock {
+    fn drop(&mut self) {
+        if let Some(file) = &self.0 {
+            let _ = file.unlock();
+        }
     }
 }
 

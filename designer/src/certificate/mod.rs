@@ -68,6 +68,7 @@ pub struct Check {
 }
 
 impl Check {
+    #[allow(clippy::new_ret_no_self)] // a builder: the check is finished by a verdict
     fn new(id: &'static str, source: &'static str, condition: impl Into<String>) -> CheckBuilder {
         CheckBuilder { id, source, condition: condition.into() }
     }

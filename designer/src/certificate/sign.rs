@@ -283,25 +283,34 @@ pub fn constant_positive_definite(m: &PolyMatrix) -> Option<Result<(), usize>> {
         a.push(row);
     }
     for col in 0..k {
-        let pivot = a[col][col].clone();
+        let pivot = &a[col][col];
         if pivot.is_negative() || pivot.is_zero() {
             return Some(Err(col));
         }
         for i in col + 1..k {
-            if a[i][col].is_zero() {
-                continue;
-            }
-            let factor = &a[i][col] / &pivot;
-            for j in col..k {
-                if a[col][j].is_zero() {
-                    continue;
-                }
-                let delta = &factor * &a[col][j];
-                a[i][j] = &a[i][j] - &delta;
+            if !a[i][col].is_zero() {
+                clear(&mut a, col, i, col);
             }
         }
     }
     Some(Ok(()))
+}
+
+/// Row `i` −= `(a[i][col] / a[p][col])` · row `p`, from column `col` on (`p ≠ i`).
+fn clear(a: &mut [Vec<Rational>], p: usize, i: usize, col: usize) {
+    let factor = &a[i][col] / &a[p][col];
+    let (pivot_row, row) = if p < i {
+        let (head, tail) = a.split_at_mut(i);
+        (&head[p], &mut tail[0])
+    } else {
+        let (head, tail) = a.split_at_mut(p);
+        (&tail[0], &mut head[i])
+    };
+    for (target, source) in row[col..].iter_mut().zip(&pivot_row[col..]) {
+        if !source.is_zero() {
+            *target = &*target - &(&factor * source);
+        }
+    }
 }
 
 /// The rank of a constant matrix (rational Gaussian elimination).
@@ -314,18 +323,9 @@ pub fn constant_rank(rows: &[Vec<Rational>]) -> usize {
             continue;
         };
         a.swap(rank, p);
-        let pivot = a[rank][col].clone();
         for i in 0..a.len() {
-            if i == rank || a[i][col].is_zero() {
-                continue;
-            }
-            let factor = &a[i][col] / &pivot;
-            for j in col..cols {
-                if a[rank][j].is_zero() {
-                    continue;
-                }
-                let delta = &factor * &a[rank][j];
-                a[i][j] = &a[i][j] - &delta;
+            if i != rank && !a[i][col].is_zero() {
+                clear(&mut a, rank, i, col);
             }
         }
         rank += 1;

@@ -201,7 +201,7 @@ fn power_product(g: &mut Graph, exps: &[u16]) -> Option<Id> {
 fn power(g: &mut Graph, base: Id, e: u16) -> Id {
     match e {
         1 => base,
-        _ if e % 2 == 0 => {
+        _ if e.is_multiple_of(2) => {
             let half = power(g, base, e / 2);
             g.mul(half, half)
         }
