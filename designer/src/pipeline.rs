@@ -5,7 +5,7 @@ use serde::Serialize;
 
 use crate::certificate::{Certificate, Check, Verdict};
 use crate::codegen::expr::OpCount;
-use crate::codegen::template::{self, ControllerContext, TemplateError};
+use crate::codegen::template::{self, ControllerContext, ParameterDoc, TemplateError};
 use crate::codegen::tokens::{self, Float};
 use crate::codegen::{self, Law, math};
 use crate::control_law::ControlLaw;
@@ -181,9 +181,20 @@ pub fn finish(
         for d in &program.definitions {
             lines.push(format!("{} = {}", program.vars[d.var].math, math::render_definition(program, d.root)));
         }
+        let summary = summary(plant, design);
+        let line =
+            |key: &str| summary.iter().find(|(k, _)| k == key).map(|(_, v)| format!("`{v}`")).unwrap_or_default();
         let ctx = ControllerContext {
             order,
+            title: plant.title.clone(),
             source: source.clone(),
+            plant: line("plant").replace(", ", "`, `"),
+            partition: line("partition"),
+            parameters: ring
+                .parameters()
+                .iter()
+                .map(|p| ParameterDoc { name: p.name.clone(), doc: p.doc.clone() })
+                .collect(),
             law: lines,
             certificate: checks.iter().map(|c| format!("{}: {} — {}", c.id, c.condition, c.verdict.word())).collect(),
             functions_f64: items(Float::F64),

@@ -41,6 +41,8 @@ impl Partition {
 /// A driftless nonholonomic system `ẋ = S(x) u` with `Aᵀ(x) S(x) = 0`.
 #[derive(Clone, Debug)]
 pub struct Plant {
+    /// What the plant is, for titles (`the chained-form system of order 6`).
+    pub title: String,
     /// The variables: the state and the design parameters.
     pub ring: Ring,
     /// `S(x)`, `n × m`.
@@ -72,7 +74,7 @@ impl Plant {
             a.set(0, column, ring.x(k - 1));
             a.set(k - 1, column, neg(&one));
         }
-        Plant { partition: Partition::chained(n), ring, s, a }
+        Plant { title: format!("the chained-form system of order {n}"), partition: Partition::chained(n), ring, s, a }
     }
 
     /// The order `n` (number of state coordinates).

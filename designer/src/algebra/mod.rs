@@ -40,12 +40,57 @@ pub struct Parameter {
     pub math: String,
     /// Its declared sign.
     pub assumption: Assumption,
+    /// What it does, for the generated `Params` docs.
+    pub doc: String,
 }
 
-/// The variables of a design: `n` state coordinates followed by the parameters.
+impl Parameter {
+    /// A parameter with the conventional math name of `name` (`gamma` → `γ`).
+    pub fn new(name: &str, assumption: Assumption, doc: &str) -> Parameter {
+        Parameter {
+            name: name.to_string(),
+            math: greek(name).unwrap_or(name).to_string(),
+            assumption,
+            doc: doc.to_string(),
+        }
+    }
+}
+
+/// The Greek letter a parameter name spells, if it spells one.
+pub fn greek(name: &str) -> Option<&'static str> {
+    const LETTERS: [(&str, &str); 24] = [
+        ("alpha", "α"),
+        ("beta", "β"),
+        ("gamma", "γ"),
+        ("delta", "δ"),
+        ("epsilon", "ε"),
+        ("zeta", "ζ"),
+        ("eta", "η"),
+        ("theta", "θ"),
+        ("iota", "ι"),
+        ("kappa", "κ"),
+        ("lambda", "λ"),
+        ("mu", "μ"),
+        ("nu", "ν"),
+        ("xi", "ξ"),
+        ("omicron", "ο"),
+        ("pi", "π"),
+        ("rho", "ρ"),
+        ("sigma", "σ"),
+        ("tau", "τ"),
+        ("upsilon", "υ"),
+        ("phi", "φ"),
+        ("chi", "χ"),
+        ("psi", "ψ"),
+        ("omega", "ω"),
+    ];
+    LETTERS.iter().find(|(n, _)| *n == name).map(|(_, g)| *g)
+}
+
+/// The variables of a design: the state coordinates followed by the parameters.
 ///
-/// Variable `i < n` is the state coordinate `x(i+1)`; variable `n + k` is the
-/// `k`-th parameter.
+/// Variable `i < n` is the `i`-th state coordinate (`x(i+1)` in the chained
+/// form); variable `n + k` is the `k`-th parameter.
 #[derive(Clone, Debug)]
 pub struct Ring {
     nstate: usize,
@@ -55,9 +100,10 @@ pub struct Ring {
 }
 
 impl Ring {
-    /// A ring over the state `x1..xn` and the given parameters.
-    pub fn new(nstate: usize, parameters: Vec<Parameter>) -> Ring {
-        let mut names: Vec<String> = (1..=nstate).map(|i| format!("x{i}")).collect();
+    /// A ring over the named state coordinates and the given parameters.
+    pub fn new(states: Vec<String>, parameters: Vec<Parameter>) -> Ring {
+        let nstate = states.len();
+        let mut names = states;
         names.extend(parameters.iter().map(|p| p.name.clone()));
         let vars = names.iter().map(|name| PolyVariable::Symbol(Self::symbol(name))).collect();
         Ring { nstate, parameters, names, vars: Arc::new(vars) }
@@ -65,13 +111,7 @@ impl Ring {
 
     /// The ring of the chained-form design: `x1..xn`, `gamma > 0`, `beta >= 0`.
     pub fn chained(nstate: usize) -> Ring {
-        Ring::new(
-            nstate,
-            vec![
-                Parameter { name: "gamma".into(), math: "γ".into(), assumption: Assumption::Positive },
-                Parameter { name: "beta".into(), math: "β".into(), assumption: Assumption::Nonnegative },
-            ],
-        )
+        Ring::new((1..=nstate).map(|i| format!("x{i}")).collect(), chained_parameters())
     }
 
     fn symbol(name: &str) -> Symbol {
@@ -159,6 +199,18 @@ impl Ring {
         let i = self.parameter_index(name).expect("unknown parameter");
         self.var(i)
     }
+}
+
+/// `γ > 0` and `β ≥ 0` of Propositions 2 and 4.
+pub fn chained_parameters() -> Vec<Parameter> {
+    vec![
+        Parameter::new("gamma", Assumption::Positive, "`γ > 0`: gain of the energy pumping-and-damping term."),
+        Parameter::new(
+            "beta",
+            Assumption::Nonnegative,
+            "`β ≥ 0`: target level of `H_ℓ`; `β = 0` regulates the state to the origin.",
+        ),
+    ]
 }
 
 /// `a · b`.

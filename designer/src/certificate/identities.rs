@@ -44,15 +44,31 @@ impl Derived {
 /// The identity checks; `earlier` are the checks already made (the sign of `Q`
 /// rests on `R_0 ⪰ 0` and C2).
 pub fn checks(plant: &Plant, design: &Design, derived: Option<&Derived>, earlier: &[Check]) -> Vec<Check> {
+    let hs = design.shifted_energy();
+    let pretty = |p: &Poly| crate::codegen::pretty(&plant.ring, &hs, p);
+    let claims = &design.claims;
+    let zero_names: Vec<String> = plant.partition.zero.iter().map(|&i| format!("ẋ{}", i + 1)).collect();
+    let hs_rate = match &claims.shifted_energy_rate {
+        Some(c) => format!("Ḣs = {}", pretty(c)),
+        None => "Ḣs = −∇H_ℓᵀ R_ℓ ∇H_ℓ".to_string(),
+    };
+    let zero_dynamics = match &claims.zero_dynamics {
+        Some(c) => zero_names.iter().zip(c).map(|(n, p)| format!("{n} = {}", pretty(p))).collect::<Vec<_>>().join(", "),
+        None => "ẋ_0 = (J_0 − R_0)∇H_0".to_string(),
+    };
     let builders = [
-        Check::new("identity.shifted_energy_rate", "eq. (dottilhell), proof of Prop. 4", "Ḣs = −γ·x2²·Hs"),
-        Check::new("identity.zero_dynamics", "proof of Props. 2 and 4", "ẋ_0 = −x2²·x3"),
+        Check::new("identity.shifted_energy_rate", "eq. (dottilhell), proofs of Props. 2 and 4", hs_rate),
+        Check::new("identity.zero_dynamics", "proofs of Props. 2 and 4", zero_dynamics),
         Check::new(
             "identity.lyapunov_rate",
             "eqs. (v), (dotv), (q)",
             "V̇ = −Q, Q = ‖∇H_0‖²_{R_0} + ½Hs‖∇H_ℓ‖²_{R_ℓ+R_ℓᵀ}",
         ),
-        Check::new("identity.dissipation", "S3, eq. (qexa_prop3), sign corrected", "Q = x2²·(x3² + γ·Hs²)"),
+        Check::new(
+            "identity.dissipation",
+            "S3, eq. (qexa_prop3), sign corrected",
+            claims.dissipation.as_ref().map_or_else(|| "Q as stated".to_string(), |c| format!("Q = {}", pretty(c))),
+        ),
         Check::new("identity.q_nonnegative", "eq. (dotv)", "Q ≥ 0"),
     ];
     let Some(d) = derived else {
@@ -64,19 +80,13 @@ pub fn checks(plant: &Plant, design: &Design, derived: Option<&Derived>, earlier
     // Ḣs against the proposition's closed form, else the structural −∇H_ℓᵀR_ℓ∇H_ℓ.
     let gl = design.grad_ell(plant);
     let structural = neg(&dot(&gl, &design.r_ell.mul_vec(&gl)));
-    let (expected, hs_rate) = match &design.claims.shifted_energy_rate {
-        Some(c) => (c.clone(), hs_rate),
-        None => (structural, relabel(hs_rate, "Ḣs = −∇H_ℓᵀ R_ℓ ∇H_ℓ")),
-    };
+    let expected = design.claims.shifted_energy_rate.clone().unwrap_or(structural);
     let r = sub(&d.shifted_energy_rate, &expected);
     out.push(hs_rate.zero_residuals([("Ḣs − stated".to_string(), &r)], "the derived Ḣs equals the stated form"));
 
     let g0 = design.grad_zero(plant);
     let structural = design.j_zero.sub(&design.r_zero).mul_vec(&g0);
-    let (expected, zero_dyn) = match &design.claims.zero_dynamics {
-        Some(c) => (c.clone(), zero_dyn),
-        None => (structural, relabel(zero_dyn, "ẋ_0 = (J_0 − R_0)∇H_0")),
-    };
+    let expected = design.claims.zero_dynamics.clone().unwrap_or(structural);
     let residuals: Vec<Poly> = d.zero_dynamics.iter().zip(&expected).map(|(a, b)| sub(a, b)).collect();
     out.push(zero_dyn.zero_residuals(
         residuals.iter().enumerate().map(|(i, p)| (format!("ẋ_0[{}] − stated", i + 1), p)),
@@ -113,8 +123,4 @@ pub fn checks(plant: &Plant, design: &Design, derived: Option<&Derived>, earlier
         }
     });
     out
-}
-
-fn relabel(builder: super::CheckBuilder, condition: &str) -> super::CheckBuilder {
-    super::CheckBuilder { condition: condition.into(), ..builder }
 }

@@ -101,7 +101,7 @@ impl Lowering {
     fn new(ring: &Ring, shifted_energy: &Poly, inputs: usize) -> Lowering {
         let n = ring.nstate();
         let mut vars: Vec<Var> = (0..n)
-            .map(|i| Var { ident: format!("x{}", i + 1), math: format!("x{}", i + 1), kind: VarKind::State(i) })
+            .map(|i| Var { ident: ring.name(i).to_string(), math: ring.name(i).to_string(), kind: VarKind::State(i) })
             .collect();
         vars.extend(ring.parameters().iter().map(|p| Var {
             ident: p.name.clone(),

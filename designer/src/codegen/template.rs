@@ -34,10 +34,18 @@ pub enum TemplateError {
 /// What fills the controller skeleton.
 #[derive(Clone, Debug, Serialize)]
 pub struct ControllerContext {
-    /// The order `n`.
+    /// The number of state coordinates `n`.
     pub order: usize,
+    /// What the plant is (`the chained-form system of order 6`).
+    pub title: String,
     /// The proposition the design instantiates.
     pub source: String,
+    /// The plant's equations, `ẋ1 = u1`, ….
+    pub plant: String,
+    /// The partition, `x_ℓ = (…), x_0 = (…)`.
+    pub partition: String,
+    /// The fields of `Params`.
+    pub parameters: Vec<ParameterDoc>,
     /// The emitted law, one formula per line.
     pub law: Vec<String>,
     /// One line per certificate condition.
@@ -46,6 +54,15 @@ pub struct ControllerContext {
     pub functions_f64: String,
     /// The `f32` functions.
     pub functions_f32: String,
+}
+
+/// One field of the generated `Params`.
+#[derive(Clone, Debug, Serialize)]
+pub struct ParameterDoc {
+    /// The field name.
+    pub name: String,
+    /// Its doc comment.
+    pub doc: String,
 }
 
 fn render(name: &'static str, source: &str, context: &Context) -> Result<String, TemplateError> {
