@@ -27,6 +27,48 @@ impl RationalVector {
         let denominator = entries.first().expect("empty vector").one();
         RationalVector { numerators: entries, denominator }
     }
+
+    /// `N / d` with the common factor `gcd(d, N_1, …, N_m)` cancelled and the
+    /// denominator's leading coefficient made 1.
+    pub fn reduced(numerators: Vec<Poly>, denominator: Poly) -> RationalVector {
+        let g = numerators.iter().filter(|p| !p.is_zero()).fold(denominator.clone(), |g, p| g.gcd(p));
+        let divide_all = |p: &Poly| if g.is_one() { p.clone() } else { p.try_div(&g).expect("the gcd divides") };
+        let mut numerators: Vec<Poly> = numerators.iter().map(divide_all).collect();
+        let mut denominator = divide_all(&denominator);
+        let lead = denominator.lcoeff();
+        if !lead.is_one() {
+            let inv = lead.inv();
+            denominator = denominator.mul_coeff(inv.clone());
+            numerators = numerators.into_iter().map(|p| p.mul_coeff(inv.clone())).collect();
+        }
+        RationalVector { numerators, denominator }
+    }
+
+    /// Component `i` as its own reduced fraction `(numerator, denominator)`;
+    /// the denominator is the constant 1 when the component is a polynomial.
+    pub fn component(&self, i: usize) -> (Poly, Poly) {
+        let n = &self.numerators[i];
+        if self.denominator.is_one() || n.is_zero() {
+            return (n.clone(), self.denominator.one());
+        }
+        match n.try_div(&self.denominator) {
+            Some(q) => (q, self.denominator.one()),
+            None => {
+                let r = RationalVector::reduced(vec![n.clone()], self.denominator.clone());
+                (r.numerators[0].clone(), r.denominator)
+            }
+        }
+    }
+
+    /// Number of components.
+    pub fn len(&self) -> usize {
+        self.numerators.len()
+    }
+
+    /// Whether there are no components.
+    pub fn is_empty(&self) -> bool {
+        self.numerators.is_empty()
+    }
 }
 
 /// The derived control law and its split into energy shaping and EPD terms.
@@ -70,7 +112,7 @@ pub fn least_squares(s: &PolyMatrix, v: &[Poly]) -> RationalVector {
     let exact: Option<Vec<Poly>> = numerators.iter().map(|p| divide(p, &denominator)).collect();
     match exact {
         Some(u) => RationalVector::polynomial(u),
-        None => RationalVector { numerators, denominator },
+        None => RationalVector::reduced(numerators, denominator),
     }
 }
 
@@ -126,6 +168,11 @@ mod tests {
             let u = least_squares(&plant.s, &v);
             assert!(u.as_polynomial().is_none());
             assert!(!u.denominator.is_constant());
+            // Reduced: u1 = x2 / (1 + x2²), u2 = 0.
+            let (n1, d1) = u.component(0);
+            assert_eq!(n1, r.x(2));
+            assert_eq!(d1, crate::algebra::add(&r.rational(1, 1), &mul(&r.x(2), &r.x(2))));
+            assert!(u.component(1).0.is_zero());
         });
     }
 }

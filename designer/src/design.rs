@@ -28,6 +28,9 @@ pub struct Design {
     pub r_zero: PolyMatrix,
     /// What the proposition states the design yields, to be checked.
     pub claims: Claims,
+    /// Whether a rational law (with a denominator proven never to vanish) is
+    /// acceptable; the chained-form propositions promise a polynomial one.
+    pub rational_law_allowed: bool,
 }
 
 /// Closed forms a proposition states for its design (e.g. Proposition 4, S2–S3
@@ -86,7 +89,18 @@ impl Design {
 
         let claims = Self::proposition4_claims(ring, n, &hs);
         let source = if n == 3 { "Proposition 2" } else { "Proposition 4" };
-        Design { source: source.into(), h_ell, h_zero, beta, j_ell, r_ell, j_zero, r_zero, claims }
+        Design {
+            source: source.into(),
+            h_ell,
+            h_zero,
+            beta,
+            j_ell,
+            r_ell,
+            j_zero,
+            r_zero,
+            claims,
+            rational_law_allowed: false,
+        }
     }
 
     /// The closed forms stated by Proposition 4 (S2, S3 with the sign of

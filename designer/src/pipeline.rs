@@ -117,13 +117,15 @@ pub fn finish(
     let ring = &plant.ring;
     let hs = design.shifted_energy();
     let pretty = |p: &crate::algebra::Poly| codegen::pretty(ring, &hs, p);
-    let polynomial = |v: &crate::control_law::RationalVector| v.as_polynomial().map(<[_]>::to_vec).unwrap_or_default();
-    let es = polynomial(&law.energy_shaping);
-    let epd = polynomial(&law.pumping_damping);
+    let fractions = |v: &crate::control_law::RationalVector| (0..v.len()).map(|i| v.component(i)).collect::<Vec<_>>();
+    let pretty_fraction = |(n, d): &codegen::Fraction| {
+        if d.is_one() { pretty(n) } else { format!("({}) / ({})", pretty(n), codegen::pretty_expanded(ring, d)) }
+    };
+    let (u, es, epd) = (fractions(&law.u), fractions(&law.energy_shaping), fractions(&law.pumping_damping));
     let formulas = Formulas {
-        u: derived.u.iter().map(pretty).collect(),
-        energy_shaping: es.iter().map(pretty).collect(),
-        pumping_damping: epd.iter().map(pretty).collect(),
+        u: u.iter().map(pretty_fraction).collect(),
+        energy_shaping: es.iter().map(pretty_fraction).collect(),
+        pumping_damping: epd.iter().map(pretty_fraction).collect(),
         shifted_energy: codegen::pretty_expanded(ring, &hs),
         shifted_energy_rate: pretty(&derived.shifted_energy_rate),
         zero_dynamics: plant
@@ -141,7 +143,7 @@ pub fn finish(
     let law_polys = Law {
         ring: ring.clone(),
         s,
-        u: derived.u.clone(),
+        u,
         energy_shaping: es,
         pumping_damping: epd,
         shifted_energy: hs.clone(),

@@ -8,25 +8,41 @@ use crate::design::Design;
 use crate::plant::Plant;
 
 /// The law `(SᵀS)⁻¹Sᵀ(J − R)∇H` simplifies to a polynomial, and so do its
-/// parts `u_ES` and `u_EPD`.
-pub fn polynomial_law(law: &ControlLaw) -> Check {
-    let builder =
-        Check::new("law.polynomial", "eq. (u)", "u = (SᵀS)⁻¹Sᵀ[(J_ℓ − R_ℓ)∇H_ℓ ; (J_0 − R_0)∇H_0] is a polynomial");
-    for (name, part) in [("u", &law.u), ("u_ES", &law.energy_shaping), ("u_EPD", &law.pumping_damping)] {
-        if part.as_polynomial().is_none() {
-            let k = part.numerators.iter().position(|p| p.try_div(&part.denominator).is_none()).unwrap_or(0);
-            return builder.fails(
-                format!("{name} is a rational function, not a polynomial"),
-                format!(
-                    "{name}{} = ({}) / ({})",
-                    k + 1,
-                    display(&part.numerators[k], RESIDUAL_TERMS),
-                    display(&part.denominator, RESIDUAL_TERMS)
-                ),
-            );
+/// parts `u_ES` and `u_EPD` — or, where the design allows a rational law, its
+/// reduced denominator is proven never to vanish.
+pub fn polynomial_law(plant: &Plant, design: &Design, law: &ControlLaw) -> Check {
+    let condition = if design.rational_law_allowed {
+        "u = (SᵀS)⁻¹Sᵀ[(J_ℓ − R_ℓ)∇H_ℓ ; (J_0 − R_0)∇H_0] is a polynomial, or rational with a denominator that never vanishes"
+    } else {
+        "u = (SᵀS)⁻¹Sᵀ[(J_ℓ − R_ℓ)∇H_ℓ ; (J_0 − R_0)∇H_0] is a polynomial"
+    };
+    let builder = Check::new("law.polynomial", "eq. (u)", condition);
+    let parts = [("u", &law.u), ("u_ES", &law.energy_shaping), ("u_EPD", &law.pumping_damping)];
+    let rational: Vec<_> = parts.iter().filter(|(_, part)| part.as_polynomial().is_none()).collect();
+    let Some((name, part)) = rational.first() else {
+        return builder.holds("every component of (SᵀS)⁻¹Sᵀv divides exactly; u, u_ES and u_EPD are polynomials");
+    };
+    let k = (0..part.len()).find(|&i| !part.component(i).1.is_one()).unwrap_or(0);
+    let (num, den) = part.component(k);
+    let shown = format!("{name}{} = ({}) / ({})", k + 1, display(&num, RESIDUAL_TERMS), display(&den, RESIDUAL_TERMS));
+    if !design.rational_law_allowed {
+        return builder.fails(format!("{name} is a rational function, not a polynomial"), shown);
+    }
+    let mut proofs = Vec::new();
+    for (name, part) in rational {
+        let d = &part.denominator;
+        match super::sign::positive(d, &plant.ring) {
+            super::sign::Sign::Nonnegative(proof) => proofs.push(format!("{name} has denominator {d} > 0: {proof}")),
+            super::sign::Sign::Negative(w) => {
+                return builder
+                    .fails(format!("the denominator {d} of {name} vanishes or changes sign"), format!("{d} = {w}"));
+            }
+            super::sign::Sign::Unknown(why) => {
+                return builder.not_proven(format!("the denominator {d} of {name} is not proven nonzero: {why}"));
+            }
         }
     }
-    builder.holds("every component of (SᵀS)⁻¹Sᵀv divides exactly; u, u_ES and u_EPD are polynomials")
+    builder.holds(format!("rational: {}; {shown}", proofs.join("; ")))
 }
 
 /// `S(x)·u(x) − (J − R)∇H ≡ 0` (for a rational law `u = N/d`, the residual is

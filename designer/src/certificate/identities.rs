@@ -11,8 +11,6 @@ use crate::plant::Plant;
 /// Quantities derived from the control law along the closed loop.
 #[derive(Clone, Debug)]
 pub struct Derived {
-    /// The derived control law `u` (polynomial).
-    pub u: Vec<Poly>,
     /// `ẋ = S(x) u(x)`.
     pub xdot: Vec<Poly>,
     /// `Ḣs = ∇Hsᵀ ẋ`.
@@ -26,9 +24,8 @@ pub struct Derived {
 }
 
 impl Derived {
-    /// Differentiates `Hs`, `x_0` and `V` along `ẋ = S(x)u`.
-    pub fn compute(plant: &Plant, design: &Design, u: &[Poly]) -> Derived {
-        let xdot = plant.s.mul_vec(u);
+    /// Differentiates `Hs`, `x_0` and `V` along `ẋ = S(x)u(x)`, given as `xdot`.
+    pub fn compute(plant: &Plant, design: &Design, xdot: Vec<Poly>) -> Derived {
         let state: Vec<usize> = (0..plant.n()).collect();
         let rate = |f: &Poly| dot(&crate::algebra::matrix::gradient(f, &state), &xdot);
         let shifted_energy_rate = rate(&design.shifted_energy());
@@ -37,7 +34,7 @@ impl Derived {
         // the O(n²)-term expansion of Hs²).
         let lyapunov_rate = add(&mul(&design.shifted_energy(), &shifted_energy_rate), &rate(&design.h_zero));
         let dissipation = neg(&lyapunov_rate);
-        Derived { u: u.to_vec(), xdot, shifted_energy_rate, zero_dynamics, lyapunov_rate, dissipation }
+        Derived { xdot, shifted_energy_rate, zero_dynamics, lyapunov_rate, dissipation }
     }
 }
 
@@ -72,7 +69,10 @@ pub fn checks(plant: &Plant, design: &Design, derived: Option<&Derived>, earlier
         Check::new("identity.q_nonnegative", "eq. (dotv)", "Q ≥ 0"),
     ];
     let Some(d) = derived else {
-        return builders.into_iter().map(|b| b.not_proven("the control law is not a polynomial")).collect();
+        return builders
+            .into_iter()
+            .map(|b| b.not_proven("the closed loop does not match the target system, so ẋ is not known exactly"))
+            .collect();
     };
     let [hs_rate, zero_dyn, v_rate, q_claim, q_sign] = builders;
     let mut out = Vec::new();

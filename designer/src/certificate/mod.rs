@@ -131,7 +131,17 @@ pub struct Certificate {
 impl Certificate {
     /// Runs every check on `design` for `plant` with the derived `law`.
     pub fn certify(plant: &Plant, design: &Design, law: &ControlLaw) -> Certificate {
-        let derived = law.u.as_polynomial().map(|u| Derived::compute(plant, design, u));
+        // ẋ along the closed loop: S·u for a polynomial law; for a rational law the
+        // target field (J − R)∇H, which law.closed_loop proves equal to S·u.
+        let target = design.target_field(plant).total();
+        let xdot = match law.u.as_polynomial() {
+            Some(u) => Some(plant.s.mul_vec(u)),
+            None => crate::control_law::closed_loop_residual(&plant.s, &law.u, &target)
+                .iter()
+                .all(|p| p.is_zero())
+                .then_some(target),
+        };
+        let derived = xdot.map(|xdot| Derived::compute(plant, design, xdot));
         let mut checks = vec![
             plant::annihilator(plant),
             plant::full_rank(plant),
@@ -142,7 +152,7 @@ impl Certificate {
             structure::epd(plant, design),
             matching::matching_pde(plant, design),
             minimum::minimum(plant, design),
-            closed_loop::polynomial_law(law),
+            closed_loop::polynomial_law(plant, design, law),
             closed_loop::closed_loop(plant, design, law),
         ];
         checks.extend(closed_loop::claimed_split(plant, design, law));

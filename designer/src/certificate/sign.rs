@@ -126,6 +126,28 @@ fn prove_nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Result<S
     }
 }
 
+/// Proves `p > 0` everywhere (a positive constant term plus terms that are all
+/// nonnegative), or finds an exact point where `p ≤ 0`.
+pub fn positive(p: &Poly, ring: &Ring) -> Sign {
+    let constant = p.into_iter().find(|t| t.exponents.iter().all(|&e| e == 0)).map(|t| t.coefficient.clone());
+    if let (Some(1), Some(c)) = (definite_sign(p, ring), &constant)
+        && !c.is_negative()
+        && !c.is_zero()
+    {
+        return Sign::Nonnegative(format!(
+            "the constant {c} > 0 plus terms with positive coefficients and even powers of the state"
+        ));
+    }
+    let vanishing = sample_points(ring).into_iter().find_map(|point| {
+        let value = eval(p, &point);
+        (value.is_negative() || value.is_zero()).then(|| witness(ring, &point, &value))
+    });
+    match vanishing {
+        Some(w) => Sign::Negative(w),
+        None => Sign::Unknown("not a positive constant plus nonnegative terms".into()),
+    }
+}
+
 /// `Some(1)` if every term of `p` has a positive coefficient and an even
 /// monomial (parameters may have any power), `Some(-1)` if every term is the
 /// negative of such a term, `None` otherwise.

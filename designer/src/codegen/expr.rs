@@ -46,6 +46,8 @@ pub enum Node {
     Mul(Id, Id),
     /// `−a`.
     Neg(Id),
+    /// `a / b` (only as the last step of a rational output).
+    Div(Id, Id),
 }
 
 /// What a variable of the program stands for.
@@ -81,6 +83,8 @@ pub struct OpCount {
     pub add: usize,
     /// Negations.
     pub neg: usize,
+    /// Divisions (rational laws only).
+    pub div: usize,
 }
 
 impl OpCount {
@@ -93,7 +97,7 @@ impl OpCount {
 impl std::ops::Add for OpCount {
     type Output = OpCount;
     fn add(self, o: OpCount) -> OpCount {
-        OpCount { mul: self.mul + o.mul, add: self.add + o.add, neg: self.neg + o.neg }
+        OpCount { mul: self.mul + o.mul, add: self.add + o.add, neg: self.neg + o.neg, div: self.div + o.div }
     }
 }
 
@@ -167,6 +171,11 @@ impl Graph {
         self.intern(Node::Sub(a, b))
     }
 
+    /// `a / b`.
+    pub fn div(&mut self, a: Id, b: Id) -> Id {
+        self.intern(Node::Div(a, b))
+    }
+
     /// `−a`.
     pub fn neg(&mut self, a: Id) -> Id {
         match self.nodes[a] {
@@ -179,7 +188,7 @@ impl Graph {
     pub fn children(&self, id: Id) -> Vec<Id> {
         match self.nodes[id] {
             Node::Var(_) | Node::Const(_) => vec![],
-            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => vec![a, b],
+            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => vec![a, b],
             Node::Neg(a) => vec![a],
         }
     }
@@ -228,6 +237,7 @@ impl Graph {
                 Node::Add(..) | Node::Sub(..) => c.add += 1,
                 Node::Mul(..) => c.mul += 1,
                 Node::Neg(_) => c.neg += 1,
+                Node::Div(..) => c.div += 1,
                 Node::Var(_) | Node::Const(_) => {}
             }
         }
@@ -262,7 +272,7 @@ mod tests {
         assert_eq!(a, b);
         let s = g.add(a, x);
         let t = g.sub(s, b);
-        assert_eq!(g.count(&[t]), OpCount { mul: 1, add: 2, neg: 0 });
+        assert_eq!(g.count(&[t]), OpCount { mul: 1, add: 2, neg: 0, div: 0 });
         assert_eq!(g.uses(&[t])[a], 2);
         assert_eq!(g.variables(&[t]), vec![0, 1]);
     }

@@ -47,6 +47,9 @@ fn expr(p: &Program, id: Id, name_definitions: bool) -> (String, Prec) {
         Node::Mul(a, b) => {
             (format!("{}·{}", op(p, a, Prec::Product, false), op(p, b, Prec::Product, false)), Prec::Product)
         }
+        Node::Div(a, b) => {
+            (format!("{}/{}", op(p, a, Prec::Product, false), op(p, b, Prec::Product, true)), Prec::Product)
+        }
         Node::Neg(a) if matches!(g.node(a), Node::Mul(..)) => (format!("−{}", expr(p, a, true).0), Prec::Product),
         Node::Neg(a) => (format!("−{}", op(p, a, Prec::Unary, false)), Prec::Unary),
     }

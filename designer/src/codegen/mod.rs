@@ -31,6 +31,9 @@ use expr::{Coef, Graph, OpCount, Var, VarKind};
 use horner::Term;
 use program::{Definition, Function, Program, Shape};
 
+/// A component of a law: `numerator / denominator` (denominator 1 for a polynomial).
+pub type Fraction = (Poly, Poly);
+
 /// What the generator needs from a certified design, as exact polynomials.
 #[derive(Clone, Debug)]
 pub struct Law {
@@ -39,11 +42,11 @@ pub struct Law {
     /// `S(x)`, `n × m`, row by row.
     pub s: Vec<Vec<Poly>>,
     /// `u`.
-    pub u: Vec<Poly>,
+    pub u: Vec<Fraction>,
     /// `u_ES`.
-    pub energy_shaping: Vec<Poly>,
+    pub energy_shaping: Vec<Fraction>,
     /// `u_EPD`.
-    pub pumping_damping: Vec<Poly>,
+    pub pumping_damping: Vec<Fraction>,
     /// `Hs = H_ℓ − β`.
     pub shifted_energy: Poly,
     /// `H_ℓ`.
@@ -54,7 +57,7 @@ pub struct Law {
     pub lyapunov: Poly,
     /// `Q = −V̇`.
     pub dissipation: Poly,
-    /// `ẋ = S(x)u(x)`, for verifying `closed_loop`.
+    /// `ẋ = S(x)u(x)`, for verifying `closed_loop` (used when `u` is a polynomial).
     pub xdot: Vec<Poly>,
 }
 
@@ -67,8 +70,8 @@ pub struct Emitted {
     /// For each program variable that is a named intermediate or an input, the
     /// polynomial it stands for (in the extended ring).
     meaning: Vec<Option<Poly>>,
-    /// For each function, the polynomials its outputs must equal.
-    expected: Vec<Vec<Poly>>,
+    /// For each function, the fractions its outputs must equal.
+    expected: Vec<Vec<Fraction>>,
 }
 
 /// The result of expanding one emitted function back to polynomials.
@@ -150,6 +153,16 @@ impl Lowering {
         self.place_exact(&chosen)
     }
 
+    /// Places `num / den`: a division node last, unless `den` is 1.
+    fn place_fraction(&mut self, (num, den): &Fraction) -> usize {
+        let n = self.place(num);
+        if den.is_one() {
+            return n;
+        }
+        let d = self.place(den);
+        self.graph.div(n, d)
+    }
+
     /// Places an already-lifted polynomial as it is.
     fn place_exact(&mut self, p: &Poly) -> usize {
         horner::build(&mut self.graph, &terms(p)).resolve(&mut self.graph)
@@ -182,7 +195,7 @@ fn ext_var(ext: &Arc<Vec<PolyVariable>>, v: usize) -> Poly {
 pub fn lower(law: &Law) -> Emitted {
     let m = law.u.len();
     let mut l = Lowering::new(&law.ring, &law.shifted_energy, m);
-    let place_all = |l: &mut Lowering, ps: &[Poly]| ps.iter().map(|p| l.place(p)).collect::<Vec<_>>();
+    let place_all = |l: &mut Lowering, fs: &[Fraction]| fs.iter().map(|f| l.place_fraction(f)).collect::<Vec<_>>();
     let u = place_all(&mut l, &law.u);
     let es = place_all(&mut l, &law.energy_shaping);
     let epd = place_all(&mut l, &law.pumping_damping);
@@ -227,21 +240,33 @@ pub fn lower(law: &Law) -> Emitted {
             vec![q],
         ),
     ];
+    // A polynomial law is verified end to end (u substituted into S·u); a
+    // rational one row by row as S(x)·u, with control() verified on its own.
+    let polynomial = law.u.iter().all(|(_, d)| d.is_one());
     let mut meaning = vec![None; l.vars.len()];
     meaning[l.hs_var] = Some(l.hs.clone());
-    for (j, uj) in law.u.iter().enumerate() {
-        meaning[l.first_input + j] = Some(l.lift(uj));
+    if polynomial {
+        for (j, (uj, _)) in law.u.iter().enumerate() {
+            meaning[l.first_input + j] = Some(l.lift(uj));
+        }
     }
-    let lift_all = |ps: &[Poly]| ps.iter().map(|p| l.lift(p)).collect::<Vec<_>>();
+    let one = Poly::new(&Q, None, l.ext.clone()).one();
+    let lift_all = |fs: &[Fraction]| fs.iter().map(|(n, d)| (l.lift(n), l.lift(d))).collect::<Vec<_>>();
+    let whole = |p: Poly| (p, one.clone());
+    let closed_loop = if polynomial {
+        law.xdot.iter().map(|p| whole(l.lift(p))).collect()
+    } else {
+        rows.iter().cloned().map(whole).collect()
+    };
     let expected = vec![
         lift_all(&law.u),
         lift_all(&law.energy_shaping),
         lift_all(&law.pumping_damping),
-        lift_all(&law.xdot),
-        vec![l.lift(&law.partial_energy)],
-        vec![l.lift(&law.total_energy)],
-        vec![l.lift(&law.lyapunov)],
-        vec![l.lift(&law.dissipation)],
+        closed_loop,
+        vec![whole(l.lift(&law.partial_energy))],
+        vec![whole(l.lift(&law.total_energy))],
+        vec![whole(l.lift(&law.lyapunov))],
+        vec![whole(l.lift(&law.dissipation))],
     ];
     let vars = l.ext.clone();
     Emitted { program: l.program(functions), vars, meaning, expected }
@@ -289,34 +314,47 @@ impl Emitted {
     pub fn verify(&self) -> Vec<Faithfulness> {
         let g = &self.program.graph;
         let zero = Poly::new(&Q, None, self.vars.clone());
-        let mut value: Vec<Poly> = Vec::with_capacity(g.len());
+        let mut value: Vec<Option<Poly>> = Vec::with_capacity(g.len());
         for id in 0..g.len() {
+            let get = |k: usize| value[k].as_ref().expect("divisions only at the root of an output");
             let p = match g.node(id) {
-                expr::Node::Var(v) => match &self.meaning[v] {
+                expr::Node::Var(v) => Some(match &self.meaning[v] {
                     Some(p) => p.clone(),
                     None => {
                         let mut e = vec![0u16; self.vars.len()];
                         e[v] = 1;
                         zero.monomial(Rational::one(), e)
                     }
-                },
-                expr::Node::Const(Coef { num, den }) => zero.constant(Rational::from((num, den))),
-                expr::Node::Add(a, b) => &value[a] + &value[b],
-                expr::Node::Sub(a, b) => &value[a] - &value[b],
-                expr::Node::Mul(a, b) => &value[a] * &value[b],
-                expr::Node::Neg(a) => -value[a].clone(),
+                }),
+                expr::Node::Const(Coef { num, den }) => Some(zero.constant(Rational::from((num, den)))),
+                expr::Node::Add(a, b) => Some(get(a) + get(b)),
+                expr::Node::Sub(a, b) => Some(get(a) - get(b)),
+                expr::Node::Mul(a, b) => Some(get(a) * get(b)),
+                expr::Node::Neg(a) => Some(-get(a).clone()),
+                expr::Node::Div(..) => None,
             };
             value.push(p);
         }
+        let one = zero.one();
         self.program
             .functions
             .iter()
             .zip(&self.expected)
             .map(|(f, expected)| {
-                let mismatch = f.outputs.iter().zip(expected).enumerate().find_map(|(k, (&o, e))| {
-                    let diff = &value[o] - e;
-                    (!diff.is_zero())
-                        .then(|| format!("output {}: emitted − derived = {}", k + 1, crate::algebra::display(&diff, 6)))
+                let mismatch = f.outputs.iter().zip(expected).enumerate().find_map(|(k, (&o, (en, ed)))| {
+                    let (n, d) = match g.node(o) {
+                        expr::Node::Div(n, d) => (value[n].clone(), value[d].clone()),
+                        _ => (value[o].clone(), Some(one.clone())),
+                    };
+                    let (n, d) = (n.expect("numerator"), d.expect("denominator"));
+                    let show = |p: &Poly| crate::algebra::display(p, 6);
+                    if !(&n - en).is_zero() {
+                        Some(format!("output {}: emitted − derived numerator = {}", k + 1, show(&(&n - en))))
+                    } else if !(&d - ed).is_zero() {
+                        Some(format!("output {}: emitted − derived denominator = {}", k + 1, show(&(&d - ed))))
+                    } else {
+                        None
+                    }
                 });
                 Faithfulness { function: f.name, mismatch }
             })

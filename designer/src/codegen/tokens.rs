@@ -98,6 +98,10 @@ impl Emitter<'_> {
                 let inner = self.operand(a, Prec::Unary, false);
                 (quote!(-#inner), Prec::Unary)
             }
+            Node::Div(a, b) => {
+                let (l, r) = (self.operand(a, Prec::Product, false), self.operand(b, Prec::Product, true));
+                (quote!(#l / #r), Prec::Product)
+            }
         }
     }
 

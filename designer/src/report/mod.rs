@@ -57,9 +57,10 @@ pub fn text(c: &Controller) -> String {
         let _ = writeln!(w);
         let _ = writeln!(w, "Emitted code, operations per call (shared subexpressions once)");
         for cost in &c.costs {
+            let div = if cost.ops.div > 0 { format!(" {:>3} div", cost.ops.div) } else { String::new() };
             let _ = writeln!(
                 w,
-                "  {:<16} {:>4} mul {:>4} add {:>3} neg",
+                "  {:<16} {:>4} mul {:>4} add {:>3} neg{div}",
                 cost.function, cost.ops.mul, cost.ops.add, cost.ops.neg
             );
         }
