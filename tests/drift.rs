@@ -18,6 +18,22 @@ fn checked_in_controllers_are_identical_to_a_fresh_design() {
 }
 
 #[test]
+fn checked_in_spec_controllers_are_identical_to_a_fresh_design() {
+    let scratch = tempfile::tempdir().unwrap();
+    let specs = acceptance::workspace().join("designer").join("specs");
+    for (spec, module) in [("brockett.toml", "brockett"), ("scaled-integrator.toml", "scaled_integrator")] {
+        let emission = designer::Config::from_spec(specs.join(spec)).out_dir(scratch.path()).emit().expect("emit");
+        assert!(emission.controller.holds(), "{spec}");
+        let fresh = std::fs::read(scratch.path().join(format!("{module}.rs"))).unwrap();
+        let checked_in = std::fs::read(generated_src().join(format!("{module}.rs"))).unwrap();
+        assert!(
+            fresh == checked_in,
+            "generated/src/{module}.rs drifted: run `cargo run -p designer -- --spec designer/specs/{spec}`"
+        );
+    }
+}
+
+#[test]
 fn check_mode_finds_no_difference_in_generated_src() {
     for n in 3..=8 {
         let drift = designer::Config::new(n).out_dir(generated_src()).check().expect("check");

@@ -21,7 +21,7 @@ fn certify_mutated(
         let mut law = ControlLaw::derive(&plant, &design);
         mutate(&plant, &mut design, &mut law);
         let certificate = Certificate::certify(&plant, &design, &law);
-        let controller = pipeline::finish(&plant, &design, &law, certificate).expect("finish");
+        let controller = pipeline::finish("mutant", &plant, &design, &law, certificate, true).expect("finish");
         let failing = controller.failures().cloned().collect();
         (failing, controller.code.is_some())
     })

@@ -25,11 +25,15 @@ pub struct Cli {
 
 /// Flags of the design step.
 #[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("what").required(true).args(["order", "spec"])))]
 pub struct DesignArgs {
     /// Order n of the chained form (3 ≤ n ≤ 200).
-    #[arg(long, value_name = "N", value_parser = parse_order, allow_negative_numbers = true, required = true)]
+    #[arg(long, value_name = "N", value_parser = parse_order, allow_negative_numbers = true)]
     order: Option<usize>,
-    /// Directory for orderN.rs (and lib.rs) [default: generated/src of the workspace].
+    /// A spec file describing any polynomial driftless system and its design (see designer/specs/).
+    #[arg(long, value_name = "FILE")]
+    spec: Option<PathBuf>,
+    /// Directory for the controller (and lib.rs) [default: generated/src of the workspace].
     #[arg(long, value_name = "DIR")]
     out_dir: Option<PathBuf>,
     /// Certify and compare with the file on disk; write no code.
@@ -80,8 +84,11 @@ pub fn main_with(args: impl IntoIterator<Item = OsString>) -> ExitCode {
 }
 
 fn run(args: DesignArgs) -> Result<ExitCode, Error> {
-    let order = args.order.expect("clap requires --order");
-    let mut config = Config::new(order);
+    let mut config = match (args.order, args.spec) {
+        (Some(order), _) => Config::new(order),
+        (None, Some(spec)) => Config::from_spec(spec),
+        (None, None) => unreachable!("clap requires --order or --spec"),
+    };
     if let Some(dir) = args.out_dir {
         config = config.out_dir(dir);
     }
@@ -95,7 +102,7 @@ fn run(args: DesignArgs) -> Result<ExitCode, Error> {
             return Ok(certificate_failed(&drift.controller));
         }
         if drift.differences.is_empty() {
-            println!("check: {} matches the certified design", config.controller_path().display());
+            println!("check: {} matches the certified design", config.controller_path()?.display());
             return Ok(ExitCode::SUCCESS);
         }
         for d in &drift.differences {
@@ -113,7 +120,7 @@ fn run(args: DesignArgs) -> Result<ExitCode, Error> {
         println!("wrote {}", path.display());
     }
     if let Some(why) = &emission.library_skipped {
-        println!("note: {why}; declare `pub mod order{order};` yourself");
+        println!("note: {why}; declare `pub mod {};` yourself", emission.controller.name);
     }
     if !emission.controller.holds() {
         return Ok(certificate_failed(&emission.controller));

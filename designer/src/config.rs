@@ -24,9 +24,18 @@ pub const ORDERS: std::ops::RangeInclusive<usize> = 3..=200;
 /// What to design and where its outputs go.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Config {
-    order: usize,
+    source: Source,
     out_dir: PathBuf,
     report: Option<PathBuf>,
+}
+
+/// What is designed: the chained form of an order, or the system of a spec file.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Source {
+    /// The chained form of order `n` (Proposition 4; Proposition 2 for `n = 3`).
+    Chained(usize),
+    /// A spec file (see `designer/specs/`).
+    Spec(PathBuf),
 }
 
 /// The result of [`Config::emit`].
@@ -59,7 +68,12 @@ impl Config {
     /// Designs the chained form of order `order` (3 ≤ order ≤ 200), writing to
     /// the workspace's `generated/src` unless told otherwise.
     pub fn new(order: usize) -> Config {
-        Config { order, out_dir: default_out_dir(), report: None }
+        Config { source: Source::Chained(order), out_dir: default_out_dir(), report: None }
+    }
+
+    /// Designs the system described by the spec file at `path`.
+    pub fn from_spec(path: impl Into<PathBuf>) -> Config {
+        Config { source: Source::Spec(path.into()), out_dir: default_out_dir(), report: None }
     }
 
     /// The directory that receives `orderN.rs` (and `lib.rs`, when it is absent
@@ -75,19 +89,31 @@ impl Config {
         self
     }
 
-    /// The order.
-    pub fn order(&self) -> usize {
-        self.order
+    /// What is designed.
+    pub fn source(&self) -> &Source {
+        &self.source
+    }
+
+    /// The generated module's name: `orderN`, or the spec's `name`.
+    pub fn module_name(&self) -> Result<String, Error> {
+        match &self.source {
+            Source::Chained(n) => Ok(format!("order{n}")),
+            Source::Spec(path) => Ok(crate::spec::load(path)?.name().to_string()),
+        }
     }
 
     /// The file the controller goes to.
-    pub fn controller_path(&self) -> PathBuf {
-        self.out_dir.join(format!("order{}.rs", self.order))
+    pub fn controller_path(&self) -> Result<PathBuf, Error> {
+        Ok(self.out_dir.join(format!("{}.rs", self.module_name()?)))
     }
 
     fn validate(&self) -> Result<(), Error> {
-        if !ORDERS.contains(&self.order) {
-            return Err(Error::Order { order: self.order });
+        match &self.source {
+            Source::Chained(n) if !ORDERS.contains(n) => return Err(Error::Order { order: *n }),
+            Source::Chained(_) => {}
+            Source::Spec(path) => {
+                crate::spec::load(path)?;
+            }
         }
         if let Some(report) = &self.report {
             output::writable_file("--report", report)?;
@@ -97,10 +123,11 @@ impl Config {
 
     /// Designs and certifies in memory; writes nothing.
     pub fn design(&self) -> Result<Controller, Error> {
-        if !ORDERS.contains(&self.order) {
-            return Err(Error::Order { order: self.order });
+        match &self.source {
+            Source::Chained(n) if !ORDERS.contains(n) => Err(Error::Order { order: *n }),
+            Source::Chained(n) => pipeline::chained(*n),
+            Source::Spec(path) => pipeline::from_spec(crate::spec::load(path)?),
         }
-        Ok(pipeline::chained(self.order)?)
     }
 
     fn write_report(&self, controller: &Controller, written: &mut Vec<PathBuf>) -> Result<(), Error> {
@@ -121,10 +148,10 @@ impl Config {
         self.write_report(&controller, &mut written)?;
         let mut library_skipped = None;
         if let (true, Some(code)) = (controller.holds(), &controller.code) {
-            let path = self.controller_path();
+            let path = self.out_dir.join(format!("{}.rs", controller.name));
             output::write_atomic(&path, code.as_bytes())?;
             written.push(path);
-            match self.library()? {
+            match self.library(&controller.name)? {
                 Some(lib) => {
                     let path = self.out_dir.join("lib.rs");
                     output::write_atomic(&path, lib.as_bytes())?;
@@ -136,14 +163,14 @@ impl Config {
         Ok(Emission { controller, written, library_skipped })
     }
 
-    /// The `lib.rs` for the orders on disk plus this one, or `None` when the
+    /// The `lib.rs` for the modules on disk plus `module`, or `None` when the
     /// directory has a `lib.rs` of its own.
-    fn library(&self) -> Result<Option<String>, Error> {
+    fn library(&self, module: &str) -> Result<Option<String>, Error> {
         if !output::library_is_ours(&self.out_dir) {
             return Ok(None);
         }
-        let orders = output::orders_present(&self.out_dir, self.order)?;
-        Ok(Some(crate::codegen::template::library(&orders)?))
+        let (orders, others) = output::modules_present(&self.out_dir, module)?;
+        Ok(Some(crate::codegen::template::library(&orders, &others)?))
     }
 
     /// Designs and certifies, then compares the controller (and `lib.rs`) with
@@ -163,8 +190,8 @@ impl Config {
         self.write_report(&controller, &mut Vec::new())?;
         let mut differences = Vec::new();
         if let Some(code) = &controller.code {
-            differences.extend(output::compare(&self.controller_path(), code));
-            if let Some(lib) = self.library()? {
+            differences.extend(output::compare(&dir.join(format!("{}.rs", controller.name)), code));
+            if let Some(lib) = self.library(&controller.name)? {
                 differences.extend(output::compare(&dir.join("lib.rs"), &lib));
             }
         }

@@ -38,6 +38,9 @@ pub enum Error {
         /// The cause.
         source: std::io::Error,
     },
+    /// A spec file is malformed (with its line and column).
+    #[error(transparent)]
+    Spec(#[from] crate::spec::SpecError),
     /// The file template failed to produce Rust (a bug: please report it).
     #[error(transparent)]
     Template(#[from] crate::codegen::template::TemplateError),

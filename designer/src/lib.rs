@@ -16,6 +16,7 @@ pub mod pipeline;
 pub mod plant;
 pub mod reference;
 pub mod report;
+pub mod spec;
 
 pub use config::{Config, Drift, Emission};
 pub use error::Error;

@@ -60,22 +60,35 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), Error> {
     Ok(())
 }
 
-/// The orders `N` of the `orderN.rs` files in `dir`, plus `extra`, ascending.
-pub fn orders_present(dir: &Path, extra: usize) -> Result<Vec<usize>, Error> {
+/// The generated modules in `dir` plus `extra`: the orders `N` of the
+/// `orderN.rs` files, ascending, and the names of the other files this tool
+/// generated (spec designs), sorted.
+pub fn modules_present(dir: &Path, extra: &str) -> Result<(Vec<usize>, Vec<String>), Error> {
     let entries = std::fs::read_dir(dir).map_err(|source| Error::Read { path: dir.to_path_buf(), source })?;
-    let mut orders = vec![extra];
+    let mut names = vec![extra.to_string()];
     for entry in entries.flatten() {
-        let name = entry.file_name();
-        let Some(name) = name.to_str() else { continue };
-        if let Some(n) = name.strip_prefix("order").and_then(|r| r.strip_suffix(".rs")).and_then(|d| d.parse().ok())
-            && entry.path().is_file()
-        {
-            orders.push(n);
+        let path = entry.path();
+        let Some(stem) = path.file_stem().and_then(|s| s.to_str()) else { continue };
+        if path.extension().is_some_and(|e| e == "rs") && path.is_file() && stem != "lib" {
+            let ours =
+                order_of(stem).is_some() || std::fs::read_to_string(&path).is_ok_and(|text| text.contains(MARKER));
+            if ours {
+                names.push(stem.to_string());
+            }
         }
     }
+    let mut orders: Vec<usize> = names.iter().filter_map(|n| order_of(n)).collect();
     orders.sort_unstable();
     orders.dedup();
-    Ok(orders)
+    let mut others: Vec<String> = names.into_iter().filter(|n| order_of(n).is_none()).collect();
+    others.sort();
+    others.dedup();
+    Ok((orders, others))
+}
+
+/// `N` for a module called `orderN`.
+fn order_of(stem: &str) -> Option<usize> {
+    stem.strip_prefix("order").filter(|d| !d.is_empty() && d.chars().all(|c| c.is_ascii_digit()))?.parse().ok()
 }
 
 /// Whether `lib.rs` in `dir` may be (re)written: it is absent, or we made it.
@@ -141,10 +154,13 @@ mod tests {
     #[test]
     fn orders_are_found_and_sorted() {
         let dir = tempfile::tempdir().unwrap();
-        for name in ["order12.rs", "order3.rs", "lib.rs", "orderx.rs", "order4.txt"] {
+        for name in ["order12.rs", "order3.rs", "lib.rs", "orderx.rs", "order4.txt", "mine.rs"] {
             std::fs::write(dir.path().join(name), "").unwrap();
         }
-        assert_eq!(orders_present(dir.path(), 9).unwrap(), vec![3, 9, 12]);
+        std::fs::write(dir.path().join("brockett.rs"), format!("//! {MARKER}\n")).unwrap();
+        let (orders, others) = modules_present(dir.path(), "order9").unwrap();
+        assert_eq!(orders, vec![3, 9, 12]);
+        assert_eq!(others, vec!["brockett".to_string()], "only files this tool generated");
     }
 
     #[test]

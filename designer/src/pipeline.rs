@@ -45,7 +45,11 @@ pub struct FunctionCost {
 /// Everything the design step found and produced, as plain data.
 #[derive(Clone, Debug)]
 pub struct Controller {
-    /// The order `n`.
+    /// The generated module's name (`order6`, `brockett`).
+    pub name: String,
+    /// What the plant is (`the chained-form system of order 6`).
+    pub title: String,
+    /// The number of state coordinates `n`.
     pub order: usize,
     /// The proposition the design instantiates.
     pub source: String,
@@ -78,24 +82,38 @@ impl Controller {
 }
 
 /// Designs, certifies and emits the chained-form controller of order `n`.
-pub fn chained(n: usize) -> Result<Controller, TemplateError> {
+pub fn chained(n: usize) -> Result<Controller, crate::Error> {
     engine::run(move || {
         let plant = Plant::chained(n);
         let design = Design::proposition4(&plant);
         let law = ControlLaw::derive(&plant, &design);
         let certificate = Certificate::certify(&plant, &design, &law);
-        finish(&plant, &design, &law, certificate)
+        Ok(finish(&format!("order{n}"), &plant, &design, &law, certificate, true)?)
     })
 }
 
-/// Completes a certified design: formulas, errata and, when the law is a
-/// polynomial, the verified code. Runs on the symbolic thread.
+/// Designs, certifies and emits the system of a spec file.
+pub fn from_spec(spec: crate::spec::Spec) -> Result<Controller, crate::Error> {
+    engine::run(move || {
+        let (plant, design) = spec.build()?;
+        let law = ControlLaw::derive(&plant, &design);
+        let certificate = Certificate::certify(&plant, &design, &law);
+        Ok(finish(spec.name(), &plant, &design, &law, certificate, false)?)
+    })
+}
+
+/// Completes a certified design: formulas, the comparison with the printed
+/// paper (`compare_with_paper`, for the chained form) and, when every
+/// condition holds, the verified code. Runs on the symbolic thread.
 pub fn finish(
+    name: &str,
     plant: &Plant,
     design: &Design,
     law: &ControlLaw,
     certificate: Certificate,
+    compare_with_paper: bool,
 ) -> Result<Controller, TemplateError> {
+    let name = name.to_string();
     let mut checks = certificate.checks;
     let order = plant.n();
     let source = design.source.clone();
@@ -103,6 +121,8 @@ pub fn finish(
         let summary = summary(plant, design);
         let parameters = plant.ring.parameters().to_vec();
         return Ok(Controller {
+            name,
+            title: plant.title.clone(),
             order,
             source,
             checks,
@@ -133,11 +153,11 @@ pub fn finish(
             .zero
             .iter()
             .zip(&derived.zero_dynamics)
-            .map(|(&i, p)| (format!("ẋ{}", i + 1), pretty(p)))
+            .map(|(&i, p)| (ring.dot(i), pretty(p)))
             .collect(),
         dissipation: pretty(&derived.dissipation),
     };
-    let errata = paper::errata(plant, design, &derived);
+    let errata = if compare_with_paper { paper::errata(plant, design, &derived) } else { Vec::new() };
 
     let s = (0..plant.n()).map(|i| (0..plant.m()).map(|j| plant.s.get(i, j).clone()).collect()).collect();
     let law_polys = Law {
@@ -208,7 +228,8 @@ pub fn finish(
     };
     let summary = summary(plant, design);
     let parameters = plant.ring.parameters().to_vec();
-    Ok(Controller { order, source, checks, formulas, errata, parameters, summary, code, costs })
+    let title = plant.title.clone();
+    Ok(Controller { name, title, order, source, checks, formulas, errata, parameters, summary, code, costs })
 }
 
 /// The plant and the design in a few lines.
@@ -239,7 +260,7 @@ fn summary(plant: &Plant, design: &Design) -> Vec<(String, String)> {
                     if e.is_one() { format!("u{}", j + 1) } else { format!("{}·u{}", pretty(e), j + 1) }
                 })
                 .collect();
-            format!("ẋ{} = {}", i + 1, if terms.is_empty() { "0".into() } else { terms.join(" + ") })
+            format!("{} = {}", plant.ring.dot(i), if terms.is_empty() { "0".into() } else { terms.join(" + ") })
         })
         .collect();
     let plant_line = if s_rows.len() <= 6 {
@@ -247,8 +268,19 @@ fn summary(plant: &Plant, design: &Design) -> Vec<(String, String)> {
     } else {
         format!("{}, …, {}", s_rows[..4].join(", "), s_rows[s_rows.len() - 1])
     };
+    let columns: Vec<String> = (0..plant.a.cols())
+        .map(|j| {
+            let entries: Vec<String> = (0..plant.n()).map(|i| pretty(plant.a.get(i, j))).collect();
+            format!("({})", entries.join(", "))
+        })
+        .collect();
+    let a_line = match columns.len() {
+        k if k <= 4 => format!("columns {}", columns.join(", ")),
+        k => format!("columns {}, … ({k} columns)", columns[..3].join(", ")),
+    };
     vec![
         ("plant".into(), plant_line),
+        ("A(x)".into(), a_line),
         ("partition".into(), format!("x_ℓ = ({}), x_0 = ({})", names(ell), names(zero))),
         (
             "energies".into(),

@@ -190,3 +190,33 @@ fn outputs_are_byte_identical_across_runs() {
         assert_eq!(std::fs::read(a.path().join(f)).unwrap(), std::fs::read(b.path().join(f)).unwrap(), "{f}");
     }
 }
+
+#[test]
+fn spec_files_exit_0_when_certified_1_when_wrong_and_2_when_malformed() {
+    let specs = Path::new(env!("CARGO_MANIFEST_DIR")).join("specs");
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    let o = designer(&["--spec", specs.join("brockett.toml").to_str().unwrap(), "--out-dir", out]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stdout(&o).contains("EPD IDA-PBC design for the Brockett integrator"));
+    assert!(dir.path().join("brockett.rs").exists());
+    let lib = std::fs::read_to_string(dir.path().join("lib.rs")).unwrap();
+    assert!(lib.contains("pub mod brockett;") && !lib.contains("$callback ! (3, brockett)"), "{lib}");
+
+    let o = designer(&["--spec", specs.join("brockett-wrong.toml").to_str().unwrap(), "--out-dir", out]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("error: C1.matching FAILS"), "{}", stderr(&o));
+    assert!(!dir.path().join("brockett_wrong.rs").exists(), "no code for a failing certificate");
+
+    let bad = dir.path().join("bad.toml");
+    std::fs::write(&bad, "name = \"x1\"\nstate = [\"a\"]\n").unwrap();
+    let o = designer(&["--spec", bad.to_str().unwrap(), "--out-dir", out]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = stderr(&o);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("bad.toml:") && err.contains("missing field"), "{err}");
+
+    let o = designer(&["--order", "3", "--spec", bad.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("cannot be used with"));
+}

@@ -23,6 +23,10 @@ pub mod order6;
 pub mod order7;
 #[rustfmt::skip]
 pub mod order8;
+#[rustfmt::skip]
+pub mod brockett;
+#[rustfmt::skip]
+pub mod scaled_integrator;
 /// The orders compiled into this crate, ascending.
 #[rustfmt::skip]
 pub const ORDERS: &[usize] = &[3, 4, 5, 6, 7, 8];

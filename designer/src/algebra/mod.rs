@@ -146,6 +146,12 @@ impl Ring {
         }
     }
 
+    /// The time derivative of state coordinate `i` in the paper's notation
+    /// (`ẋ3`, `ż1`): a dot over the first letter.
+    pub fn dot(&self, i: usize) -> String {
+        dotted(&self.names[i])
+    }
+
     /// All variable names in order.
     pub fn names(&self) -> &[String] {
         &self.names
@@ -256,6 +262,24 @@ pub fn scale(a: &Poly, c: &Rational) -> Poly {
 /// The value of `p` at an exact rational point (one value per ring variable).
 pub fn eval(p: &Poly, point: &[Rational]) -> Rational {
     p.replace_all(point)
+}
+
+/// `name` with a dot over its first letter (`x3` → `ẋ3`).
+pub fn dotted(name: &str) -> String {
+    let mut chars = name.chars();
+    let Some(first) = chars.next() else { return String::new() };
+    let rest: String = chars.collect();
+    let precomposed = match first {
+        'x' => Some('ẋ'),
+        'y' => Some('ẏ'),
+        'z' => Some('ż'),
+        'w' => Some('ẇ'),
+        _ => None,
+    };
+    match precomposed {
+        Some(c) => format!("{c}{rest}"),
+        None => format!("{first}\u{307}{rest}"),
+    }
 }
 
 /// `base` raised to `exp`, with a superscript exponent (`x2²`, `γ`).

@@ -44,7 +44,7 @@ pub fn checks(plant: &Plant, design: &Design, derived: Option<&Derived>, earlier
     let hs = design.shifted_energy();
     let pretty = |p: &Poly| crate::codegen::pretty(&plant.ring, &hs, p);
     let claims = &design.claims;
-    let zero_names: Vec<String> = plant.partition.zero.iter().map(|&i| format!("ẋ{}", i + 1)).collect();
+    let zero_names: Vec<String> = plant.partition.zero.iter().map(|&i| plant.ring.dot(i)).collect();
     let hs_rate = match &claims.shifted_energy_rate {
         Some(c) => format!("Ḣs = {}", pretty(c)),
         None => "Ḣs = −∇H_ℓᵀ R_ℓ ∇H_ℓ".to_string(),
@@ -71,6 +71,7 @@ pub fn checks(plant: &Plant, design: &Design, derived: Option<&Derived>, earlier
     let Some(d) = derived else {
         return builders
             .into_iter()
+            .filter(|b| b.id != "identity.dissipation" || claims.dissipation.is_some())
             .map(|b| b.not_proven("the closed loop does not match the target system, so ẋ is not known exactly"))
             .collect();
     };

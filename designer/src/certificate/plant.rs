@@ -3,8 +3,8 @@
 
 use symbolica::domains::rational::Rational;
 
+use super::Check;
 use super::sign::constant_rank;
-use super::{Check, Verdict};
 use crate::algebra::PolyMatrix;
 use crate::plant::Plant;
 
@@ -17,30 +17,49 @@ pub fn annihilator(plant: &Plant) -> Check {
         .zero_residuals(residuals, format!("all {}×{} entries of AᵀS expand to 0", product.rows(), product.cols()))
 }
 
-/// `rank S(x) = m` and `rank A(x) = n − m` for every `x`, shown by rows that
-/// are constant and already have full rank.
+/// `rank S(x) = m` and `rank A(x) = n − m` for every `x`: shown by rows that
+/// are constant and already have full rank, or else by a square minor whose
+/// determinant is proven never to vanish (positive or negative everywhere).
 pub fn full_rank(plant: &Plant) -> Check {
     let builder = Check::new(
         "plant.rank",
         "eqs. (model_mech), (constraint)",
         format!("rank S(x) = {} and rank A(x) = {} for all x", plant.m(), plant.n() - plant.m()),
     );
-    let s = constant_rows_rank(&plant.s);
-    let a = constant_rows_rank(&plant.a);
-    let detail = format!(
-        "the constant rows of S have rank {s} = m, the constant rows of A have rank {a} = n − m, so no x lowers either rank"
-    );
-    if s == plant.m() && a == plant.n() - plant.m() {
-        builder.holds(detail)
-    } else {
-        let mut check = builder.not_proven(format!(
-            "the constant rows of S have rank {s} (need {}) and of A rank {a} (need {}); rank elsewhere is not examined",
-            plant.m(),
-            plant.n() - plant.m()
-        ));
-        check.verdict = Verdict::NotProven;
-        check
+    let mut proofs = Vec::new();
+    for (name, m) in [("S", &plant.s), ("A", &plant.a)] {
+        match full_column_rank(m, &plant.ring) {
+            Ok(proof) => proofs.push(format!("{name}: {proof}")),
+            Err(why) => return builder.not_proven(format!("{name}: {why}")),
+        }
     }
+    builder.holds(proofs.join("; "))
+}
+
+fn full_column_rank(m: &PolyMatrix, ring: &crate::algebra::Ring) -> Result<String, String> {
+    let k = m.cols();
+    let r = constant_rows_rank(m);
+    if r == k {
+        return Ok(format!("its constant rows have rank {k}, so no x lowers it"));
+    }
+    if k <= 4 {
+        let cols: Vec<usize> = (0..k).collect();
+        for rows in crate::spec::combinations(m.rows(), k).take(2_000) {
+            let det = m.submatrix(&rows, &cols).determinant();
+            for (sign, d) in [("positive", det.clone()), ("negative", crate::algebra::neg(&det))] {
+                if let super::sign::Sign::Nonnegative(_) = super::sign::positive(&d, ring) {
+                    let names: Vec<String> = rows.iter().map(|i| (i + 1).to_string()).collect();
+                    return Ok(format!(
+                        "the minor of rows {} has determinant {det}, {sign} everywhere",
+                        names.join(", ")
+                    ));
+                }
+            }
+        }
+    }
+    Err(format!(
+        "its constant rows have rank {r} < {k}, and no {k}×{k} minor was proven to vanish nowhere; the rank is not proven"
+    ))
 }
 
 /// The rank of the submatrix formed by the rows whose entries are all constant.

@@ -139,7 +139,7 @@ impl Lowering {
         let (_, reduced) = direct.quot_rem(&self.hs_relation, false);
         let chosen = if !reduced.contains(self.hs_var) {
             direct
-        } else if self.prefer_named && reduced.nterms() <= direct.nterms() {
+        } else if self.prefer_named && reduced.nterms() < direct.nterms() {
             reduced
         } else if direct.nterms() > 4 * self.hs.nterms() && 2 * reduced.nterms() < direct.nterms() {
             // Far shorter once written in Hs (Q, V): skip costing the expansion.
@@ -216,9 +216,10 @@ pub fn lower(law: &Law) -> Emitted {
     let q = l.place(&law.dissipation);
 
     let functions = vec![
-        function("control", "The control law `u = u_ES + u_EPD` (eq. (u)).", true, Shape::Array(m), u),
-        function("energy_shaping", "The energy-shaping part `u_ES` of the law.", false, Shape::Array(m), es),
+        function(&law.ring, "control", "The control law `u = u_ES + u_EPD` (eq. (u)).", true, Shape::Array(m), u),
+        function(&law.ring, "energy_shaping", "The energy-shaping part `u_ES` of the law.", false, Shape::Array(m), es),
         function(
+            &law.ring,
             "pumping_damping",
             "The energy pumping-and-damping part `u_EPD` of the law.",
             true,
@@ -227,12 +228,34 @@ pub fn lower(law: &Law) -> Emitted {
         ),
         Function {
             inputs_from: Some("control"),
-            ..function("closed_loop", "The closed-loop vector field `ẋ = S(x)·u(x)`.", true, Shape::State, xdot)
+            ..function(
+                &law.ring,
+                "closed_loop",
+                "The closed-loop vector field `ẋ = S(x)·u(x)`.",
+                true,
+                Shape::State,
+                xdot,
+            )
         },
-        function("partial_energy", "The energy `H_ℓ(x_ℓ)` regulated to `β`.", false, Shape::Scalar, vec![h_ell]),
-        function("total_energy", "The total energy `H = H_ℓ + H_0`.", false, Shape::Scalar, vec![h]),
-        function("lyapunov", "The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)).", true, Shape::Scalar, vec![v]),
         function(
+            &law.ring,
+            "partial_energy",
+            "The energy `H_ℓ(x_ℓ)` regulated to `β`.",
+            false,
+            Shape::Scalar,
+            vec![h_ell],
+        ),
+        function(&law.ring, "total_energy", "The total energy `H = H_ℓ + H_0`.", false, Shape::Scalar, vec![h]),
+        function(
+            &law.ring,
+            "lyapunov",
+            "The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)).",
+            true,
+            Shape::Scalar,
+            vec![v],
+        ),
+        function(
+            &law.ring,
             "dissipation",
             "The dissipation `Q`, with `dV/dt = −Q ≤ 0` along the closed loop (eq. (dotv)).",
             true,
@@ -272,11 +295,18 @@ pub fn lower(law: &Law) -> Emitted {
     Emitted { program: l.program(functions), vars, meaning, expected }
 }
 
-fn function(name: &'static str, summary: &str, takes_params: bool, shape: Shape, outputs: Vec<usize>) -> Function {
+fn function(
+    ring: &Ring,
+    name: &'static str,
+    summary: &str,
+    takes_params: bool,
+    shape: Shape,
+    outputs: Vec<usize>,
+) -> Function {
     let output_names = match shape {
         Shape::Scalar => vec![name.to_string()],
         Shape::Array(_) => (1..=outputs.len()).map(|k| format!("u{k}")).collect(),
-        Shape::State => (1..=outputs.len()).map(|k| format!("ẋ{k}")).collect(),
+        Shape::State => (0..outputs.len()).map(|i| ring.dot(i)).collect(),
     };
     Function { name, doc: vec![summary.to_string()], takes_params, shape, outputs, output_names, inputs_from: None }
 }

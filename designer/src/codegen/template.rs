@@ -91,9 +91,11 @@ pub fn controller(ctx: &ControllerContext) -> Result<String, TemplateError> {
     render("controller.rs.tera", CONTROLLER, &context)
 }
 
-/// Renders, parses and formats the `lib.rs` that declares `orders`.
-pub fn library(orders: &[usize]) -> Result<String, TemplateError> {
+/// Renders, parses and formats the `lib.rs` that declares the chained-form
+/// `orders` and the `others` (spec designs).
+pub fn library(orders: &[usize], others: &[String]) -> Result<String, TemplateError> {
     let mut context = Context::new();
     context.insert("orders", orders);
+    context.insert("others", others);
     render("lib.rs.tera", LIBRARY, &context)
 }

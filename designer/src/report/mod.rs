@@ -11,7 +11,7 @@ use crate::pipeline::Controller;
 pub fn text(c: &Controller) -> String {
     let mut out = String::new();
     let w = &mut out;
-    let _ = writeln!(w, "EPD IDA-PBC design for the chained form of order {} ({})", c.order, c.source);
+    let _ = writeln!(w, "EPD IDA-PBC design for {} ({})", c.title, c.source);
     let _ = writeln!(w);
     let width = c.summary.iter().map(|(k, _)| k.chars().count()).max().unwrap_or(0);
     for (key, value) in &c.summary {

@@ -1,0 +1,260 @@
+//! Spec files: any polynomial driftless system `ẋ = S(x)u` with a partition and
+//! a choice of `H, J, R` (Proposition 1 and Remark 1), written in TOML.
+//!
+//! [`load`] reads and checks everything that needs no algebra (names, sizes,
+//! the partition) and points at the offending field by line and column;
+//! [`Spec::build`] (on the symbolic thread) turns the expressions into exact
+//! polynomials — unknown symbols, non-polynomial expressions and a `J` that is
+//! not skew are reported there, at their field — and yields the
+//! [`Plant`](crate::plant::Plant) and [`Design`](crate::design::Design) that
+//! the chained form would give, so everything after (certificate, code) is the
+//! same machinery.
+
+mod annihilator;
+pub use annihilator::combinations;
+mod build;
+mod error;
+pub mod file;
+
+use std::path::{Path, PathBuf};
+
+pub use error::SpecError;
+use file::SpecFile;
+
+/// A spec file that has passed the checks that need no algebra.
+#[derive(Debug)]
+pub struct Spec {
+    /// Where it was read from.
+    pub path: PathBuf,
+    /// Its text (for locating errors).
+    pub source: String,
+    /// The parsed file.
+    pub file: SpecFile,
+}
+
+/// Names the generated code uses for itself, or that Symbolica reads as a
+/// built-in constant or function.
+const RESERVED: &[&str] = &[
+    // Rust keywords
+    "as", "async", "await", "break", "const", "continue", "crate", "dyn", "else", "enum", "extern", "false", "fn",
+    "for", "gen", "if", "impl", "in", "let", "loop", "match", "mod", "move", "mut", "pub", "ref", "return", "self",
+    "static", "struct", "super", "trait", "true", "try", "type", "unsafe", "use", "where", "while", "abstract",
+    "become", "box", "do", "final", "macro", "override", "priv", "typeof", "unsized", "virtual", "yield", "union",
+    // names of the generated code
+    "x", "p", "hs", "Hs", "Params", "ORDER", "single", "core", "std", // Symbolica built-ins
+    "e", "i", "pi", "exp", "log", "sin", "cos", "sqrt", "der", "coeff", "conj",
+];
+
+fn is_identifier(s: &str) -> bool {
+    let mut chars = s.chars();
+    matches!(chars.next(), Some(c) if c.is_ascii_alphabetic()) && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
+/// `t0`, `u1`, …: temporaries and inputs of the generated code.
+fn is_generated_name(s: &str) -> bool {
+    let digits = |rest: &str| !rest.is_empty() && rest.chars().all(|c| c.is_ascii_digit());
+    s.strip_prefix('t').is_some_and(digits) || s.strip_prefix('u').is_some_and(digits)
+}
+
+impl Spec {
+    fn error(&self, span: Option<std::ops::Range<usize>>, field: &str, message: impl Into<String>) -> SpecError {
+        SpecError::at(&self.path, &self.source, span, field, message)
+    }
+
+    /// The generated module's name.
+    pub fn name(&self) -> &str {
+        self.file.name.get_ref()
+    }
+}
+
+/// Reads `path` and checks names, sizes and the partition.
+pub fn load(path: &Path) -> Result<Spec, SpecError> {
+    let source = std::fs::read_to_string(path).map_err(|e| SpecError {
+        path: path.to_path_buf(),
+        at: None,
+        field: String::new(),
+        message: format!("cannot read the spec file ({e})"),
+    })?;
+    parse(path, source)
+}
+
+/// Checks a spec given as text (`path` only names it in errors).
+pub fn parse(path: &Path, source: String) -> Result<Spec, SpecError> {
+    let file: SpecFile = match toml::from_str(&source) {
+        Ok(f) => f,
+        Err(e) => return Err(SpecError::at(path, &source, e.span(), "", e.message().to_string())),
+    };
+    let spec = Spec { path: path.to_path_buf(), source, file };
+    check(&spec)?;
+    Ok(spec)
+}
+
+fn check(spec: &Spec) -> Result<(), SpecError> {
+    let f = &spec.file;
+    let name = f.name.get_ref();
+    if !is_identifier(name) || name != &name.to_ascii_lowercase() || name == "lib" || RESERVED.contains(&name.as_str())
+    {
+        return Err(spec.error(
+            Some(f.name.span()),
+            "name",
+            format!("`{name}` is not a lowercase Rust identifier usable as a module name"),
+        ));
+    }
+    let states = f.state.get_ref();
+    if states.len() < 2 {
+        return Err(spec.error(Some(f.state.span()), "state", "needs at least two state coordinates"));
+    }
+    let mut seen: Vec<&str> = Vec::new();
+    let mut names = states.iter().map(|s| (s, "state")).collect::<Vec<_>>();
+    names.extend(f.parameters.iter().map(|p| (&p.name, "parameter.name")));
+    for (s, field) in names {
+        let n = s.get_ref().as_str();
+        if !is_identifier(n) || RESERVED.contains(&n) || is_generated_name(n) {
+            return Err(spec.error(
+                Some(s.span()),
+                field,
+                format!("`{n}` is not usable as a name (a Rust identifier, not reserved)"),
+            ));
+        }
+        if seen.contains(&n) {
+            return Err(spec.error(Some(s.span()), field, format!("`{n}` is declared twice")));
+        }
+        seen.push(n);
+    }
+    for p in &f.parameters {
+        let sign = p.sign.get_ref().split_whitespace().collect::<String>();
+        if sign != ">0" && sign != ">=0" {
+            return Err(spec.error(
+                Some(p.sign.span()),
+                "parameter.sign",
+                format!("`{}` must be \"> 0\" or \">= 0\"", p.sign.get_ref()),
+            ));
+        }
+    }
+    let n = states.len();
+    let s = f.plant.s.get_ref();
+    let m = s.first().map_or(0, Vec::len);
+    if s.len() != n || m == 0 || m >= n || s.iter().any(|row| row.len() != m) {
+        return Err(spec.error(
+            Some(f.plant.s.span()),
+            "plant.S",
+            format!("S must be {n} × m with 1 ≤ m < {n} (one row per state, the same number of columns in every row)"),
+        ));
+    }
+    if let Some(a) = &f.plant.a {
+        let rows = a.get_ref();
+        if rows.len() != n || rows.iter().any(|r| r.len() != n - m) {
+            return Err(spec.error(Some(a.span()), "plant.A", format!("A must be {n} × {} (n × (n − m))", n - m)));
+        }
+    }
+    let index = |list: &toml::Spanned<Vec<toml::Spanned<String>>>, field: &str| -> Result<Vec<usize>, SpecError> {
+        list.get_ref()
+            .iter()
+            .map(|v| {
+                states.iter().position(|s| s.get_ref() == v.get_ref()).ok_or_else(|| {
+                    spec.error(Some(v.span()), field, format!("`{}` is not a state coordinate", v.get_ref()))
+                })
+            })
+            .collect()
+    };
+    let ell = index(&f.partition.ell, "partition.ell")?;
+    let zero = index(&f.partition.zero, "partition.zero")?;
+    let partition = crate::plant::Partition { ell: ell.clone(), zero: zero.clone() };
+    if ell.is_empty() || zero.is_empty() || !partition.is_permutation_of(n) {
+        return Err(spec.error(
+            Some(f.partition.ell.span()),
+            "partition",
+            "ell and zero must be non-empty and together list every state coordinate exactly once (a permutation)",
+        ));
+    }
+    let d = &f.design;
+    for (m, field, size) in [
+        (&d.j_ell, "design.J_ell", ell.len()),
+        (&d.r_ell, "design.R_ell", ell.len()),
+        (&d.j_zero, "design.J_zero", zero.len()),
+        (&d.r_zero, "design.R_zero", zero.len()),
+    ] {
+        let rows = m.get_ref();
+        if rows.len() != size || rows.iter().any(|r| r.len() != size) {
+            return Err(spec.error(
+                Some(m.span()),
+                field,
+                format!("must be {size} × {size}, like the partition it acts on"),
+            ));
+        }
+    }
+    if let Some(law) = &d.law
+        && law.get_ref() != "polynomial"
+        && law.get_ref() != "rational"
+    {
+        return Err(spec.error(Some(law.span()), "design.law", "must be \"polynomial\" or \"rational\""));
+    }
+    let c = &f.claims;
+    for (list, field, size) in [
+        (&c.energy_shaping, "claims.energy_shaping", m),
+        (&c.pumping_damping, "claims.pumping_damping", m),
+        (&c.zero_dynamics, "claims.zero_dynamics", zero.len()),
+    ] {
+        if let Some(list) = list
+            && list.get_ref().len() != size
+        {
+            return Err(spec.error(Some(list.span()), field, format!("needs {size} entries")));
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const GOOD: &str = r#"
+name = "toy"
+state = ["a", "b", "c"]
+[[parameter]]
+name = "gamma"
+sign = "> 0"
+[plant]
+S = [["1", "0"], ["0", "1"], ["b", "0"]]
+[partition]
+ell = ["a", "b"]
+zero = ["c"]
+[design]
+H_ell = "(a^2 + b^2)/2"
+H_zero = "c^2/2"
+target = "0"
+J_ell = [["0", "-c"], ["c", "0"]]
+R_ell = [["0", "0"], ["0", "gamma*Hs"]]
+J_zero = [["0"]]
+R_zero = [["b^2"]]
+"#;
+
+    fn err(text: &str) -> String {
+        parse(Path::new("t.toml"), text.to_string()).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn a_good_spec_passes_the_textual_checks() {
+        let spec = parse(Path::new("t.toml"), GOOD.to_string()).unwrap();
+        assert_eq!(spec.name(), "toy");
+    }
+
+    #[test]
+    fn textual_errors_point_at_the_field() {
+        let e = err(&GOOD.replace("zero = [\"c\"]", "zero = [\"b\"]"));
+        assert!(e.starts_with("t.toml:10:7: partition: "), "{e}");
+        let e = err(&GOOD.replace("[\"b\", \"0\"]]", "[\"b\"]]"));
+        assert!(e.contains("plant.S") && e.contains("3 × m"), "{e}");
+        let e = err(&GOOD.replace("R_zero = [[\"b^2\"]]", "R_zero = [[\"b^2\", \"0\"]]"));
+        assert!(e.contains("design.R_zero") && e.contains("1 × 1"), "{e}");
+        let e = err(&GOOD.replace("\"> 0\"", "\"< 0\""));
+        assert!(e.contains("parameter.sign"), "{e}");
+        let e = err(&GOOD.replace("state = [\"a\", \"b\", \"c\"]", "state = [\"a\", \"b\", \"fn\"]"));
+        assert!(e.contains("`fn` is not usable"), "{e}");
+        let e = err(&GOOD.replace("zero = [\"c\"]", "zero = [\"q\"]"));
+        assert!(e.contains("`q` is not a state coordinate"), "{e}");
+        let e = err(&format!("{GOOD}\nbogus = 1\n"));
+        assert!(e.contains("unknown field `bogus`"), "{e}");
+        assert_eq!(e.lines().count(), 1);
+    }
+}
