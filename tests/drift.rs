@@ -21,7 +21,11 @@ fn checked_in_controllers_are_identical_to_a_fresh_design() {
 fn checked_in_spec_controllers_are_identical_to_a_fresh_design() {
     let scratch = tempfile::tempdir().unwrap();
     let specs = acceptance::workspace().join("designer").join("specs");
-    for (spec, module) in [("brockett.toml", "brockett"), ("scaled-integrator.toml", "scaled_integrator")] {
+    for (spec, module) in [
+        ("brockett.toml", "brockett"),
+        ("brockett-remark.toml", "brockett_remark"),
+        ("scaled-integrator.toml", "scaled_integrator"),
+    ] {
         let emission = designer::Config::from_spec(specs.join(spec)).out_dir(scratch.path()).emit().expect("emit");
         assert!(emission.controller.holds(), "{spec}");
         let fresh = std::fs::read(scratch.path().join(format!("{module}.rs"))).unwrap();

@@ -159,19 +159,31 @@ pub fn finish(
     };
     let errata = if compare_with_paper { paper::errata(plant, design, &derived) } else { Vec::new() };
 
-    let s = (0..plant.n()).map(|i| (0..plant.m()).map(|j| plant.s.get(i, j).clone()).collect()).collect();
+    // The code takes the plant's own coordinates: with a change of coordinates
+    // every polynomial is pulled back, p(φ(z)), and S is the plant's S_z.
+    let coordinates = plant.coordinates.as_ref();
+    let to_code = |p: &crate::algebra::Poly| coordinates.map_or_else(|| p.clone(), |c| c.pull_back(p));
+    let fractions_to_code =
+        |fs: &[codegen::Fraction]| fs.iter().map(|(n, d)| (to_code(n), to_code(d))).collect::<Vec<_>>();
+    let s_code = coordinates.map_or(&plant.s, |c| &c.s_original);
+    let s = (0..s_code.rows()).map(|i| (0..s_code.cols()).map(|j| s_code.get(i, j).clone()).collect()).collect();
+    let u_code = fractions_to_code(&u);
+    let xdot = match coordinates {
+        None => derived.xdot.clone(),
+        Some(c) => c.s_original.mul_vec(&u_code.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>()),
+    };
     let law_polys = Law {
-        ring: ring.clone(),
+        ring: coordinates.map_or_else(|| ring.clone(), |c| c.original.clone()),
         s,
-        u,
-        energy_shaping: es,
-        pumping_damping: epd,
-        shifted_energy: hs.clone(),
-        partial_energy: design.h_ell.clone(),
-        total_energy: design.total_energy(),
-        lyapunov: design.lyapunov(),
-        dissipation: derived.dissipation.clone(),
-        xdot: derived.xdot.clone(),
+        u: u_code,
+        energy_shaping: fractions_to_code(&es),
+        pumping_damping: fractions_to_code(&epd),
+        shifted_energy: to_code(&hs),
+        partial_energy: to_code(&design.h_ell),
+        total_energy: to_code(&design.total_energy()),
+        lyapunov: to_code(&design.lyapunov()),
+        dissipation: to_code(&derived.dissipation),
+        xdot,
     };
     let mut emitted = codegen::lower(&law_polys);
     checks.push(faithfulness(&emitted.verify()));
@@ -212,6 +224,7 @@ pub fn finish(
             source: source.clone(),
             plant: line("plant").replace(", ", "`, `"),
             partition: line("partition"),
+            coordinates: line("coordinates"),
             parameters: ring
                 .parameters()
                 .iter()
@@ -251,23 +264,48 @@ fn summary(plant: &Plant, design: &Design) -> Vec<(String, String)> {
         }
     };
     let (ell, zero) = (&plant.partition.ell, &plant.partition.zero);
-    let s_rows: Vec<String> = (0..plant.n())
-        .map(|i| {
-            let terms: Vec<String> = (0..plant.m())
-                .filter(|&j| !plant.s.get(i, j).is_zero())
-                .map(|j| {
-                    let e = plant.s.get(i, j);
-                    if e.is_one() { format!("u{}", j + 1) } else { format!("{}·u{}", pretty(e), j + 1) }
-                })
-                .collect();
-            format!("{} = {}", plant.ring.dot(i), if terms.is_empty() { "0".into() } else { terms.join(" + ") })
-        })
-        .collect();
-    let plant_line = if s_rows.len() <= 6 {
-        s_rows.join(", ")
-    } else {
-        format!("{}, …, {}", s_rows[..4].join(", "), s_rows[s_rows.len() - 1])
+    // ẋ = S(x)u, one row per coordinate, in the given ring and its notation.
+    let equations = |ring: &crate::algebra::Ring, s: &crate::algebra::PolyMatrix| {
+        let rows: Vec<String> = (0..s.rows())
+            .map(|i| {
+                let terms: Vec<String> = (0..s.cols())
+                    .filter(|&j| !s.get(i, j).is_zero())
+                    .map(|j| {
+                        let e = s.get(i, j);
+                        let shown = codegen::pretty_expanded(ring, e);
+                        if e.is_one() { format!("u{}", j + 1) } else { format!("{shown}·u{}", j + 1) }
+                    })
+                    .collect();
+                format!("{} = {}", ring.dot(i), if terms.is_empty() { "0".into() } else { terms.join(" + ") })
+            })
+            .collect();
+        if rows.len() <= 6 {
+            rows.join(", ")
+        } else {
+            format!("{}, …, {}", rows[..4].join(", "), rows[rows.len() - 1])
+        }
     };
+    let mut lines: Vec<(String, String)> = Vec::new();
+    match &plant.coordinates {
+        None => lines.push(("plant".into(), equations(&plant.ring, &plant.s))),
+        Some(c) => {
+            let list = |ring: &crate::algebra::Ring, ps: &[crate::algebra::Poly]| {
+                ps[..plant.n()].iter().map(|p| codegen::pretty_expanded(ring, p)).collect::<Vec<_>>().join(", ")
+            };
+            lines.push(("plant".into(), equations(&c.original, &c.s_original)));
+            lines.push((
+                "coordinates".into(),
+                format!(
+                    "({}) = φ({}) = ({}), inverse ({})",
+                    names(&(0..plant.n()).collect::<Vec<_>>()),
+                    (0..plant.n()).map(|i| c.original.name(i).to_string()).collect::<Vec<_>>().join(", "),
+                    list(&c.original, &c.to_design),
+                    list(&plant.ring, &c.to_original)
+                ),
+            ));
+            lines.push(("plant in x".into(), equations(&plant.ring, &plant.s)));
+        }
+    }
     let columns: Vec<String> = (0..plant.a.cols())
         .map(|j| {
             let entries: Vec<String> = (0..plant.n()).map(|i| pretty(plant.a.get(i, j))).collect();
@@ -278,8 +316,7 @@ fn summary(plant: &Plant, design: &Design) -> Vec<(String, String)> {
         k if k <= 4 => format!("columns {}", columns.join(", ")),
         k => format!("columns {}, … ({k} columns)", columns[..3].join(", ")),
     };
-    vec![
-        ("plant".into(), plant_line),
+    lines.extend([
         ("A(x)".into(), a_line),
         ("partition".into(), format!("x_ℓ = ({}), x_0 = ({})", names(ell), names(zero))),
         (
@@ -296,7 +333,8 @@ fn summary(plant: &Plant, design: &Design) -> Vec<(String, String)> {
             "J_0, R_0".into(),
             format!("{}; {}", entries("J_0", &design.j_zero, zero), entries("R_0", &design.r_zero, zero)),
         ),
-    ]
+    ]);
+    lines
 }
 
 fn function_doc(program: &codegen::program::Program, f: &codegen::program::Function, cost: OpCount) -> Vec<String> {

@@ -2,7 +2,7 @@
 //! constraint matrix `A(x)` with `Aᵀ(x) ẋ = 0` (eq. (constraint)), and the state
 //! partition `x = (x_ℓ, x_0)` of eq. (parsta).
 
-use crate::algebra::{PolyMatrix, Ring, neg};
+use crate::algebra::{Poly, PolyMatrix, Ring, neg};
 
 /// The state partition `(x_ℓ, x_0) = P x` of eq. (parsta) and Remark 1, as the
 /// indices of the state coordinates (0-based) that make up each part.
@@ -51,6 +51,40 @@ pub struct Plant {
     pub a: PolyMatrix,
     /// The state partition.
     pub partition: Partition,
+    /// When the plant was given in other coordinates: the change of
+    /// coordinates (the design and certificate live in `ring`'s coordinates,
+    /// the emitted code in the plant's own).
+    pub coordinates: Option<Coordinates>,
+}
+
+/// A polynomial change of coordinates `x = φ(z)` with polynomial inverse
+/// `z = φ⁻¹(x)` (e.g. the paper's last remark, `z ↦ (z1, z2, (z1·z2 − z3)/2)`
+/// taking the Brockett integrator to the nonholonomic integrator). The plant
+/// `ż = S_z(z)u` becomes `ẋ = Dφ(z)·S_z(z)u` with `z = φ⁻¹(x)`.
+#[derive(Clone, Debug)]
+pub struct Coordinates {
+    /// The plant's own coordinates `z` (and the parameters).
+    pub original: Ring,
+    /// `S_z(z)` in the plant's own coordinates.
+    pub s_original: PolyMatrix,
+    /// `φ(z)`: the design coordinates in terms of the original ones, followed by
+    /// the parameters mapped to themselves.
+    pub to_design: Vec<Poly>,
+    /// `φ⁻¹(x)`: the original coordinates in terms of the design ones, followed
+    /// by the parameters mapped to themselves.
+    pub to_original: Vec<Poly>,
+}
+
+impl Coordinates {
+    /// `p(φ(z))`: a polynomial of the design coordinates, in the original ones.
+    pub fn pull_back(&self, p: &Poly) -> Poly {
+        crate::algebra::compose(p, &self.to_design)
+    }
+
+    /// `p(φ⁻¹(x))`: a polynomial of the original coordinates, in the design ones.
+    pub fn push_forward(&self, p: &Poly) -> Poly {
+        crate::algebra::compose(p, &self.to_original)
+    }
 }
 
 impl Plant {
@@ -74,7 +108,14 @@ impl Plant {
             a.set(0, column, ring.x(k - 1));
             a.set(k - 1, column, neg(&one));
         }
-        Plant { title: format!("the chained-form system of order {n}"), partition: Partition::chained(n), ring, s, a }
+        Plant {
+            title: format!("the chained-form system of order {n}"),
+            partition: Partition::chained(n),
+            ring,
+            s,
+            a,
+            coordinates: None,
+        }
     }
 
     /// The order `n` (number of state coordinates).

@@ -60,6 +60,28 @@ fn rational_law_is_emitted_with_a_denominator_proven_positive() {
     assert!(c.code.unwrap().contains("/ (t0 + 1.0)"));
 }
 
+#[test]
+fn change_of_coordinates_is_certified_and_the_code_takes_the_plants_state() {
+    let c = Config::from_spec(spec("brockett-remark.toml")).design().unwrap();
+    assert!(c.holds(), "{:?}", c.failures().collect::<Vec<_>>());
+    let inverse = c.checks.iter().find(|k| k.id == "plant.coordinates").expect("the coordinates are checked");
+    assert_eq!(inverse.verdict, Verdict::Holds);
+    let plant_in_x = c.summary.iter().find(|(k, _)| k == "plant in x").map(|(_, v)| v.as_str());
+    assert_eq!(plant_in_x, Some("ẋ1 = u1, ẋ2 = u2, ẋ3 = x2·u1"), "S in x is the chained form");
+    let code = c.code.unwrap();
+    assert!(code.contains("let [z1, z2, z3] = *x;"), "the code takes z");
+
+    // A wrong inverse is caught.
+    let text = std::fs::read_to_string(spec("brockett-remark.toml")).unwrap().replace("x1*x2 - 2*x3", "x1*x2 + 2*x3");
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("wrong-inverse.toml");
+    std::fs::write(&path, text).unwrap();
+    let c = Config::from_spec(&path).design().unwrap();
+    let inverse = c.checks.iter().find(|k| k.id == "plant.coordinates").unwrap();
+    assert_eq!(inverse.verdict, Verdict::Fails, "{inverse:?}");
+    assert!(c.code.is_none());
+}
+
 /// The Brockett spec with `from` replaced by `to`, checked; the error text.
 fn broken(from: &str, to: &str) -> String {
     let text = std::fs::read_to_string(spec("brockett.toml")).unwrap();

@@ -26,6 +26,8 @@ pub mod order8;
 #[rustfmt::skip]
 pub mod brockett;
 #[rustfmt::skip]
+pub mod brockett_remark;
+#[rustfmt::skip]
 pub mod scaled_integrator;
 /// The orders compiled into this crate, ascending.
 #[rustfmt::skip]

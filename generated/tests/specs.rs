@@ -113,3 +113,25 @@ fn scaled_integrator_controller_divides_by_its_positive_denominator() {
         );
     }
 }
+
+#[test]
+fn brockett_through_the_remark_is_the_nonholonomic_integrator_law_in_z() {
+    // u does not change with coordinates: u_brockett_remark(z) = u_order3(φ(z)),
+    // φ(z) = (z1, z2, (z1·z2 − z3)/2).
+    for (z, gamma, beta) in samples(9) {
+        let x = [z[0], z[1], 0.5 * (z[0] * z[1] - z[2])];
+        let u = generated::brockett_remark::control(&z, &generated::brockett_remark::Params { gamma, beta });
+        let reference = generated::order3::control(&x, &generated::order3::Params { gamma, beta });
+        for k in 0..2 {
+            assert!(close(u[k], reference[k], 1e-12), "u{} at z = {z:?}: {} vs {}", k + 1, u[k], reference[k]);
+        }
+        // V and Q are coordinate-free too.
+        let p = generated::brockett_remark::Params { gamma, beta };
+        let q = generated::order3::Params { gamma, beta };
+        assert!(close(generated::brockett_remark::lyapunov(&z, &p), generated::order3::lyapunov(&x, &q), 1e-12));
+        assert!(close(generated::brockett_remark::dissipation(&z, &p), generated::order3::dissipation(&x, &q), 1e-12));
+        // closed_loop is ż = S_z(z)u.
+        let f = generated::brockett_remark::closed_loop(&z, &p);
+        assert!(close(f[2], z[0] * u[1] - z[1] * u[0], 1e-12));
+    }
+}

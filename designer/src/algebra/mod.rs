@@ -259,6 +259,31 @@ pub fn scale(a: &Poly, c: &Rational) -> Poly {
     a.clone().mul_coeff(c.clone())
 }
 
+/// `p` with each ring variable `v` replaced by the polynomial `images[v]`
+/// (all `images` over one target ring): composition `p ∘ images`.
+pub fn compose(p: &Poly, images: &[Poly]) -> Poly {
+    assert_eq!(images.len(), p.nvars(), "one image per variable");
+    let zero = images.first().map(Poly::zero).expect("at least one variable");
+    let mut powers: Vec<Vec<Poly>> = images.iter().map(|q| vec![q.one(), q.clone()]).collect();
+    let mut out = zero.clone();
+    for t in p.into_iter() {
+        let mut term = zero.constant(t.coefficient.clone());
+        for (v, &e) in t.exponents.iter().enumerate() {
+            if e == 0 {
+                continue;
+            }
+            let e = usize::from(e);
+            while powers[v].len() <= e {
+                let next = &powers[v][powers[v].len() - 1] * &images[v];
+                powers[v].push(next);
+            }
+            term = mul(&term, &powers[v][e]);
+        }
+        out = add(&out, &term);
+    }
+    out
+}
+
 /// The value of `p` at an exact rational point (one value per ring variable).
 pub fn eval(p: &Poly, point: &[Rational]) -> Rational {
     p.replace_all(point)
@@ -332,6 +357,18 @@ mod tests {
             assert_eq!(sub(&twice, &mul(&ring.x(1), &ring.x(1))), ring.zero());
             let point: Vec<Rational> = [3, 0, 0, 1, 0].iter().map(|&v| Rational::from(v)).collect();
             assert_eq!(eval(&p, &point), Rational::from((9, 2)));
+        });
+    }
+
+    #[test]
+    fn composition_substitutes_polynomials() {
+        crate::engine::run(|| {
+            let ring = Ring::chained(3);
+            // p = x1·x2 + x3 with x1 → x2 + x3, x2 → x2, x3 → 1, γ, β fixed.
+            let p = add(&mul(&ring.x(1), &ring.x(2)), &ring.x(3));
+            let images = vec![add(&ring.x(2), &ring.x(3)), ring.x(2), ring.rational(1, 1), ring.var(3), ring.var(4)];
+            let expected = add(&add(&mul(&ring.x(2), &ring.x(2)), &mul(&ring.x(3), &ring.x(2))), &ring.rational(1, 1));
+            assert_eq!(compose(&p, &images), expected);
         });
     }
 

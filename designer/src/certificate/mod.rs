@@ -155,6 +155,7 @@ impl Certificate {
             closed_loop::polynomial_law(plant, design, law),
             closed_loop::closed_loop(plant, design, law),
         ];
+        checks.splice(2..2, plant::coordinates(plant));
         checks.extend(closed_loop::claimed_split(plant, design, law));
         checks.extend(identities::checks(plant, design, derived.as_ref(), &checks));
         Certificate { checks, derived }

@@ -70,3 +70,30 @@ fn constant_rows_rank(m: &PolyMatrix) -> usize {
         .collect();
     constant_rank(&rows)
 }
+
+/// The change of coordinates is invertible: `φ(φ⁻¹(x)) = x` and `φ⁻¹(φ(z)) = z`
+/// exactly, so the plant designed in `x` is the plant given in `z`.
+pub fn coordinates(plant: &Plant) -> Option<Check> {
+    let c = plant.coordinates.as_ref()?;
+    let n = plant.n();
+    let mut residuals = Vec::new();
+    for i in 0..n {
+        let x = crate::algebra::compose(&c.to_design[i], &c.to_original);
+        residuals.push((
+            format!("φ{}(φ⁻¹(x)) − {}", i + 1, plant.state_name(i)),
+            crate::algebra::sub(&x, &plant.ring.var(i)),
+        ));
+        let z = crate::algebra::compose(&c.to_original[i], &c.to_design);
+        residuals.push((
+            format!("φ⁻¹{}(φ(z)) − {}", i + 1, c.original.name(i)),
+            crate::algebra::sub(&z, &c.original.var(i)),
+        ));
+    }
+    Some(
+        Check::new("plant.coordinates", "the paper's last remark", "x = φ(z) has the polynomial inverse z = φ⁻¹(x)")
+            .zero_residuals(
+                residuals.iter().map(|(l, p)| (l.clone(), p)),
+                "both compositions are the identity, exactly",
+            ),
+    )
+}

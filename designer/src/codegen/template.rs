@@ -44,6 +44,9 @@ pub struct ControllerContext {
     pub plant: String,
     /// The partition, `x_ℓ = (…), x_0 = (…)`.
     pub partition: String,
+    /// The change of coordinates, when the design lives in other coordinates
+    /// than the plant (empty otherwise).
+    pub coordinates: String,
     /// The fields of `Params`.
     pub parameters: Vec<ParameterDoc>,
     /// The emitted law, one formula per line.

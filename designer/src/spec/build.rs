@@ -13,7 +13,7 @@ use super::file::{Expr, Matrix};
 use super::{Spec, SpecError};
 use crate::algebra::{Assumption, Parameter, Poly, PolyMatrix, Ring, greek, sub};
 use crate::design::{Claims, Design};
-use crate::plant::{Partition, Plant};
+use crate::plant::{Coordinates, Partition, Plant};
 
 /// Turns expressions into polynomials over the spec's ring, with `Hs`
 /// available once `H_ℓ` and `β_ℓ` are known.
@@ -148,13 +148,38 @@ impl Spec {
                 Parameter { name: name.clone(), math: math.to_string(), assumption, doc }
             })
             .collect();
-        let ring = Ring::new(states.clone(), parameters);
-        let mut vars: Vec<PolyVariable> = ring.variables().iter().cloned().collect();
+        let ring = Ring::new(states.clone(), parameters.clone());
         let hs_symbol = symbol!("Hs");
-        vars.push(PolyVariable::Symbol(hs_symbol));
-        let mut reader = Reader { spec: self, ring: &ring, hs_symbol, map: Arc::new(vars), hs: None };
+        let map = |ring: &Ring| {
+            let mut vars: Vec<PolyVariable> = ring.variables().iter().cloned().collect();
+            vars.push(PolyVariable::Symbol(hs_symbol));
+            Arc::new(vars)
+        };
+        let mut reader = Reader { spec: self, ring: &ring, hs_symbol, map: map(&ring), hs: None };
 
-        let s = reader.matrix(&f.plant.s, "plant.S")?;
+        let (s, coordinates) = match &f.coordinates {
+            None => (reader.matrix(&f.plant.s, "plant.S")?, None),
+            Some(c) => {
+                let names: Vec<String> = c.original.get_ref().iter().map(|s| s.get_ref().clone()).collect();
+                let original = Ring::new(names, parameters);
+                let z = Reader { spec: self, ring: &original, hs_symbol, map: map(&original), hs: None };
+                let s_original = z.matrix(&f.plant.s, "plant.S")?;
+                let n = ring.nstate();
+                let params = |r: &Ring| (n..r.nvars()).map(|v| r.var(v)).collect::<Vec<_>>();
+                let mut to_design = z.list(&c.to_design, "coordinates.to_design")?;
+                to_design.extend(params(&original));
+                let mut to_original = reader.list(&c.to_original, "coordinates.to_original")?;
+                to_original.extend(params(&ring));
+                let coordinates = Coordinates { original, s_original, to_design, to_original };
+                // ẋ = Dφ(z)·S_z(z)·u with z = φ⁻¹(x).
+                let jacobian = PolyMatrix::from_rows(
+                    (0..n).map(|i| (0..n).map(|j| coordinates.to_design[i].derivative(j)).collect()).collect(),
+                    n,
+                );
+                let s_x = jacobian.mul(&coordinates.s_original).map(|p| coordinates.push_forward(p));
+                (s_x, Some(coordinates))
+            }
+        };
         let a = match &f.plant.a {
             Some(a) => reader.matrix(a, "plant.A")?,
             None => super::annihilator::annihilator(&ring, &s).ok_or_else(|| {
@@ -206,7 +231,7 @@ impl Spec {
             dissipation: c.dissipation.as_ref().map(|e| reader.poly(e, "claims.dissipation")).transpose()?,
         };
         let title = f.title.clone().unwrap_or_else(|| format!("the system `{}`", self.name()));
-        let plant = Plant { title, ring: ring.clone(), s, a, partition };
+        let plant = Plant { title, ring: ring.clone(), s, a, partition, coordinates };
         let design = Design {
             source: f.source.clone().unwrap_or_else(|| "Proposition 1".into()),
             h_ell,

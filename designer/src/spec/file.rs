@@ -34,6 +34,23 @@ pub struct SpecFile {
     /// Closed forms to verify.
     #[serde(default)]
     pub claims: ClaimsSpec,
+    /// The plant's own coordinates, when `S` is given in them rather than in
+    /// the design coordinates `state`.
+    pub coordinates: Option<CoordinatesSpec>,
+}
+
+/// `[coordinates]`: `x = φ(z)` and its inverse, both polynomial. `plant.S` is
+/// then written in the original coordinates `z`; everything in `[design]`,
+/// `[partition]` and `[claims]` in the design coordinates `x` (`state`).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CoordinatesSpec {
+    /// The plant's own coordinates `z`, in order.
+    pub original: Spanned<Vec<Spanned<String>>>,
+    /// `x = φ(z)`: one expression in `z` per design coordinate.
+    pub to_design: Spanned<Vec<Expr>>,
+    /// `z = φ⁻¹(x)`: one expression in `x` per original coordinate.
+    pub to_original: Spanned<Vec<Expr>>,
 }
 
 /// One `[[parameter]]`.

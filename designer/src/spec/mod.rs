@@ -107,6 +107,22 @@ fn check(spec: &Spec) -> Result<(), SpecError> {
     let mut seen: Vec<&str> = Vec::new();
     let mut names = states.iter().map(|s| (s, "state")).collect::<Vec<_>>();
     names.extend(f.parameters.iter().map(|p| (&p.name, "parameter.name")));
+    if let Some(c) = &f.coordinates {
+        names.extend(c.original.get_ref().iter().map(|s| (s, "coordinates.original")));
+        let n = states.len();
+        for (list, field) in [(&c.to_design, "coordinates.to_design"), (&c.to_original, "coordinates.to_original")] {
+            if list.get_ref().len() != n {
+                return Err(spec.error(Some(list.span()), field, format!("needs {n} entries, one per coordinate")));
+            }
+        }
+        if c.original.get_ref().len() != n {
+            return Err(spec.error(
+                Some(c.original.span()),
+                "coordinates.original",
+                format!("needs {n} coordinates, like state"),
+            ));
+        }
+    }
     for (s, field) in names {
         let n = s.get_ref().as_str();
         if !is_identifier(n) || RESERVED.contains(&n) || is_generated_name(n) {
