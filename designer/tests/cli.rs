@@ -220,3 +220,18 @@ fn spec_files_exit_0_when_certified_1_when_wrong_and_2_when_malformed() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("cannot be used with"));
 }
+
+#[test]
+fn the_order_of_flags_does_not_change_any_output() {
+    let (a, b) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let (ra, rb) = (a.path().join("r.json"), b.path().join("r.json"));
+    let first = designer(&["--order", "5", "--out-dir", a.path().to_str().unwrap(), "--report", ra.to_str().unwrap()]);
+    let second = designer(&["--report", rb.to_str().unwrap(), "--out-dir", b.path().to_str().unwrap(), "--order", "5"]);
+    assert_eq!((first.status.code(), second.status.code()), (Some(0), Some(0)));
+    for f in ["order5.rs", "lib.rs", "r.json"] {
+        assert_eq!(std::fs::read(a.path().join(f)).unwrap(), std::fs::read(b.path().join(f)).unwrap(), "{f}");
+    }
+    // The human report differs only in the paths it names.
+    let strip = |o: &Output, d: &Path| stdout(o).replace(d.to_str().unwrap(), "DIR");
+    assert_eq!(strip(&first, a.path()), strip(&second, b.path()));
+}

@@ -12,7 +12,8 @@ pub mod matrix;
 use std::sync::Arc;
 
 use symbolica::atom::Symbol;
-use symbolica::domains::rational::{Q, Rational, RationalField};
+pub use symbolica::domains::rational::Rational;
+use symbolica::domains::rational::{Q, RationalField};
 use symbolica::poly::PolyVariable;
 use symbolica::poly::polynomial::MultivariatePolynomial;
 use symbolica::symbol;

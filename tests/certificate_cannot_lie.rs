@@ -1,0 +1,126 @@
+//! Property tests: random perturbations of a correct design or of its law are
+//! always caught by the certificate, and by the condition they break.
+//!
+//! Each case perturbs the Proposition-4 design of a random order 3..=6 by a
+//! random monomial `c·x_i·x_j` (c a nonzero small rational) and certifies it
+//! exactly (on the symbolic thread).
+
+use designer::algebra::Rational;
+use designer::algebra::{Poly, Ring, add, mul, scale, sub};
+use designer::certificate::{Certificate, Verdict};
+use designer::control_law::ControlLaw;
+use designer::design::Design;
+use designer::engine;
+use designer::plant::Plant;
+use proptest::prelude::*;
+
+/// A perturbation `c · x_i · x_j` (`j = None` for `c · x_i`).
+#[derive(Clone, Debug)]
+struct Monomial {
+    num: i64,
+    den: i64,
+    i: usize,
+    j: Option<usize>,
+}
+
+impl Monomial {
+    fn poly(&self, ring: &Ring, n: usize) -> Poly {
+        let xi = ring.x(self.i % n + 1);
+        let p = match self.j {
+            Some(j) => mul(&xi, &ring.x(j % n + 1)),
+            None => xi,
+        };
+        scale(&p, &Rational::from((self.num, self.den)))
+    }
+}
+
+fn monomial() -> impl Strategy<Value = Monomial> {
+    (prop_oneof![-3i64..=-1, 1i64..=3], 1i64..=2, 0usize..6, proptest::option::of(0usize..6))
+        .prop_map(|(num, den, i, j)| Monomial { num, den, i, j })
+}
+
+/// Certifies the design of order `n` after `mutate`; the verdict of `id`.
+fn verdict_after(
+    n: usize,
+    id: &'static str,
+    mutate: impl FnOnce(&Plant, &mut Design, &mut ControlLaw) + Send + 'static,
+) -> (Verdict, bool) {
+    engine::run(move || {
+        let plant = Plant::chained(n);
+        let mut design = Design::proposition4(&plant);
+        let mut law = ControlLaw::derive(&plant, &design);
+        mutate(&plant, &mut design, &mut law);
+        let c = Certificate::certify(&plant, &design, &law);
+        let verdict = c.check(id).map(|k| k.verdict).unwrap_or_else(|| panic!("{id} was not checked"));
+        (verdict, c.holds())
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    /// Adding a monomial to one entry of J_ℓ (and re-deriving the law) breaks skewness.
+    #[test]
+    fn one_sided_change_of_j_ell_is_caught_by_skewness(n in 3usize..=6, a in 0usize..6, b in 0usize..6, m in monomial()) {
+        let (verdict, holds) = verdict_after(n, "structure.j_ell_skew", move |plant, design, law| {
+            let (a, b) = (a % (n - 1), b % (n - 1));
+            let entry = add(design.j_ell.get(a, b), &m.poly(&plant.ring, n));
+            design.j_ell.set(a, b, entry);
+            *law = ControlLaw::derive(plant, design);
+        });
+        prop_assert_eq!(verdict, Verdict::Fails);
+        prop_assert!(!holds);
+    }
+
+    /// A skew change of J_ℓ outside the actuated row x2 breaks the matching PDE.
+    #[test]
+    fn skew_change_of_j_ell_in_an_unactuated_row_is_caught_by_matching(n in 3usize..=6, b in 0usize..6, m in monomial()) {
+        let (verdict, _) = verdict_after(n, "C1.matching", move |plant, design, law| {
+            // Row a = x1 (position 0 of x_ℓ); column b ≠ a.
+            let b = 1 + b % (n - 2);
+            let p = m.poly(&plant.ring, n);
+            design.j_ell.set(0, b, add(design.j_ell.get(0, b), &p));
+            design.j_ell.set(b, 0, sub(design.j_ell.get(b, 0), &p));
+            *law = ControlLaw::derive(plant, design);
+        });
+        prop_assert_eq!(verdict, Verdict::Fails);
+    }
+
+    /// Subtracting a positive multiple of an even square from R_0 = x2² (so that
+    /// it can go negative) is refuted: R_0 ⪰ 0 fails.
+    #[test]
+    fn indefinite_r_zero_is_refuted(n in 3usize..=6, k in 1usize..=6, c in 1i64..=4) {
+        let (verdict, holds) = verdict_after(n, "structure.r_zero_psd", move |plant, design, law| {
+            let xk = plant.ring.x(k.min(n));
+            let entry = sub(design.r_zero.get(0, 0), &scale(&mul(&xk, &xk), &Rational::from(c + 1)));
+            design.r_zero.set(0, 0, entry);
+            *law = ControlLaw::derive(plant, design);
+        });
+        prop_assert_eq!(verdict, Verdict::Fails);
+        prop_assert!(!holds);
+    }
+
+    /// An off-diagonal term in R_ℓ makes (R_ℓ + R_ℓᵀ)·Hs indefinite: C2 does not hold.
+    #[test]
+    fn off_diagonal_damping_breaks_the_epd_condition(n in 3usize..=6, b in 0usize..6, c in 1i64..=3) {
+        let (verdict, _) = verdict_after(n, "C2.epd", move |plant, design, law| {
+            let b = (1 + b % (n - 2)) % (n - 1);
+            let b = if b == 1 { 0 } else { b };
+            let gamma = plant.ring.param("gamma");
+            design.r_ell.set(1, b, scale(&gamma, &Rational::from(c)));
+            *law = ControlLaw::derive(plant, design);
+        });
+        prop_assert_ne!(verdict, Verdict::Holds);
+    }
+
+    /// Any monomial added to the derived law is caught by the closed-loop identity.
+    #[test]
+    fn perturbed_law_is_caught_by_the_closed_loop_identity(n in 3usize..=6, k in 0usize..2, m in monomial()) {
+        let (verdict, holds) = verdict_after(n, "law.closed_loop", move |plant, _, law| {
+            let p = m.poly(&plant.ring, n);
+            law.u.numerators[k] = add(&law.u.numerators[k], &p);
+        });
+        prop_assert_eq!(verdict, Verdict::Fails);
+        prop_assert!(!holds);
+    }
+}
