@@ -1,14 +1,17 @@
-//! The command line: a thin layer over [`crate::Config`].
+//! The command line: a thin layer over [`crate::Config`] (the design step,
+//! the default action) and over [`crate::simulate`], [`crate::sweep`] and
+//! [`crate::experiments`] (the subcommands `simulate`, `sweep`, `experiments`).
 //!
 //! Exit codes: 0 when every condition holds (and, with `--check`, the files on
 //! disk match); 1 when a condition does not hold or `--check` finds a
-//! difference; 2 for bad input or an unusable output path.
+//! difference (for `simulate`: the run stopped before `--t-end`; for `sweep`:
+//! no boundary was found); 2 for bad input or an unusable output path.
 
 use std::ffi::OsString;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use clap::{Args, Parser};
+use clap::{Args, Parser, Subcommand};
 
 use crate::config::Config;
 use crate::error::Error;
@@ -17,10 +20,30 @@ use crate::report;
 /// Designs, certifies and emits energy pumping-and-damping IDA-PBC controllers
 /// for nonholonomic systems in chained form.
 #[derive(Debug, Parser)]
-#[command(name = "designer", version, about, long_about = None)]
+#[command(
+    name = "designer",
+    version,
+    about,
+    long_about = None,
+    args_conflicts_with_subcommands = true,
+    subcommand_negates_reqs = true
+)]
 pub struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
     #[command(flatten)]
     design: DesignArgs,
+}
+
+/// The subcommands; without one, `designer` runs the design step.
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Simulate the closed loop (EPD, or Pomet's / Astolfi's baseline) and plot it.
+    Simulate(crate::subcommands::SimulateArgs),
+    /// Classify runs along a line (bisecting the boundary) or on a grid.
+    Sweep(crate::subcommands::SweepArgs),
+    /// Run the paper's experiments E1–E4 and write the figures and report.md.
+    Experiments(crate::subcommands::ExperimentsArgs),
 }
 
 /// Flags of the design step.
@@ -40,7 +63,7 @@ pub struct DesignArgs {
     report: Option<PathBuf>,
 }
 
-fn parse_order(s: &str) -> Result<usize, String> {
+pub(crate) fn parse_order(s: &str) -> Result<usize, String> {
     let n: i64 = s.trim().parse().map_err(|_| format!("`{s}` is not an integer; the order must be in 3..=200"))?;
     if !(3..=200).contains(&n) {
         return Err(format!("{n} is outside 3..=200"));
@@ -70,7 +93,13 @@ pub fn main_with(args: impl IntoIterator<Item = OsString>) -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    match run(cli.design) {
+    let result = match cli.command {
+        None => run(cli.design),
+        Some(Command::Simulate(args)) => crate::subcommands::simulate(args),
+        Some(Command::Sweep(args)) => crate::subcommands::sweep(args),
+        Some(Command::Experiments(args)) => crate::subcommands::experiments(args),
+    };
+    match result {
         Ok(code) => code,
         Err(e) => {
             eprintln!("error: {e}");

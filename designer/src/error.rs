@@ -38,6 +38,9 @@ pub enum Error {
         /// The cause.
         source: std::io::Error,
     },
+    /// A value outside its accepted range; the message names the flag.
+    #[error("{0}")]
+    Input(String),
     /// The file template failed to produce Rust (a bug: please report it).
     #[error(transparent)]
     Template(#[from] crate::codegen::template::TemplateError),

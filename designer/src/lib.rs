@@ -10,12 +10,16 @@ pub mod control_law;
 pub mod design;
 pub mod engine;
 pub mod error;
+pub mod experiments;
 pub mod output;
 pub mod paper;
 pub mod pipeline;
 pub mod plant;
 pub mod reference;
 pub mod report;
+pub mod simulate;
+pub mod subcommands;
+pub mod sweep;
 
 pub use config::{Config, Drift, Emission};
 pub use error::Error;

@@ -1,0 +1,403 @@
+//! The paper's experiments E1–E4 (Section 5, restated in READING.md), run
+//! with the paper's parameters, measured, and written as figures, CSV files
+//! and `report.md`, where each measured outcome stands beside what the paper
+//! claims. The report says what the simulation shows, not what the paper says.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use crate::error::Error;
+use crate::simulate::plot::{self, Curve, Panel};
+use crate::simulate::{Kind, Noise, Outcome, Setup, csv};
+use crate::sweep::grid::{Grid, Range};
+use crate::sweep::line::Line;
+use crate::sweep::{Axis, Class, Horizon, Verdict};
+
+/// `x(0)` of E1–E3.
+pub const X0: [f64; 3] = [3.0, 2.0, 2.0];
+/// `γ` of E1.
+pub const E1_GAMMA: f64 = 5.0;
+/// The two levels `β` of E1.
+pub const E1_BETAS: [f64; 2] = [0.5, 2.0];
+/// Horizon of E1.
+pub const E1_T: f64 = 60.0;
+/// `γ` of E2/E3: Proposition 2 asks `γ = 1` for state regulation (`β = 0`).
+pub const E2_GAMMA: f64 = 1.0;
+/// Horizon of E2 and E3.
+pub const E2_T: f64 = 60.0;
+/// E3's noise: uniform in `[−0.1, 0.1]`, a new sample every 0.01 s.
+pub const E3_NOISE: Noise = Noise { amplitude: 0.1, dt: 0.01, seed: 1 };
+/// E3 is repeated with these seeds.
+pub const E3_SEEDS: [u64; 5] = [1, 2, 3, 4, 5];
+/// The ball E3's EPD state must stay in: `|x(t)| ≤ 2|x(0)|`.
+pub const E3_BALL: f64 = 2.0;
+/// `γ, β` of E4's first two runs.
+pub const E4_GAMMA: f64 = 0.5;
+/// `β` of E4.
+pub const E4_BETA: f64 = 0.5;
+/// `x(0) = (0.5, 1, 0.1, x4(0))` of E4.
+pub const E4_X0: [f64; 3] = [0.5, 1.0, 0.1];
+/// Horizon of E4's plotted runs.
+pub const E4_T: f64 = 100.0;
+
+/// E1: energy regulation, `β = 0.5` and `β = 2`.
+pub fn e1() -> Result<Vec<Outcome>, String> {
+    E1_BETAS.iter().map(|&beta| Setup::epd(E1_GAMMA, beta, &X0, E1_T).run()).collect()
+}
+
+/// E2: state regulation (`β = 0`) under EPD and under Pomet's law.
+pub fn e2() -> Result<(Outcome, Outcome), String> {
+    let epd = Setup::epd(E2_GAMMA, 0.0, &X0, E2_T);
+    Ok((epd.clone().run()?, epd.with_kind(Kind::Pomet).run()?))
+}
+
+/// E3: E2 with held measurement noise, EPD against Astolfi's law, for `seed`.
+pub fn e3(seed: u64) -> Result<(Outcome, Outcome), String> {
+    let mut epd = Setup::epd(E2_GAMMA, 0.0, &X0, E2_T);
+    epd.noise = Some(Noise { seed, ..E3_NOISE });
+    Ok((epd.clone().run()?, epd.with_kind(Kind::Astolfi).run()?))
+}
+
+/// E4's four runs: `(γ, x4(0))`.
+pub const E4_RUNS: [(f64, f64); 4] = [(0.5, 0.5), (0.5, 2.0), (5.0, 1.0), (50.0, 1.0)];
+
+/// The E4 setup for `γ`, `x4(0)` and a horizon.
+pub fn e4_setup(gamma: f64, x4: f64, t_end: f64) -> Setup {
+    let x0 = [E4_X0[0], E4_X0[1], E4_X0[2], x4];
+    Setup::epd(gamma, E4_BETA, &x0, t_end)
+}
+
+/// E4's runs, each plotted over [`E4_T`] and classified over the sweep horizon.
+pub fn e4(horizon: &Horizon, t_classify: f64) -> Result<Vec<(Outcome, Verdict)>, String> {
+    E4_RUNS
+        .iter()
+        .map(|&(gamma, x4)| {
+            let outcome = e4_setup(gamma, x4, E4_T).run()?;
+            let verdict =
+                crate::sweep::classify::classify(&e4_setup(gamma, x4, t_classify), &horizon.criteria, horizon.check_every)?;
+            Ok((outcome, verdict))
+        })
+        .collect()
+}
+
+/// Horizon of E4's classifications and sweeps.
+pub const E4_SWEEP_T: f64 = 400.0;
+
+/// E4's critical `x4(0)`: the line sweep of the paper's setting over `[0.5, 2]`.
+pub fn e4_critical(horizon: &Horizon) -> Result<Line, String> {
+    crate::sweep::line::sweep(&e4_setup(E4_GAMMA, 0.5, E4_SWEEP_T), Axis::State(3), 0.5, 2.0, 9, 1e-4, horizon)
+}
+
+/// E4's grid: `x4(0) ∈ [0.5, 3]` × `γ ∈ [0.5, 50]`.
+pub fn e4_grid(horizon: &Horizon, steps: usize, progress: bool) -> Result<Grid, String> {
+    crate::sweep::grid::sweep(
+        &e4_setup(E4_GAMMA, 0.5, E4_SWEEP_T),
+        Range { axis: Axis::State(3), from: 0.5, to: 3.0, steps },
+        Range { axis: Axis::Gamma, from: 0.5, to: 50.0, steps },
+        horizon,
+        progress,
+    )
+}
+
+fn fig_err(dir: &Path) -> impl Fn(String) -> Error + '_ {
+    move |reason| Error::Output { what: "--out", path: dir.to_path_buf(), reason }
+}
+
+fn lines(title: &str, curves: Vec<Curve>) -> Panel {
+    Panel::Lines { title: title.into(), x_label: "t".into(), y_label: "".into(), curves }
+}
+
+fn fmt(v: f64) -> String {
+    if v == 0.0 {
+        "0".into()
+    } else if v.abs() >= 1e4 || v.abs() < 1e-3 {
+        format!("{v:.3e}")
+    } else {
+        format!("{v:.4}")
+    }
+}
+
+fn settled(o: &Outcome) -> String {
+    o.summary.settling.map_or_else(|| "not settled".into(), fmt)
+}
+
+fn yes(b: bool) -> &'static str {
+    if b { "yes" } else { "**no**" }
+}
+
+/// The E2 comparison, one measure per row: (measure, EPD, Pomet, EPD better?).
+pub fn e2_comparison(epd: &Outcome, pomet: &Outcome) -> Vec<(String, String, String, bool)> {
+    let (a, b) = (&epd.summary, &pomet.summary);
+    let zc = |s: &crate::simulate::Summary| s.crossings.iter().sum::<usize>();
+    let settle = |s: &crate::simulate::Summary| s.settling.unwrap_or(f64::INFINITY);
+    let final_norm = |o: &Outcome| crate::simulate::integrate::norm(&o.summary.x_final);
+    vec![
+        ("zero crossings of x1, x2, x3 (total)".into(), format!("{} ({:?})", zc(a), a.crossings), format!("{} ({:?})", zc(b), b.crossings), zc(a) < zc(b)),
+        ("path length in state space".into(), fmt(a.path_length), fmt(b.path_length), a.path_length < b.path_length),
+        ("control effort ∫\\|u\\|² dt".into(), fmt(a.effort), fmt(b.effort), a.effort < b.effort),
+        ("peak \\|u\\|".into(), fmt(a.peak_control), fmt(b.peak_control), a.peak_control < b.peak_control),
+        (format!("time to the band \\|x\\| ≤ {} \\|x(0)\\|", a.band), settled(epd), settled(pomet), settle(a) < settle(b)),
+        (format!("\\|x(T)\\| at T = {}", E2_T), fmt(final_norm(epd)), fmt(final_norm(pomet)), final_norm(epd) < final_norm(pomet)),
+    ]
+}
+
+/// Runs E1–E4 and writes the figures, one CSV per run, and `report.md` into
+/// `dir`. Everything is computed and rendered before the first file is written.
+pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
+    let input = Error::Input;
+    let mut files: Vec<(String, Vec<u8>)> = Vec::new();
+    let mut report = String::new();
+    let mut table = String::new();
+    let _ = writeln!(report, "# Section 5 of the paper, reproduced\n");
+    let _ = writeln!(
+        report,
+        "Generated by `designer experiments`. Every number below is measured on this machine's run; \"paper\" is what \
+         Section 5 claims (READING.md). Integration: adaptive Dormand–Prince 5(4) (`ode_solvers`), rtol 1e-10, atol \
+         1e-12, output every 0.01; noisy runs: fixed-step RK4, step 0.001, noise held for 0.01. The EPD law is the \
+         certified controller of the `generated` crate.\n"
+    );
+    let _ = writeln!(table, "| exp. | quantity | paper | measured | agrees |");
+    let _ = writeln!(table, "|---|---|---|---|---|");
+
+    // E1.
+    let e1 = e1().map_err(input)?;
+    for o in &e1 {
+        let b = o.setup.beta;
+        files.push((format!("e1-beta{b}.csv"), csv::render(&o.trajectory, b).into_bytes()));
+        let ok = o.summary.energy_error < 1e-6 && o.summary.x3 < 1e-6;
+        let _ = writeln!(
+            table,
+            "| E1 | β = {b}: \\|H_ℓ(T) − β\\|, \\|x3(T)\\| at T = {E1_T} | H_ℓ → β, x3 → 0 | {}, {} | {} |",
+            fmt(o.summary.energy_error),
+            fmt(o.summary.x3),
+            yes(ok)
+        );
+    }
+    let mut panels = vec![Panel::Space {
+        title: "(a) trajectories in the state space".into(),
+        curves: e1.iter().enumerate().map(|(i, o)| plot::space_curve(&o.trajectory, &format!("β = {}", o.setup.beta), i)).collect(),
+    }];
+    let mut energy = Vec::new();
+    for (i, o) in e1.iter().enumerate() {
+        let mut c = plot::energy_curves(&o.trajectory, o.setup.beta, &format!(", β = {}", o.setup.beta), 2 * i);
+        c[2].color = 6 + i;
+        energy.extend(c);
+    }
+    panels.push(lines("(b) x3(t) and partial energy H_l(t)", energy));
+    let mut states = plot::state_curves(&e1[0].trajectory, ", β = 0.5", false);
+    states.extend(plot::state_curves(&e1[1].trajectory, ", β = 2", true));
+    panels.push(lines("(c) states x(t) (solid β = 0.5, dashed β = 2)", states));
+    let mut controls = plot::control_curves(&e1[0].trajectory, ", β = 0.5", 0, false);
+    controls.extend(plot::control_curves(&e1[1].trajectory, ", β = 2", 0, true));
+    panels.push(lines("(d) control inputs (solid β = 0.5, dashed β = 2)", controls));
+    let fig = plot::render("E1: energy regulation of the nonholonomic integrator, γ = 5, x(0) = (3, 2, 2)", &panels)
+        .map_err(fig_err(dir))?;
+    files.push(("e1.svg".into(), fig.svg.into_bytes()));
+    files.push(("e1.png".into(), fig.png));
+
+    // E2.
+    let (epd, pomet) = e2().map_err(input)?;
+    files.push(("e2-epd.csv".into(), csv::render(&epd.trajectory, 0.0).into_bytes()));
+    files.push(("e2-pomet.csv".into(), csv::render(&pomet.trajectory, 0.0).into_bytes()));
+    let n0 = crate::simulate::integrate::norm(&X0);
+    let epd_final = crate::simulate::integrate::norm(&epd.summary.x_final);
+    let _ = writeln!(
+        table,
+        "| E2 | EPD (γ = {E2_GAMMA}, β = 0): \\|x(T)\\| at T = {E2_T} (\\|x(0)\\| = {}) | x → 0 | {} | {} |",
+        fmt(n0),
+        fmt(epd_final),
+        yes(epd_final < 0.05 * n0)
+    );
+    let comparison = e2_comparison(&epd, &pomet);
+    let wins = comparison.iter().filter(|c| c.3).count();
+    let _ = writeln!(
+        table,
+        "| E2 | EPD's transient better than Pomet's | \"significantly improved transient\", fewer oscillations | EPD better on {wins} of {} measures (table below) | {} |",
+        comparison.len(),
+        yes(wins * 2 > comparison.len())
+    );
+    let panels = vec![
+        Panel::Space {
+            title: "(a) trajectories in the state space".into(),
+            curves: vec![plot::space_curve(&epd.trajectory, "EPD IDA-PBC", 0), plot::space_curve(&pomet.trajectory, "Pomet", 1)],
+        },
+        lines("(b) states x(t), Pomet's controller", plot::state_curves(&pomet.trajectory, "", false)),
+        lines("(c) states x(t), EPD IDA-PBC", plot::state_curves(&epd.trajectory, "", false)),
+        lines("(d) control inputs (solid EPD, dashed Pomet)", {
+            let mut c = plot::control_curves(&epd.trajectory, " EPD", 0, false);
+            c.extend(plot::control_curves(&pomet.trajectory, " Pomet", 2, true));
+            c
+        }),
+    ];
+    let fig = plot::render("E2: state regulation (β = 0, γ = 1), EPD IDA-PBC against Pomet's law, x(0) = (3, 2, 2)", &panels)
+        .map_err(fig_err(dir))?;
+    files.push(("e2.svg".into(), fig.svg.into_bytes()));
+    files.push(("e2.png".into(), fig.png));
+
+    // E3.
+    let mut e3_rows = Vec::new();
+    let mut first = None;
+    for seed in E3_SEEDS {
+        let (epd3, ast) = e3(seed).map_err(input)?;
+        e3_rows.push((seed, epd3.summary.clone(), ast.summary.clone(), tail_peak(&epd3, 10.0)));
+        if first.is_none() {
+            first = Some((epd3, ast));
+        }
+    }
+    let (epd3, ast) = first.expect("at least one seed");
+    files.push(("e3-epd.csv".into(), csv::render(&epd3.trajectory, 0.0).into_bytes()));
+    files.push(("e3-astolfi.csv".into(), csv::render(&ast.trajectory, 0.0).into_bytes()));
+    let ball = E3_BALL * n0;
+    let bounded = e3_rows.iter().all(|r| r.1.peak_state <= ball && r.1.stop.is_none());
+    let worst_epd = e3_rows.iter().map(|r| r.1.peak_state).fold(0.0, f64::max);
+    let worst_tail = e3_rows.iter().map(|r| r.3).fold(0.0, f64::max);
+    let _ = writeln!(
+        table,
+        "| E3 | EPD with noise ±0.1 every 0.01 s: max \\|x(t)\\| over the run ({} seeds) | stays bounded, converges to a small neighbourhood | peak {} ≤ {} (ball {E3_BALL}·\\|x(0)\\|); max \\|x\\| over the last 10 s: {} | {} |",
+        E3_SEEDS.len(),
+        fmt(worst_epd),
+        fmt(ball),
+        fmt(worst_tail),
+        yes(bounded)
+    );
+    let blown = e3_rows.iter().filter(|r| r.2.stop.is_some()).count();
+    let far = e3_rows.iter().all(|r| r.2.stop.is_some() || r.2.peak_state > 10.0 * r.1.peak_state);
+    let _ = writeln!(
+        table,
+        "| E3 | Astolfi with the same noise | \"state trajectories grow unbounded in finite time\" | stopped (blow-up or singularity) in {blown} of {} seeds; first seed: {} | {} |",
+        E3_SEEDS.len(),
+        astolfi_outcome(&ast),
+        yes(far)
+    );
+    let panels = vec![
+        Panel::Space {
+            title: "(a) trajectory in the state space, EPD with noise".into(),
+            curves: vec![plot::space_curve(&epd3.trajectory, "EPD IDA-PBC + noise", 0)],
+        },
+        lines("(b) states x(t), EPD IDA-PBC with noise", plot::state_curves(&epd3.trajectory, "", false)),
+        lines("(c) states x(t), Astolfi's controller with noise", plot::state_curves(&ast.trajectory, "", false)),
+        lines("(d) control inputs, EPD IDA-PBC with noise", plot::control_curves(&epd3.trajectory, "", 0, false)),
+    ];
+    let fig = plot::render("E3: measurement noise ±0.1 held 0.01 s, EPD IDA-PBC against Astolfi's law (seed 1)", &panels)
+        .map_err(fig_err(dir))?;
+    files.push(("e3.svg".into(), fig.svg.into_bytes()));
+    files.push(("e3.png".into(), fig.png));
+
+    // E4.
+    let horizon = Horizon::default();
+    let e4 = e4(&horizon, E4_SWEEP_T).map_err(input)?;
+    let expected = [Class::Target, Class::Undesired, Class::Target, Class::Target];
+    let mut panels = Vec::new();
+    for ((o, v), want) in e4.iter().zip(expected) {
+        let x4 = o.setup.x0[3];
+        let g = o.setup.gamma;
+        files.push((format!("e4-gamma{g}-x4_{x4}.csv"), csv::render(&o.trajectory, E4_BETA).into_bytes()));
+        let _ = writeln!(
+            table,
+            "| E4 | γ = {g}, β = 0.5, x(0) = (0.5, 1, 0.1, {x4}) | {} | {} | {} |",
+            want.word(),
+            v.line().replace('|', "\\|"),
+            yes(v.class == want)
+        );
+        let mut c = plot::state_curves(&o.trajectory, "", false);
+        c.push(Curve {
+            label: "H_l".into(),
+            points: plot::thin(&o.trajectory.samples, 3000)
+                .iter()
+                .map(|r| (r.t, crate::simulate::summary::partial_energy(&r.x)))
+                .collect(),
+            color: 6,
+            dashed: true,
+        });
+        panels.push(lines(&format!("γ = {g}, x(0) = (0.5, 1, 0.1, {x4}): {}", v.class.word()), c));
+    }
+    let fig = plot::render("E4: EPD IDA-PBC of the chained form, n = 4, β = 0.5", &panels).map_err(fig_err(dir))?;
+    files.push(("e4.svg".into(), fig.svg.into_bytes()));
+    files.push(("e4.png".into(), fig.png));
+    let line = e4_critical(&horizon).map_err(input)?;
+    let critical = line.critical();
+    let _ = writeln!(
+        table,
+        "| E4 | critical x4(0) (γ = 0.5, bisection to 1e-4) | between 0.9 and 1 | {}{} | {} |",
+        critical.map_or_else(|| "none found".into(), |c| format!("{c:.5}")),
+        line.incomplete.as_deref().map(|w| format!(" ({w})")).unwrap_or_default(),
+        yes(critical.is_some_and(|c| c > 0.9 && c < 1.0))
+    );
+    let grid = e4_grid(&horizon, 16, progress).map_err(input)?;
+    files.push(("e4-grid.csv".into(), grid.csv().into_bytes()));
+    let fig = grid
+        .heat_map("E4: where runs end, n = 4, β = 0.5, x(0) = (0.5, 1, 0.1, x4(0)), horizon 400")
+        .map_err(fig_err(dir))?;
+    files.push(("e4-grid.svg".into(), fig.svg.into_bytes()));
+    files.push(("e4-grid.png".into(), fig.png));
+
+    // The report.
+    let _ = writeln!(report, "## Outcomes\n\n{table}");
+    let _ = writeln!(report, "## E2 in numbers: EPD IDA-PBC (γ = 1, β = 0) against Pomet's law\n");
+    let _ = writeln!(report, "| measure | EPD | Pomet | EPD better |\n|---|---|---|---|");
+    for (m, a, b, better) in &comparison {
+        let _ = writeln!(report, "| {m} | {a} | {b} | {} |", if *better { "yes" } else { "no" });
+    }
+    let _ = writeln!(
+        report,
+        "\nZero crossings are sign changes between output rows (every 0.01), ignoring values within 1e-9 of zero; the \
+         path length is Σ\\|x(t_k+1) − x(t_k)\\| over the rows; the band is {} of \\|x(0)\\| and the time is the first \
+         after which \\|x\\| stays inside it up to T.\n",
+        epd.summary.band
+    );
+    let _ = writeln!(report, "## E3 per seed\n");
+    let _ = writeln!(report, "| seed | EPD peak \\|x\\| | EPD max \\|x\\| over the last 10 s | EPD ∫\\|u\\|² | Astolfi |\n|---|---|---|---|---|");
+    for (seed, a, b, tail) in &e3_rows {
+        let ast = match &b.stop {
+            Some(s) => format!("stopped at t = {}: {} (peak \\|x\\| {} before)", fmt(s.t), s.reason.replace('|', "\\|"), fmt(b.peak_state)),
+            None => format!("ran to T; peak \\|x\\| {}, peak \\|u\\| {}", fmt(b.peak_state), fmt(b.peak_control)),
+        };
+        let _ = writeln!(report, "| {seed} | {} | {} | {} | {ast} |", fmt(a.peak_state), fmt(*tail), fmt(a.effort));
+    }
+    let _ = writeln!(report, "\n## E4: the line sweep and the grid\n");
+    let c = &horizon.criteria;
+    let _ = writeln!(
+        report,
+        "Classification (horizon {E4_SWEEP_T}, checked every {}): *target* when √(Hs² + x3²) ≤ {} (then for ever, \
+         since V̇ ≤ 0); *undesired set* when \\|x2\\| ≤ {}, \\|x1 + x3·x4\\| ≤ {}, Hs ≥ {} and \\|x3\\| ≥ {} (the set \
+         attracts when Hs > 0); otherwise *undecided*.\n",
+        horizon.check_every, c.target_tol, c.set_tol, c.set_tol, c.away_tol, c.away_tol
+    );
+    if let Some(((a, ca), (b, cb))) = line.bracket {
+        let _ = writeln!(report, "Bisection bracket: x4(0) ∈ [{a:.6}, {b:.6}] ({} at {a:.6}, {} at {b:.6}).\n", ca.word(), cb.word());
+    }
+    let counts: Vec<String> = grid.counts().iter().map(|(c, k)| format!("{} {k}", c.word())).collect();
+    let _ = writeln!(
+        report,
+        "Grid x4(0) ∈ [0.5, 3] × γ ∈ [0.5, 50], {}×{} cells: {} (`e4-grid.csv`, `e4-grid.png`).\n",
+        grid.a.steps,
+        grid.b.steps,
+        counts.join(", ")
+    );
+    let _ = writeln!(report, "## Figures\n");
+    for f in ["e1", "e2", "e3", "e4", "e4-grid"] {
+        let _ = writeln!(report, "![{f}]({f}.png)\n");
+    }
+    files.push(("report.md".into(), report.into_bytes()));
+
+    let refs: Vec<(&str, &[u8])> = files.iter().map(|(n, b)| (n.as_str(), b.as_slice())).collect();
+    crate::simulate::write_all(dir, &refs)
+}
+
+/// `max |x(t)|` over the last `window` seconds of a run.
+pub fn tail_peak(o: &Outcome, window: f64) -> f64 {
+    let end = o.summary.t_final;
+    o.trajectory
+        .samples
+        .iter()
+        .filter(|s| s.t >= end - window)
+        .map(|s| crate::simulate::integrate::norm(&s.x))
+        .fold(0.0, f64::max)
+}
+
+fn astolfi_outcome(o: &Outcome) -> String {
+    match &o.summary.stop {
+        Some(s) => format!("stopped at t = {} ({}), peak \\|x\\| {}", fmt(s.t), s.reason.replace('|', "\\|"), fmt(o.summary.peak_state)),
+        None => format!("ran to T, peak \\|x\\| {}", fmt(o.summary.peak_state)),
+    }
+}

@@ -1,0 +1,224 @@
+//! Closed-loop simulation of the chained form under EPD IDA-PBC and the
+//! classic baselines (Section 5 of the paper). Numeric only: nothing here
+//! touches Symbolica.
+//!
+//! [`Setup`] says what to run, [`Setup::run`] integrates and measures it,
+//! [`Outcome::write`] writes `trajectory.csv` and the figure.
+
+pub mod controller;
+pub mod csv;
+pub mod integrate;
+pub mod noise;
+pub mod plot;
+pub mod summary;
+
+use std::path::{Path, PathBuf};
+
+pub use controller::{Implementation, Kind, Law};
+pub use integrate::{Method, Tolerances, Trajectory};
+pub use noise::Noise;
+pub use summary::Summary;
+
+use crate::error::Error;
+
+/// Default blow-up bound on `|x|`: a run stops when the state grows past it.
+pub const BLOW_UP: f64 = 1e6;
+
+/// Default settling band, as a fraction of the initial error.
+pub const BAND: f64 = 0.02;
+
+/// One simulation, fully specified.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Setup {
+    /// Which law closes the loop.
+    pub kind: Kind,
+    /// Where the EPD law is evaluated.
+    pub implementation: Implementation,
+    /// `γ > 0`.
+    pub gamma: f64,
+    /// `β ≥ 0`.
+    pub beta: f64,
+    /// `x(0)`; its length is the order.
+    pub x0: Vec<f64>,
+    /// Horizon `T > 0`.
+    pub t_end: f64,
+    /// Tolerances of the adaptive method.
+    pub tolerances: Tolerances,
+    /// Output interval (noise-free runs).
+    pub dt_out: f64,
+    /// Measurement noise, if any (then RK4 with `step`).
+    pub noise: Option<Noise>,
+    /// RK4 step of noisy runs (shortened to divide each hold interval).
+    pub step: f64,
+    /// Blow-up bound on `|x|`.
+    pub blow_up: f64,
+    /// Settling band (fraction of the initial error).
+    pub band: f64,
+}
+
+impl Setup {
+    /// EPD, order `x0.len()`, default tolerances and outputs.
+    pub fn epd(gamma: f64, beta: f64, x0: &[f64], t_end: f64) -> Setup {
+        Setup {
+            kind: Kind::Epd,
+            implementation: Implementation::Auto,
+            gamma,
+            beta,
+            x0: x0.to_vec(),
+            t_end,
+            tolerances: Tolerances::default(),
+            dt_out: 0.01,
+            noise: None,
+            step: 0.001,
+            blow_up: BLOW_UP,
+            band: BAND,
+        }
+    }
+
+    /// The same run under another law.
+    pub fn with_kind(mut self, kind: Kind) -> Setup {
+        self.kind = kind;
+        self
+    }
+
+    /// The order.
+    pub fn order(&self) -> usize {
+        self.x0.len()
+    }
+
+    /// Checks the values; the message names the flag and the accepted range.
+    pub fn validate(&self) -> Result<(), String> {
+        let finite = |flag: &str, v: f64| {
+            if v.is_finite() { Ok(()) } else { Err(format!("{flag} must be a finite number, got {v}")) }
+        };
+        let n = self.order();
+        if !(3..=200).contains(&n) {
+            return Err(format!("--x0 has {n} entries; the order must be in 3..=200"));
+        }
+        for (i, v) in self.x0.iter().enumerate() {
+            finite(&format!("--x0 entry x{}", i + 1), *v)?;
+        }
+        finite("--gamma", self.gamma)?;
+        if self.gamma <= 0.0 {
+            return Err(format!("--gamma must be > 0, got {}", self.gamma));
+        }
+        finite("--beta", self.beta)?;
+        if self.beta < 0.0 {
+            return Err(format!("--beta must be >= 0, got {}", self.beta));
+        }
+        finite("--t-end", self.t_end)?;
+        if self.t_end <= 0.0 {
+            return Err(format!("--t-end must be > 0, got {}", self.t_end));
+        }
+        for (flag, v) in [("--rtol", self.tolerances.rtol), ("--atol", self.tolerances.atol), ("--dt-out", self.dt_out)] {
+            finite(flag, v)?;
+            if v <= 0.0 {
+                return Err(format!("{flag} must be > 0, got {v}"));
+            }
+        }
+        if let Some(noise) = &self.noise {
+            finite("--noise", noise.amplitude)?;
+            finite("--noise-dt", noise.dt)?;
+            finite("--step", self.step)?;
+            if noise.amplitude <= 0.0 {
+                return Err(format!("--noise must be > 0, got {}", noise.amplitude));
+            }
+            if noise.dt <= 0.0 {
+                return Err(format!("--noise-dt must be > 0, got {}", noise.dt));
+            }
+            if self.step <= 0.0 || self.step > noise.dt {
+                return Err(format!("--step must be in (0, --noise-dt = {}], got {}", noise.dt, self.step));
+            }
+        }
+        if !self.kind.supports(n) {
+            return Err(format!(
+                "--controller {} is defined for --order 3 only (the paper gives it for the nonholonomic integrator), got order {n}",
+                self.kind.name()
+            ));
+        }
+        if self.blow_up.is_nan() || self.blow_up <= 0.0 {
+            return Err(format!("--blow-up must be > 0, got {}", self.blow_up));
+        }
+        if !(self.band > 0.0 && self.band < 1.0) {
+            return Err(format!("--band must be in (0, 1), got {}", self.band));
+        }
+        Ok(())
+    }
+
+    /// The law of this setup.
+    pub fn law(&self) -> Result<Law, String> {
+        Law::new(self.kind, self.order(), self.gamma, self.beta, self.implementation).ok_or_else(|| {
+            format!(
+                "--implementation generated: order {} is not compiled into the generated crate (orders {:?})",
+                self.order(),
+                generated::ORDERS
+            )
+        })
+    }
+
+    /// How the loop is integrated.
+    pub fn method(&self) -> Method {
+        match self.noise {
+            None => Method::Adaptive { tolerances: self.tolerances, dt_out: self.dt_out },
+            Some(noise) => Method::Held {
+                noise,
+                step: self.step,
+                every: ((self.dt_out / noise.dt).round() as usize).max(1),
+            },
+        }
+    }
+
+    /// Validates, integrates and measures.
+    pub fn run(&self) -> Result<Outcome, String> {
+        self.validate()?;
+        let law = self.law()?;
+        let trajectory = integrate::integrate(&law, &self.x0, self.t_end, &self.method(), self.blow_up);
+        // The baselines regulate to the origin; so does EPD with β = 0.
+        let to_origin = self.kind != Kind::Epd || self.beta == 0.0;
+        let summary = summary::summarize(&trajectory, self.beta, to_origin, self.band);
+        Ok(Outcome { setup: self.clone(), law: law.describe(), trajectory, summary })
+    }
+}
+
+/// A finished run.
+#[derive(Clone, Debug)]
+pub struct Outcome {
+    /// What was run.
+    pub setup: Setup,
+    /// Which law, in words.
+    pub law: String,
+    /// The rows.
+    pub trajectory: Trajectory,
+    /// What it measured.
+    pub summary: Summary,
+}
+
+impl Outcome {
+    /// A title for figures.
+    pub fn title(&self) -> String {
+        let s = &self.setup;
+        let noise = s.noise.map(|n| format!(", noise ±{} every {} s", n.amplitude, n.dt)).unwrap_or_default();
+        let params = if s.kind == Kind::Epd { format!("γ = {}, β = {}, ", s.gamma, s.beta) } else { String::new() };
+        format!("{} — n = {}, {params}x(0) = {}{noise}", self.law, s.order(), summary::vector_short(&s.x0))
+    }
+
+    /// Writes `trajectory.csv`, `trajectory.svg` and `trajectory.png` into `dir`
+    /// (each atomically; everything is rendered before the first write).
+    pub fn write(&self, dir: &Path) -> Result<Vec<PathBuf>, Error> {
+        let csv = csv::render(&self.trajectory, self.setup.beta);
+        let figure = plot::render(&self.title(), &plot::standard_panels(&self.trajectory, self.setup.beta))
+            .map_err(|reason| Error::Output { what: "--out", path: dir.to_path_buf(), reason })?;
+        write_all(dir, &[("trajectory.csv", csv.as_bytes()), ("trajectory.svg", figure.svg.as_bytes()), ("trajectory.png", &figure.png)])
+    }
+}
+
+/// Writes each `(name, bytes)` into `dir` atomically, in order.
+pub fn write_all(dir: &Path, files: &[(&str, &[u8])]) -> Result<Vec<PathBuf>, Error> {
+    let mut written = Vec::new();
+    for (name, bytes) in files {
+        let path = dir.join(name);
+        crate::output::write_atomic(&path, bytes)?;
+        written.push(path);
+    }
+    Ok(written)
+}

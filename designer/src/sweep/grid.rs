@@ -1,0 +1,161 @@
+//! A grid sweep: two parameters, every cell classified in parallel (rayon)
+//! with a progress bar on stderr (indicatif), written as CSV and drawn as a
+//! heat map.
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use plotters::prelude::*;
+use rayon::prelude::*;
+
+use super::classify::{Class, Verdict, classify};
+use super::{Axis, Horizon};
+use crate::simulate::Setup;
+use crate::simulate::plot::{DrawResult, Drawing};
+
+/// One grid axis.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Range {
+    /// The parameter.
+    pub axis: Axis,
+    /// First value.
+    pub from: f64,
+    /// Last value.
+    pub to: f64,
+    /// Number of values (≥ 2).
+    pub steps: usize,
+}
+
+impl Range {
+    /// The values, evenly spaced, ends included.
+    pub fn values(&self) -> Vec<f64> {
+        let n = self.steps.max(2);
+        (0..n).map(|i| self.from + (self.to - self.from) * (i as f64 / (n - 1) as f64)).collect()
+    }
+}
+
+/// A classified grid.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Grid {
+    /// Horizontal axis.
+    pub a: Range,
+    /// Vertical axis.
+    pub b: Range,
+    /// `cells[j][i]`: the verdict at `(a.values()[i], b.values()[j])`.
+    pub cells: Vec<Vec<Verdict>>,
+}
+
+/// Classifies every cell of `a × b` around `setup`, in parallel.
+pub fn sweep(setup: &Setup, a: Range, b: Range, horizon: &Horizon, progress: bool) -> Result<Grid, String> {
+    let (av, bv) = (a.values(), b.values());
+    for (&x, &y) in [(av[0], bv[0]), (av[av.len() - 1], bv[bv.len() - 1])].iter().map(|(x, y)| (x, y)) {
+        b.axis.apply(&a.axis.apply(setup, x), y).validate()?;
+    }
+    let cells: Vec<(usize, usize)> = (0..bv.len()).flat_map(|j| (0..av.len()).map(move |i| (i, j))).collect();
+    let bar = ProgressBar::with_draw_target(
+        Some(cells.len() as u64),
+        if progress { ProgressDrawTarget::stderr() } else { ProgressDrawTarget::hidden() },
+    );
+    bar.set_style(
+        ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} cells, {elapsed} elapsed, eta {eta}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> "),
+    );
+    bar.set_message(format!("sweep {} × {}", a.axis.name(), b.axis.name()));
+    let verdicts: Vec<Verdict> = cells
+        .par_iter()
+        .map(|&(i, j)| {
+            let v = classify(&b.axis.apply(&a.axis.apply(setup, av[i]), bv[j]), &horizon.criteria, horizon.check_every);
+            bar.inc(1);
+            v
+        })
+        .collect::<Result<_, String>>()?;
+    bar.finish_and_clear();
+    let cells = verdicts.chunks(av.len()).map(|row| row.to_vec()).collect();
+    Ok(Grid { a, b, cells })
+}
+
+impl Grid {
+    /// `a,b,class,t,Hs,x3,x2,w` per cell.
+    pub fn csv(&self) -> String {
+        let (av, bv) = (self.a.values(), self.b.values());
+        let mut out = format!("{},{},class,t,Hs,x3,x2,w\n", self.a.axis.column(), self.b.axis.column());
+        for (j, row) in self.cells.iter().enumerate() {
+            for (i, v) in row.iter().enumerate() {
+                out.push_str(&format!(
+                    "{},{},{},{},{},{},{},{}\n",
+                    av[i],
+                    bv[j],
+                    v.class.word(),
+                    v.t,
+                    v.hs,
+                    v.x3,
+                    v.x2,
+                    v.w
+                ));
+            }
+        }
+        out
+    }
+
+    /// How many cells of each class.
+    pub fn counts(&self) -> [(Class, usize); 3] {
+        let count = |c| self.cells.iter().flatten().filter(|v| v.class == c).count();
+        [Class::Target, Class::Undesired, Class::Undecided].map(|c| (c, count(c)))
+    }
+
+    /// The heat map (SVG, PNG).
+    pub fn heat_map(&self, title: &str) -> Result<crate::simulate::plot::Figure, String> {
+        crate::simulate::plot::render_drawing(title, self)
+    }
+}
+
+impl Drawing for Grid {
+    fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, plotters::coord::Shift>) -> DrawResult<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let (av, bv) = (self.a.values(), self.b.values());
+        let half = |v: &[f64]| if v.len() > 1 { 0.5 * (v[1] - v[0]).abs() } else { 0.5 };
+        let (ha, hb) = (half(&av), half(&bv));
+        let (a0, a1) = (av[0].min(av[av.len() - 1]) - ha, av[0].max(av[av.len() - 1]) + ha);
+        let (b0, b1) = (bv[0].min(bv[bv.len() - 1]) - hb, bv[0].max(bv[bv.len() - 1]) + hb);
+        let mut chart = ChartBuilder::on(root)
+            .margin(20)
+            .x_label_area_size(50)
+            .y_label_area_size(80)
+            .build_cartesian_2d(a0..a1, b0..b1)?;
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .x_desc(self.a.axis.name())
+            .y_desc(self.b.axis.name())
+            .label_style(("sans-serif", 16))
+            .axis_desc_style(("sans-serif", 18))
+            .draw()?;
+        let color = |c: Class| match c {
+            Class::Target => RGBColor(0, 158, 115),
+            Class::Undesired => RGBColor(213, 94, 0),
+            Class::Undecided => RGBColor(170, 170, 170),
+        };
+        for (j, row) in self.cells.iter().enumerate() {
+            for (i, v) in row.iter().enumerate() {
+                let rect = [(av[i] - ha, bv[j] - hb), (av[i] + ha, bv[j] + hb)];
+                chart.draw_series(std::iter::once(Rectangle::new(rect, color(v.class).filled())))?;
+            }
+        }
+        for c in [Class::Target, Class::Undesired, Class::Undecided] {
+            let col = color(c);
+            chart
+                .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())?
+                .label(c.word())
+                .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 14, y + 6)], col.filled()));
+        }
+        chart
+            .configure_series_labels()
+            .label_font(("sans-serif", 16))
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()?;
+        Ok(())
+    }
+}

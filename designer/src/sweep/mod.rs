@@ -1,0 +1,97 @@
+//! Where does the local result of Proposition 4 stop working? Runs are
+//! classified ([`classify`]) as reaching the target, ending in the undesired
+//! invariant set, or undecided; a [`line`] bisects the boundary along one
+//! parameter, a [`grid`] classifies every cell of a two-parameter grid in
+//! parallel. Numeric only (no Symbolica), so the cells run on all cores.
+
+pub mod classify;
+pub mod grid;
+pub mod line;
+
+pub use classify::{Class, Criteria, Verdict};
+
+use crate::simulate::Setup;
+
+/// A parameter a sweep varies: one initial coordinate, `γ` or `β`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Axis {
+    /// `x_{i+1}(0)` (0-based index).
+    State(usize),
+    /// `γ`.
+    Gamma,
+    /// `β`.
+    Beta,
+}
+
+impl Axis {
+    /// Parses `x1 … xn`, `gamma`, `beta` for order `n`.
+    pub fn parse(s: &str, n: usize) -> Result<Axis, String> {
+        match s {
+            "gamma" => Ok(Axis::Gamma),
+            "beta" => Ok(Axis::Beta),
+            _ => match s.strip_prefix('x').and_then(|d| d.parse::<usize>().ok()) {
+                Some(i) if (1..=n).contains(&i) => Ok(Axis::State(i - 1)),
+                _ => Err(format!("`{s}` is not a sweep axis; use x1..x{n}, gamma or beta")),
+            },
+        }
+    }
+
+    /// The name in output: `x4(0)`, `gamma`, `beta`.
+    pub fn name(self) -> String {
+        match self {
+            Axis::State(i) => format!("x{}(0)", i + 1),
+            Axis::Gamma => "gamma".into(),
+            Axis::Beta => "beta".into(),
+        }
+    }
+
+    /// The short name (a CSV column): `x4`, `gamma`, `beta`.
+    pub fn column(self) -> String {
+        match self {
+            Axis::State(i) => format!("x{}", i + 1),
+            Axis::Gamma => "gamma".into(),
+            Axis::Beta => "beta".into(),
+        }
+    }
+
+    /// `setup` with this parameter set to `v`.
+    pub fn apply(self, setup: &Setup, v: f64) -> Setup {
+        let mut s = setup.clone();
+        match self {
+            Axis::State(i) => s.x0[i] = v,
+            Axis::Gamma => s.gamma = v,
+            Axis::Beta => s.beta = v,
+        }
+        s
+    }
+}
+
+/// How long and how often a sweep looks.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Horizon {
+    /// Classification tolerances.
+    pub criteria: Criteria,
+    /// Interval between the checks of the class.
+    pub check_every: f64,
+}
+
+impl Default for Horizon {
+    fn default() -> Self {
+        Horizon { criteria: Criteria::default(), check_every: 0.5 }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn axes_parse_and_apply() {
+        assert_eq!(Axis::parse("x4", 4), Ok(Axis::State(3)));
+        assert!(Axis::parse("x5", 4).is_err() && Axis::parse("x0", 4).is_err() && Axis::parse("y", 4).is_err());
+        assert_eq!(Axis::State(3).name(), "x4(0)");
+        let s = Setup::epd(0.5, 0.5, &[0.5, 1.0, 0.1, 0.5], 10.0);
+        assert_eq!(Axis::State(3).apply(&s, 2.0).x0, vec![0.5, 1.0, 0.1, 2.0]);
+        assert_eq!(Axis::Gamma.apply(&s, 5.0).gamma, 5.0);
+    }
+}

@@ -1,0 +1,221 @@
+//! The numeric subcommands of the `designer` binary: `simulate`, `sweep`,
+//! `experiments`. They never touch Symbolica (so never print its licence box)
+//! and may run in parallel; bad input is one line on stderr, exit code 2, and
+//! nothing written.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn designer(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_designer")).args(args).output().expect("run designer")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn files(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> =
+        std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    v.sort();
+    v
+}
+
+fn no_licence_box(o: &Output) {
+    for text in [stdout(o), stderr(o)] {
+        assert!(!text.contains("restricted Symbolica") && !text.contains("Symbolica"), "numeric path touched Symbolica: {text}");
+    }
+}
+
+#[test]
+fn simulate_writes_the_trajectory_and_figures_and_never_touches_symbolica() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    let o = designer(&["simulate", "--order", "3", "--gamma", "5", "--beta", "0.5", "--x0", "3,2,2", "--t-end", "60", "--out", out]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    no_licence_box(&o);
+    assert_eq!(files(dir.path()), vec!["trajectory.csv", "trajectory.png", "trajectory.svg"]);
+    let csv = std::fs::read_to_string(dir.path().join("trajectory.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some("t,x1,x2,x3,u1,u2,H_l,V"));
+    let last: Vec<f64> = csv.lines().last().unwrap().split(',').map(|v| v.parse().unwrap()).collect();
+    assert_eq!(last.len(), 8);
+    assert_eq!(last[0], 60.0, "last row at t = T");
+    assert!((last[6] - 0.5).abs() < 1e-6 && last[3].abs() < 1e-6, "H_l → β, x3 → 0: {last:?}");
+    let first: Vec<f64> = csv.lines().nth(1).unwrap().split(',').map(|v| v.parse().unwrap()).collect();
+    assert_eq!(&first[..4], &[0.0, 3.0, 2.0, 2.0]);
+    let text = stdout(&o);
+    for needle in ["final state", "|H_l - beta|", "|x3|", "peak |u|", "int |u|^2 dt", "zero crossings", "settling time"] {
+        assert!(text.contains(needle), "summary shows {needle}: {text}");
+    }
+    let png = std::fs::read(dir.path().join("trajectory.png")).unwrap();
+    assert_eq!(&png[1..4], b"PNG");
+    let svg = std::fs::read_to_string(dir.path().join("trajectory.svg")).unwrap();
+    assert!(svg.contains("control inputs") && svg.contains("state space"), "the four panels are drawn");
+}
+
+#[test]
+fn simulate_higher_orders_and_baselines() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    // An order that is not compiled into `generated` runs on the nalgebra reference.
+    let o = designer(&["simulate", "--order", "9", "--gamma", "2", "--beta", "0.5", "--x0", "0.5,1,0.1,0.2,0.1,0,0,0,0.1", "--t-end", "1", "--out", out]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stdout(&o).contains("nalgebra reference"), "{}", stdout(&o));
+    let header = std::fs::read_to_string(dir.path().join("trajectory.csv")).unwrap().lines().next().unwrap().to_string();
+    assert_eq!(header, "t,x1,x2,x3,x4,x5,x6,x7,x8,x9,u1,u2,H_l,V");
+    let o = designer(&["simulate", "--order", "3", "--controller", "pomet", "--x0", "3,2,2", "--t-end", "2", "--out", out]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stdout(&o).contains("Pomet"));
+    no_licence_box(&o);
+}
+
+#[test]
+fn astolfi_singularity_stops_the_run_with_time_and_state() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    let o = designer(&["simulate", "--order", "3", "--controller", "astolfi", "--x0", "0,1,1", "--t-end", "5", "--out", out]);
+    assert_eq!(o.status.code(), Some(1), "a run that stops early exits 1: {}", stderr(&o));
+    let text = stdout(&o);
+    assert!(text.contains("stopped") && text.contains("last state"), "{text}");
+    let err = stderr(&o);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("stopped at t ="), "{err}");
+    assert!(!err.contains("panicked"));
+    // What was integrated is still written, ending at the stop.
+    assert_eq!(files(dir.path()).len(), 3);
+}
+
+#[test]
+fn bad_input_is_one_line_exit_2_and_nothing_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    let missing = dir.path().join("missing");
+    let file = dir.path().join("a-file");
+    std::fs::write(&file, "").unwrap();
+    let base = |extra: &[&str]| -> Vec<String> {
+        let mut v: Vec<String> =
+            ["simulate", "--order", "3", "--gamma", "5", "--beta", "0.5", "--x0", "3,2,2", "--t-end", "1", "--out", out]
+                .iter()
+                .map(|s| s.to_string())
+                .collect();
+        for pair in extra.chunks(2) {
+            match v.iter().position(|a| a == pair[0]) {
+                Some(i) => v[i + 1] = pair[1].to_string(),
+                None => v.extend(pair.iter().map(|s| s.to_string())),
+            }
+        }
+        v
+    };
+    let cases: Vec<(Vec<String>, &str)> = vec![
+        (base(&["--x0", "3,2"]), "--x0 has 2 entries but --order is 3"),
+        (base(&["--x0", "3,2,2,1"]), "--x0 has 4 entries"),
+        (base(&["--x0", "3,two,2"]), "`two` is not a number"),
+        (base(&["--x0", "3,NaN,2"]), "--x0 entry x2 must be a finite number"),
+        (base(&["--gamma", "0"]), "--gamma must be > 0"),
+        (base(&["--gamma", "-1"]), "--gamma must be > 0"),
+        (base(&["--gamma", "NaN"]), "--gamma must be a finite number"),
+        (base(&["--beta", "-0.5"]), "--beta must be >= 0"),
+        (base(&["--beta", "inf"]), "--beta must be a finite number"),
+        (base(&["--t-end", "0"]), "--t-end must be > 0"),
+        (base(&["--t-end", "-3"]), "--t-end must be > 0"),
+        (base(&["--t-end", "NaN"]), "--t-end must be a finite number"),
+        (base(&["--order", "4", "--x0", "1,1,1,1", "--controller", "pomet"]), "--controller pomet is defined for --order 3 only"),
+        (base(&["--order", "5", "--x0", "1,1,1,1,1", "--controller", "astolfi"]), "--controller astolfi is defined for --order 3 only"),
+        (base(&["--controller", "bogus"]), "--controller"),
+        (base(&["--order", "2", "--x0", "1,1"]), "outside 3..=200"),
+        (base(&["--noise", "-0.1"]), "--noise must be > 0"),
+        (base(&["--noise", "0.1", "--noise-dt", "0"]), "--noise-dt must be > 0"),
+        (base(&["--rtol", "0"]), "--rtol must be > 0"),
+        (base(&["--order", "9", "--x0", "1,1,1,1,1,1,1,1,1", "--implementation", "generated"]), "not compiled into the generated crate"),
+        (base(&["--out", missing.to_str().unwrap()]), "does not exist"),
+        (base(&["--out", file.to_str().unwrap()]), "not a directory"),
+        (base(&["--out", "/proc"]), "not writable"),
+        (vec!["simulate".into(), "--order".into(), "3".into()], "required"),
+        (
+            vec!["sweep", "--order", "4", "--x0", "0.5,1,0.1,0.5", "--vary", "x5", "--from", "0.5", "--to", "2"]
+                .into_iter()
+                .map(String::from)
+                .collect(),
+            "--vary: `x5` is not a sweep axis",
+        ),
+        (
+            vec!["sweep", "--order", "4", "--x0", "0.5,1,0.1", "--vary", "x4", "--from", "0.5", "--to", "2"]
+                .into_iter()
+                .map(String::from)
+                .collect(),
+            "--x0 has 3 entries",
+        ),
+        (
+            vec!["sweep", "--order", "4", "--gamma", "-1", "--x0", "0.5,1,0.1,0.5", "--vary", "x4", "--from", "0.5", "--to", "2"]
+                .into_iter()
+                .map(String::from)
+                .collect(),
+            "--gamma must be > 0",
+        ),
+        (
+            vec!["sweep", "--order", "4", "--x0", "0.5,1,0.1,0.5", "--vary", "x4", "--from", "0.5", "--to", "NaN"]
+                .into_iter()
+                .map(String::from)
+                .collect(),
+            "--to must be a finite number",
+        ),
+        (
+            vec![
+                "sweep", "--order", "4", "--x0", "0.5,1,0.1,0.5", "--vary", "x4", "--from", "0.5", "--to", "2", "--grid", "gamma",
+                "--grid-from", "0.5", "--grid-to", "5",
+            ]
+            .into_iter()
+            .map(String::from)
+            .collect(),
+            "--out DIR is required with --grid",
+        ),
+        (vec!["experiments".into(), "--out".into(), missing.to_str().unwrap().into()], "does not exist"),
+    ];
+    for (args, needle) in &cases {
+        let a: Vec<&str> = args.iter().map(String::as_str).collect();
+        let o = designer(&a);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{a:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{a:?}: one line, got {err:?}");
+        assert!(err.starts_with("error: ") && err.contains(needle), "{a:?}: expected {needle:?} in {err}");
+        assert!(!err.contains("panicked") && !err.contains("backtrace"), "{err}");
+        no_licence_box(&o);
+    }
+    assert_eq!(files(dir.path()), vec!["a-file".to_string()], "nothing was written");
+}
+
+#[test]
+fn the_line_sweep_call_that_other_tools_rely_on() {
+    let o = designer(&["sweep", "--order", "4", "--gamma", "0.5", "--beta", "0.5", "--x0", "0.5,1,0.1,0.5", "--vary", "x4", "--from", "0.5", "--to", "2"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    no_licence_box(&o);
+    let text = stdout(&o);
+    let last = text.lines().last().unwrap();
+    let value: f64 = last.strip_prefix("critical x4(0) = ").expect(last).parse().unwrap();
+    assert!(value > 0.9 && value < 1.0, "the paper's bracket (0.9, 1): {value}");
+    assert!(text.contains("x4(0) = 0.5: target") && text.contains("x4(0) = 2: undesired"), "{text}");
+}
+
+#[test]
+fn the_grid_sweep_writes_csv_and_a_heat_map() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    let o = designer(&[
+        "sweep", "--order", "4", "--gamma", "0.5", "--beta", "0.5", "--x0", "0.5,1,0.1,0.5", "--vary", "x4", "--from", "0.5", "--to", "2",
+        "--steps", "3", "--grid", "gamma", "--grid-from", "0.5", "--grid-to", "5", "--grid-steps", "2", "--out", out,
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    no_licence_box(&o);
+    assert_eq!(files(dir.path()), vec!["sweep.csv", "sweep.png", "sweep.svg"]);
+    let csv = std::fs::read_to_string(dir.path().join("sweep.csv")).unwrap();
+    let rows: Vec<&str> = csv.lines().collect();
+    assert_eq!(rows[0], "x4,gamma,class,t,Hs,x3,x2,w");
+    assert_eq!(rows.len(), 1 + 3 * 2);
+    assert!(rows.iter().any(|r| r.starts_with("0.5,0.5,target,")), "{csv}");
+    assert!(rows.iter().any(|r| r.starts_with("2,0.5,undesired,")), "{csv}");
+}
