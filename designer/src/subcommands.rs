@@ -48,8 +48,8 @@ pub struct LoopArgs {
     #[arg(long, value_name = "B", default_value_t = 0.0, allow_negative_numbers = true)]
     beta: f64,
     /// Initial state, N comma-separated numbers, e.g. 3,2,2.
-    #[arg(long, value_name = "X1,X2,...", value_parser = parse_vector, allow_hyphen_values = true)]
-    x0: Vec<f64>,
+    #[arg(long, value_name = "X1,X2,...", value_parser = parse_state, allow_hyphen_values = true)]
+    x0: State,
     /// Relative tolerance of the adaptive Dormand–Prince 5(4) steps.
     #[arg(long, value_name = "TOL", default_value_t = Tolerances::default().rtol)]
     rtol: f64,
@@ -161,6 +161,14 @@ pub struct ExperimentsArgs {
     out: PathBuf,
 }
 
+/// A comma-separated vector given on the command line.
+#[derive(Clone, Debug, PartialEq)]
+pub struct State(pub Vec<f64>);
+
+fn parse_state(s: &str) -> Result<State, String> {
+    parse_vector(s).map(State)
+}
+
 /// Parses `a,b,c` into numbers (any finite or non-finite f64; ranges are checked later).
 pub fn parse_vector(s: &str) -> Result<Vec<f64>, String> {
     s.split(',')
@@ -178,15 +186,15 @@ fn out_dir(dir: &Path) -> Result<(), Error> {
 
 impl LoopArgs {
     fn setup(&self, t_end: f64) -> Result<Setup, Error> {
-        if self.x0.len() != self.order {
+        if self.x0.0.len() != self.order {
             return Err(input(format!(
                 "--x0 has {} entries but --order is {}: give exactly {} numbers",
-                self.x0.len(),
+                self.x0.0.len(),
                 self.order,
                 self.order
             )));
         }
-        let mut setup = Setup::epd(self.gamma, self.beta, &self.x0, t_end);
+        let mut setup = Setup::epd(self.gamma, self.beta, &self.x0.0, t_end);
         setup.tolerances = Tolerances { rtol: self.rtol, atol: self.atol };
         setup.blow_up = self.blow_up;
         setup.implementation = match self.implementation {

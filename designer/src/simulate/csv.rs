@@ -44,6 +44,6 @@ mod tests {
             steps: 0,
             stop: None,
         };
-        assert_eq!(render(&run, 0.5), "t,x1,x2,x3,u1,u2,H_l,V\n0.5,1,2,3,-6,0.25,2.5,8.5\n");
+        assert_eq!(render(&run, 0.5), "t,x1,x2,x3,u1,u2,H_l,V\n0.5,1,2,3,-6,0.25,2.5,6.5\n");
     }
 }

@@ -184,7 +184,7 @@ pub fn integrate_until(
     let mut y = DVector::from_iterator(n + 1, x0.iter().copied().chain(std::iter::once(0.0)));
     let mut samples = vec![Sample { t: 0.0, x: x0.to_vec(), u: applied(0, 0.0, x0) }];
     let mut steps = 0;
-    let mut h = 0.0;
+    let mut h: f64 = 0.0;
     for (i, &(a, b)) in segments.iter().enumerate() {
         let broke = RefCell::new(None);
         let system =

@@ -11,6 +11,16 @@
 //!   trace `−γHs` and determinant `x3²(1 + x3²) > 0`: for `Hs > 0` the set
 //!   attracts, so a run found there stays there (for `Hs < 0` it repels, and
 //!   such a run is not classified as ending there).
+//!
+//!   Convergence to the set is slow (the slow eigenvalue is about
+//!   `x3²/(γHs)`), so for n = 4 a run is also classified *undesired* as soon
+//!   as it is **certified** not to reach the target: with
+//!   `E = (1 + x3²)·x2² + w²` one has exactly, along the closed loop,
+//!   `Ė = −2x2²·[x2²x3² + γHs(1 + x3²) + w·x3·x4]`, and with `Hs(t) = Hs(T)·e^{−γI(t)}`,
+//!   `I(t) = ∫_T^t x2²`, `|x3(t)| ≤ |x3(T)|`, `|x4| ≤ √(2(Hs(T) + β))` and `|w| ≤ √E(T)`,
+//!   a bootstrap gives `I(∞) ≤ I*`: then `Hs(∞) ≥ Hs(T)·e^{−γI*} ≥ away_tol`
+//!   (and `|x3(∞)| ≥ |x3(T)|·e^{−I*} > 0`), so the run ends with `x2 → 0`
+//!   (`∫x2² < ∞`) and `Hs ≠ 0`: not at the target (see [`not_reaching_target`]).
 //! - **undecided**: neither by the horizon.
 
 use crate::simulate::integrate::{Method, integrate_until};
@@ -96,13 +106,42 @@ pub fn w(x: &[f64]) -> f64 {
     x[0] + (3..x.len()).map(|k| x[k - 1] * x[k]).sum::<f64>()
 }
 
+/// For n = 4: lower bounds `(Hs(∞), |x3(∞)|)` certified from the state `x`
+/// at some time (module documentation), if the bootstrap closes.
+pub fn not_reaching_target(x: &[f64], gamma: f64, beta: f64) -> Option<(f64, f64)> {
+    if x.len() != 4 {
+        return None;
+    }
+    let hs = partial_energy(x) - beta;
+    let (x2, x3) = (x[1], x[2].abs());
+    if hs <= 0.0 || x3 == 0.0 {
+        return None;
+    }
+    let e = (1.0 + x3 * x3) * x2 * x2 + w(x).powi(2);
+    let x4_max = (2.0 * (hs + beta)).sqrt();
+    let cross = e.sqrt() * x3 * x4_max;
+    let m = |i: f64| gamma * hs * (-gamma * i).exp() - cross;
+    if m(0.0) <= 0.0 {
+        return None;
+    }
+    // Candidate: twice the first estimate; it closes when E/(2m(I*)) < I*.
+    let candidate = e / m(0.0);
+    let closes = m(candidate) > 0.0 && e / (2.0 * m(candidate)) < candidate;
+    closes.then(|| (hs * (-gamma * candidate).exp(), x3 * (-candidate).exp()))
+}
+
 /// The class of the state `x` (or `None`: not yet decided).
-pub fn decide(x: &[f64], beta: f64, c: &Criteria) -> Option<Class> {
+pub fn decide(x: &[f64], gamma: f64, beta: f64, c: &Criteria) -> Option<Class> {
     let hs = partial_energy(x) - beta;
     if (2.0 * lyapunov(x, beta)).sqrt() <= c.target_tol {
         return Some(Class::Target);
     }
     if x[1].abs() <= c.set_tol && w(x).abs() <= c.set_tol && hs >= c.away_tol && x[2].abs() >= c.away_tol {
+        return Some(Class::Undesired);
+    }
+    if let Some((hs_inf, _)) = not_reaching_target(x, gamma, beta)
+        && hs_inf >= c.away_tol
+    {
         return Some(Class::Undesired);
     }
     None
@@ -117,12 +156,12 @@ pub fn classify(setup: &Setup, criteria: &Criteria, check_every: f64) -> Result<
     setup.validate()?;
     let law = setup.law()?;
     let method = Method::Adaptive { tolerances: setup.tolerances, dt_out: check_every.min(setup.t_end) };
-    let beta = setup.beta;
+    let (gamma, beta) = (setup.gamma, setup.beta);
     let run = integrate_until(&law, &setup.x0, setup.t_end, &method, setup.blow_up, &|_, x| {
-        decide(x, beta, criteria).is_some()
+        decide(x, gamma, beta, criteria).is_some()
     });
     let last = run.samples.last().expect("a run has its initial row");
-    let class = if run.stop.is_some() { Class::Undecided } else { decide(&last.x, beta, criteria).unwrap_or(Class::Undecided) };
+    let class = if run.stop.is_some() { Class::Undecided } else { decide(&last.x, gamma, beta, criteria).unwrap_or(Class::Undecided) };
     Ok(Verdict {
         class,
         t: last.t,

@@ -1,7 +1,10 @@
 //! A line sweep: vary one parameter between two values, classify a coarse
 //! scan in parallel, then bisect the first change from one decided class to
-//! the other (target ↔ undesired set) down to a resolution. An undecided run
-//! is never guessed: it ends the bisection and the bracket so far is reported.
+//! the other (target ↔ undesired set, skipping undecided scan points between
+//! them) down to a resolution. A run that is undecided at the horizon is run
+//! again with the horizon ×4 and ×16 ([`ESCALATION`]); if it is still
+//! undecided it is never guessed: the bisection ends and the bracket so far is
+//! reported.
 
 use rayon::prelude::*;
 
@@ -37,8 +40,19 @@ impl Line {
     }
 }
 
+/// Factors by which the horizon of an undecided run is lengthened, in turn.
+pub const ESCALATION: [f64; 2] = [4.0, 16.0];
+
 fn run(setup: &Setup, axis: Axis, v: f64, horizon: &Horizon) -> Result<Point, String> {
-    let verdict = classify(&axis.apply(setup, v), &horizon.criteria, horizon.check_every)?;
+    let at = axis.apply(setup, v);
+    let mut verdict = classify(&at, &horizon.criteria, horizon.check_every)?;
+    for factor in ESCALATION {
+        if verdict.class != Class::Undecided || verdict.stopped.is_some() {
+            break;
+        }
+        let longer = Setup { t_end: setup.t_end * factor, ..at.clone() };
+        verdict = classify(&longer, &horizon.criteria, horizon.check_every)?;
+    }
     Ok(Point { value: v, verdict })
 }
 
@@ -60,35 +74,47 @@ pub fn sweep(
     axis.apply(setup, to).validate()?;
     let mut points: Vec<Point> =
         values.par_iter().map(|&v| run(setup, axis, v, horizon)).collect::<Result<Vec<_>, String>>()?;
-    let decided = |c: Class| c != Class::Undecided;
-    let change = points.windows(2).position(|w| {
-        let (a, b) = (w[0].verdict.class, w[1].verdict.class);
-        decided(a) && decided(b) && a != b
-    });
-    let Some(i) = change else {
+    // The first decided point, then the first point of the other decided class after it.
+    let decided: Vec<usize> = (0..points.len()).filter(|&i| points[i].verdict.class != Class::Undecided).collect();
+    let change = decided.windows(2).find(|w| points[w[0]].verdict.class != points[w[1]].verdict.class);
+    let Some(&[i, j]) = change else {
         return Ok(Line { points, bracket: None, incomplete: None });
     };
-    let (mut a, ca) = (points[i].value, points[i].verdict.class);
-    let (mut b, cb) = (points[i + 1].value, points[i + 1].verdict.class);
-    let mut incomplete = None;
-    while (b - a).abs() > resolution {
-        let mid = 0.5 * (a + b);
-        let p = run(setup, axis, mid, horizon)?;
-        let class = p.verdict.class;
-        points.push(p);
-        if class == ca {
-            a = mid;
-        } else if class == cb {
-            b = mid;
-        } else {
-            incomplete = Some(format!(
-                "{} = {mid} is undecided by t = {} (horizon too short near the boundary); bracket left at width {:e}",
-                axis.name(),
-                setup.t_end,
-                (b - a).abs()
-            ));
-            break;
+    let (a, ca) = (points[i].value, points[i].verdict.class);
+    let (b, cb) = (points[j].value, points[j].verdict.class);
+    // Edge of class `ca` coming from `a`: `lo` is `ca`, `hi` is not.
+    let bisect = |mut lo: f64, mut hi: f64, class: Class, points: &mut Vec<Point>| -> Result<(f64, f64, Class), String> {
+        let mut beyond = points.iter().find(|p| p.value == hi).map_or(Class::Undecided, |p| p.verdict.class);
+        while (hi - lo).abs() > resolution {
+            let mid = 0.5 * (lo + hi);
+            let p = run(setup, axis, mid, horizon)?;
+            let c = p.verdict.class;
+            points.push(p);
+            if c == class {
+                lo = mid;
+            } else {
+                hi = mid;
+                beyond = c;
+            }
         }
-    }
+        Ok((lo, hi, beyond))
+    };
+    let (a_edge, a_beyond, beyond) = bisect(a, b, ca, &mut points)?;
+    let mut incomplete = None;
+    let b_edge = if beyond == cb {
+        a_beyond
+    } else {
+        // An undecided band: find the edge of `cb` coming from `b` too.
+        let (lo, hi, _) = bisect(b, a_beyond, cb, &mut points)?;
+        incomplete = Some(format!(
+            "runs with {} in ({a_beyond}, {hi}) are undecided even at t = {} (the approach is very slow near the \
+             boundary); the critical value is the middle of the bracket",
+            axis.name(),
+            setup.t_end * ESCALATION[ESCALATION.len() - 1],
+        ));
+        let _ = lo;
+        hi
+    };
+    let (a, b) = (a_edge, b_edge);
     Ok(Line { points, bracket: Some(((a, ca), (b, cb))), incomplete })
 }
