@@ -51,6 +51,32 @@ pub fn e2() -> Result<(Outcome, Outcome), String> {
     Ok((epd.clone().run()?, epd.with_kind(Kind::Pomet).run()?))
 }
 
+/// Horizons at which E2's slow EPD decay is measured.
+pub const E2_LONG: [f64; 3] = [60.0, 600.0, 6000.0];
+
+/// `|x(T)|` of E2's EPD run for each horizon in [`E2_LONG`] (output every 1).
+pub fn e2_decay() -> Result<Vec<(f64, f64)>, String> {
+    E2_LONG
+        .iter()
+        .map(|&t| {
+            let mut s = Setup::epd(E2_GAMMA, 0.0, &X0, t);
+            s.dt_out = 1.0;
+            Ok((t, crate::simulate::integrate::norm(&s.run()?.summary.x_final)))
+        })
+        .collect()
+}
+
+/// First output time after which `|x|` stays within `band·|x(0)|`.
+pub fn time_to_band(o: &Outcome, band: f64) -> Option<f64> {
+    let s = &o.trajectory.samples;
+    let limit = band * crate::simulate::integrate::norm(&s[0].x);
+    match s.iter().rposition(|r| crate::simulate::integrate::norm(&r.x) > limit) {
+        None => Some(0.0),
+        Some(i) if i + 1 < s.len() => Some(s[i + 1].t),
+        Some(_) => None,
+    }
+}
+
 /// E3: E2 with held measurement noise, EPD against Astolfi's law, for `seed`.
 pub fn e3(seed: u64) -> Result<(Outcome, Outcome), String> {
     let mut epd = Setup::epd(E2_GAMMA, 0.0, &X0, E2_T);
@@ -136,6 +162,11 @@ pub fn e2_comparison(epd: &Outcome, pomet: &Outcome) -> Vec<(String, String, Str
         ("path length in state space".into(), fmt(a.path_length), fmt(b.path_length), a.path_length < b.path_length),
         ("control effort ∫\\|u\\|² dt".into(), fmt(a.effort), fmt(b.effort), a.effort < b.effort),
         ("peak \\|u\\|".into(), fmt(a.peak_control), fmt(b.peak_control), a.peak_control < b.peak_control),
+        {
+            let (x, y) = (time_to_band(epd, 0.1), time_to_band(pomet, 0.1));
+            let show = |v: Option<f64>| v.map_or_else(|| "not reached".into(), fmt);
+            ("time to the band \\|x\\| ≤ 0.1 \\|x(0)\\|".into(), show(x), show(y), x.unwrap_or(f64::INFINITY) < y.unwrap_or(f64::INFINITY))
+        },
         (format!("time to the band \\|x\\| ≤ {} \\|x(0)\\|", a.band), settled(epd), settled(pomet), settle(a) < settle(b)),
         (format!("\\|x(T)\\| at T = {}", E2_T), fmt(final_norm(epd)), fmt(final_norm(pomet)), final_norm(epd) < final_norm(pomet)),
     ]
@@ -200,13 +231,15 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
     files.push(("e2-epd.csv".into(), csv::render(&epd.trajectory, 0.0).into_bytes()));
     files.push(("e2-pomet.csv".into(), csv::render(&pomet.trajectory, 0.0).into_bytes()));
     let n0 = crate::simulate::integrate::norm(&X0);
-    let epd_final = crate::simulate::integrate::norm(&epd.summary.x_final);
+    let decay = e2_decay().map_err(input)?;
+    let shrinking = decay.windows(2).all(|w| w[1].1 < 0.5 * w[0].1) && decay.last().is_some_and(|d| d.1 < 0.01 * n0);
+    let shown: Vec<String> = decay.iter().map(|(t, v)| format!("\\|x({t})\\| = {}", fmt(*v))).collect();
     let _ = writeln!(
         table,
-        "| E2 | EPD (γ = {E2_GAMMA}, β = 0): \\|x(T)\\| at T = {E2_T} (\\|x(0)\\| = {}) | x → 0 | {} | {} |",
+        "| E2 | EPD (γ = {E2_GAMMA}, β = 0), \\|x(0)\\| = {} | x → 0 | {}: it tends to 0, but slowly (about t^−½: the damping x2² vanishes with the state) | {} |",
         fmt(n0),
-        fmt(epd_final),
-        yes(epd_final < 0.05 * n0)
+        shown.join(", "),
+        yes(shrinking)
     );
     let comparison = e2_comparison(&epd, &pomet);
     let wins = comparison.iter().filter(|c| c.3).count();
@@ -358,10 +391,12 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
     let c = &horizon.criteria;
     let _ = writeln!(
         report,
-        "Classification (horizon {E4_SWEEP_T}, checked every {}): *target* when √(Hs² + x3²) ≤ {} (then for ever, \
-         since V̇ ≤ 0); *undesired set* when \\|x2\\| ≤ {}, \\|x1 + x3·x4\\| ≤ {}, Hs ≥ {} and \\|x3\\| ≥ {} (the set \
-         attracts when Hs > 0); otherwise *undecided*.\n",
-        horizon.check_every, c.target_tol, c.set_tol, c.set_tol, c.away_tol, c.away_tol
+        "Classification (horizon {E4_SWEEP_T}, checked every {}; an undecided run is repeated with the horizon ×4 \
+         and ×16 in the line sweep): *target* when √(Hs² + x3²) ≤ {} (then for ever, since V̇ ≤ 0); *undesired set* \
+         when \\|x2\\| ≤ {}, \\|x1 + x3·x4\\| ≤ {}, Hs ≥ {} and \\|x3\\| ≥ {}, or when it is certified that Hs(∞) ≥ {} \
+         (a bound on ∫x2² from E = (1 + x3²)x2² + (x1 + x3x4)², whose rate is exactly \
+         −2x2²[x2²x3² + γHs(1 + x3²) + (x1 + x3x4)x3x4]; see `designer/src/sweep/classify.rs`); otherwise *undecided*.\n",
+        horizon.check_every, c.target_tol, c.set_tol, c.set_tol, c.away_tol, c.away_tol, c.away_tol
     );
     if let Some(((a, ca), (b, cb))) = line.bracket {
         let _ = writeln!(report, "Bisection bracket: x4(0) ∈ [{a:.6}, {b:.6}] ({} at {a:.6}, {} at {b:.6}).\n", ca.word(), cb.word());

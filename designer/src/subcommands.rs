@@ -303,8 +303,9 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode, Error> {
             }
             let c = &horizon.criteria;
             println!(
-                "criteria: target when sqrt(Hs^2 + x3^2) <= {}; undesired set when |x2|, |w| <= {} and Hs, |x3| >= {}; horizon t = {}",
-                c.target_tol, c.set_tol, c.away_tol, setup.t_end
+                "criteria: target when sqrt(Hs^2 + x3^2) <= {}; undesired set when |x2|, |w| <= {} and Hs, |x3| >= {}, \
+                 or (n = 4) when Hs(inf) >= {} is certified; horizon t = {} (x4, x16 for undecided runs)",
+                c.target_tol, c.set_tol, c.away_tol, c.away_tol, setup.t_end
             );
             match (line.bracket, line.critical()) {
                 (Some(((a, ca), (b, cb))), Some(critical)) => {

@@ -1,0 +1,103 @@
+//! The paper's experiments E1–E4 as tests (the done-when criteria),
+//! and the generated controllers against the nalgebra reference in closed
+//! loop. Numeric only: nothing here touches Symbolica.
+
+use designer::experiments::{self, E2_GAMMA, X0};
+use designer::simulate::integrate::norm;
+use designer::simulate::{Implementation, Kind, Noise, Setup};
+use designer::sweep::{Class, Horizon, classify::classify};
+
+#[test]
+fn e1_energy_regulation_reaches_beta_with_x3_to_zero() {
+    for beta in [0.5, 2.0] {
+        let o = Setup::epd(5.0, beta, &X0, 60.0).run().unwrap();
+        assert!(o.summary.stop.is_none());
+        assert_eq!(o.trajectory.samples.last().unwrap().t, 60.0);
+        assert!(o.summary.energy_error < 1e-6, "β = {beta}: |H_l(T) − β| = {}", o.summary.energy_error);
+        assert!(o.summary.x3 < 1e-6, "β = {beta}: |x3(T)| = {}", o.summary.x3);
+        // V = Hs²/2 + x3²/2 never increases (V̇ = −Q ≤ 0), up to integration error.
+        let v: Vec<f64> = o.trajectory.samples.iter().map(|s| designer::simulate::summary::lyapunov(&s.x, beta)).collect();
+        assert!(v.windows(2).all(|w| w[1] <= w[0] + 1e-9));
+    }
+}
+
+#[test]
+fn e2_state_regulation_tends_to_zero_and_is_compared_with_pomet() {
+    let decay = experiments::e2_decay().unwrap();
+    let n0 = norm(&X0);
+    for w in decay.windows(2) {
+        assert!(w[1].1 < 0.5 * w[0].1, "|x| keeps shrinking: {decay:?}");
+    }
+    assert!(decay.last().unwrap().1 < 0.01 * n0, "{decay:?}");
+    let (epd, pomet) = experiments::e2().unwrap();
+    assert_eq!(epd.setup.gamma, E2_GAMMA);
+    let rows = experiments::e2_comparison(&epd, &pomet);
+    assert!(rows.len() >= 5);
+    // The measured facts the report states: EPD does not oscillate, Pomet does.
+    assert_eq!(epd.summary.crossings.iter().sum::<usize>(), 0);
+    assert!(pomet.summary.crossings.iter().sum::<usize>() > 10);
+    assert!(epd.summary.effort < pomet.summary.effort);
+}
+
+#[test]
+fn e3_noise_keeps_epd_bounded_and_astolfi_is_far_larger_or_blows_up() {
+    for seed in [1, 2] {
+        let (epd, astolfi) = experiments::e3(seed).unwrap();
+        assert!(epd.summary.stop.is_none());
+        let ball = experiments::E3_BALL * norm(&X0);
+        let peak = epd.trajectory.samples.iter().map(|s| norm(&s.x)).fold(0.0, f64::max);
+        assert!(peak <= ball, "seed {seed}: EPD peak |x| = {peak} > {ball}");
+        match &astolfi.summary.stop {
+            Some(stop) => assert!(stop.t < experiments::E2_T && stop.x.iter().all(|v| v.is_finite())),
+            None => assert!(astolfi.summary.peak_state > 10.0 * peak, "seed {seed}: {}", astolfi.summary.peak_state),
+        }
+    }
+}
+
+#[test]
+fn e3_noise_is_seeded() {
+    let mut s = Setup::epd(1.0, 0.0, &X0, 2.0);
+    s.noise = Some(Noise { amplitude: 0.1, dt: 0.01, seed: 9 });
+    assert_eq!(s.run().unwrap().trajectory, s.run().unwrap().trajectory);
+}
+
+#[test]
+fn e4_runs_end_where_the_paper_says_and_the_critical_value_is_bracketed() {
+    let h = Horizon::default();
+    let class = |gamma: f64, x4: f64| classify(&experiments::e4_setup(gamma, x4, 400.0), &h.criteria, h.check_every).unwrap().class;
+    assert_eq!(class(0.5, 0.5), Class::Target);
+    assert_eq!(class(0.5, 2.0), Class::Undesired);
+    assert_eq!(class(5.0, 1.0), Class::Target);
+    assert_eq!(class(50.0, 1.0), Class::Target);
+    let line = experiments::e4_critical(&h).unwrap();
+    let critical = line.critical().expect("a boundary");
+    assert!(critical > 0.9 && critical < 1.0, "critical x4(0) = {critical}");
+}
+
+#[test]
+fn generated_and_reference_controllers_give_the_same_trajectory() {
+    for &n in generated::ORDERS {
+        let x0: Vec<f64> = (0..n).map(|i| [0.5, 1.0, 0.1, 0.6, -0.3, 0.2, 0.1, -0.1][i % 8]).collect();
+        let mut a = Setup::epd(2.0, 0.5, &x0, 5.0);
+        a.implementation = Implementation::Generated;
+        let mut b = a.clone();
+        b.implementation = Implementation::Reference;
+        let (ra, rb) = (a.run().unwrap(), b.run().unwrap());
+        assert!(ra.law.contains("generated") && rb.law.contains("reference"));
+        assert_eq!(ra.trajectory.samples.len(), rb.trajectory.samples.len());
+        let worst = ra
+            .trajectory
+            .samples
+            .iter()
+            .zip(&rb.trajectory.samples)
+            .flat_map(|(p, q)| p.x.iter().zip(&q.x).map(|(u, v)| (u - v).abs()))
+            .fold(0.0, f64::max);
+        assert!(worst < 1e-8, "order {n}: trajectories differ by {worst}");
+    }
+}
+
+#[test]
+fn baselines_are_refused_above_order_3() {
+    let s = Setup::epd(1.0, 0.0, &[1.0, 1.0, 1.0, 1.0], 1.0).with_kind(Kind::Pomet);
+    assert!(s.run().unwrap_err().contains("--order 3 only"));
+}
