@@ -99,8 +99,11 @@ pub fn e4(horizon: &Horizon, t_classify: f64) -> Result<Vec<(Outcome, Verdict)>,
         .iter()
         .map(|&(gamma, x4)| {
             let outcome = e4_setup(gamma, x4, E4_T).run()?;
-            let verdict =
-                crate::sweep::classify::classify(&e4_setup(gamma, x4, t_classify), &horizon.criteria, horizon.check_every)?;
+            let verdict = crate::sweep::classify::classify(
+                &e4_setup(gamma, x4, t_classify),
+                &horizon.criteria,
+                horizon.check_every,
+            )?;
             Ok((outcome, verdict))
         })
         .collect()
@@ -158,17 +161,37 @@ pub fn e2_comparison(epd: &Outcome, pomet: &Outcome) -> Vec<(String, String, Str
     let settle = |s: &crate::simulate::Summary| s.settling.unwrap_or(f64::INFINITY);
     let final_norm = |o: &Outcome| crate::simulate::integrate::norm(&o.summary.x_final);
     vec![
-        ("zero crossings of x1, x2, x3 (total)".into(), format!("{} ({:?})", zc(a), a.crossings), format!("{} ({:?})", zc(b), b.crossings), zc(a) < zc(b)),
+        (
+            "zero crossings of x1, x2, x3 (total)".into(),
+            format!("{} ({:?})", zc(a), a.crossings),
+            format!("{} ({:?})", zc(b), b.crossings),
+            zc(a) < zc(b),
+        ),
         ("path length in state space".into(), fmt(a.path_length), fmt(b.path_length), a.path_length < b.path_length),
         ("control effort ∫\\|u\\|² dt".into(), fmt(a.effort), fmt(b.effort), a.effort < b.effort),
         ("peak \\|u\\|".into(), fmt(a.peak_control), fmt(b.peak_control), a.peak_control < b.peak_control),
         {
             let (x, y) = (time_to_band(epd, 0.1), time_to_band(pomet, 0.1));
             let show = |v: Option<f64>| v.map_or_else(|| "not reached".into(), fmt);
-            ("time to the band \\|x\\| ≤ 0.1 \\|x(0)\\|".into(), show(x), show(y), x.unwrap_or(f64::INFINITY) < y.unwrap_or(f64::INFINITY))
+            (
+                "time to the band \\|x\\| ≤ 0.1 \\|x(0)\\|".into(),
+                show(x),
+                show(y),
+                x.unwrap_or(f64::INFINITY) < y.unwrap_or(f64::INFINITY),
+            )
         },
-        (format!("time to the band \\|x\\| ≤ {} \\|x(0)\\|", a.band), settled(epd), settled(pomet), settle(a) < settle(b)),
-        (format!("\\|x(T)\\| at T = {}", E2_T), fmt(final_norm(epd)), fmt(final_norm(pomet)), final_norm(epd) < final_norm(pomet)),
+        (
+            format!("time to the band \\|x\\| ≤ {} \\|x(0)\\|", a.band),
+            settled(epd),
+            settled(pomet),
+            settle(a) < settle(b),
+        ),
+        (
+            format!("\\|x(T)\\| at T = {}", E2_T),
+            fmt(final_norm(epd)),
+            fmt(final_norm(pomet)),
+            final_norm(epd) < final_norm(pomet),
+        ),
     ]
 }
 
@@ -206,7 +229,11 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
     }
     let mut panels = vec![Panel::Space {
         title: "(a) trajectories in the state space".into(),
-        curves: e1.iter().enumerate().map(|(i, o)| plot::space_curve(&o.trajectory, &format!("β = {}", o.setup.beta), i)).collect(),
+        curves: e1
+            .iter()
+            .enumerate()
+            .map(|(i, o)| plot::space_curve(&o.trajectory, &format!("β = {}", o.setup.beta), i))
+            .collect(),
     }];
     let mut energy = Vec::new();
     for (i, o) in e1.iter().enumerate() {
@@ -252,7 +279,10 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
     let panels = vec![
         Panel::Space {
             title: "(a) trajectories in the state space".into(),
-            curves: vec![plot::space_curve(&epd.trajectory, "EPD IDA-PBC", 0), plot::space_curve(&pomet.trajectory, "Pomet", 1)],
+            curves: vec![
+                plot::space_curve(&epd.trajectory, "EPD IDA-PBC", 0),
+                plot::space_curve(&pomet.trajectory, "Pomet", 1),
+            ],
         },
         lines("(b) states x(t), Pomet's controller", plot::state_curves(&pomet.trajectory, "", false)),
         lines("(c) states x(t), EPD IDA-PBC", plot::state_curves(&epd.trajectory, "", false)),
@@ -262,8 +292,9 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
             c
         }),
     ];
-    let fig = plot::render("E2: state regulation (β = 0, γ = 1), EPD IDA-PBC against Pomet's law, x(0) = (3, 2, 2)", &panels)
-        .map_err(fig_err(dir))?;
+    let fig =
+        plot::render("E2: state regulation (β = 0, γ = 1), EPD IDA-PBC against Pomet's law, x(0) = (3, 2, 2)", &panels)
+            .map_err(fig_err(dir))?;
     files.push(("e2.svg".into(), fig.svg.into_bytes()));
     files.push(("e2.png".into(), fig.png));
 
@@ -311,8 +342,9 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
         lines("(c) states x(t), Astolfi's controller with noise", plot::state_curves(&ast.trajectory, "", false)),
         lines("(d) control inputs, EPD IDA-PBC with noise", plot::control_curves(&epd3.trajectory, "", 0, false)),
     ];
-    let fig = plot::render("E3: measurement noise ±0.1 held 0.01 s, EPD IDA-PBC against Astolfi's law (seed 1)", &panels)
-        .map_err(fig_err(dir))?;
+    let fig =
+        plot::render("E3: measurement noise ±0.1 held 0.01 s, EPD IDA-PBC against Astolfi's law (seed 1)", &panels)
+            .map_err(fig_err(dir))?;
     files.push(("e3.svg".into(), fig.svg.into_bytes()));
     files.push(("e3.png".into(), fig.png));
 
@@ -379,10 +411,18 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
         epd.summary.band
     );
     let _ = writeln!(report, "## E3 per seed\n");
-    let _ = writeln!(report, "| seed | EPD peak \\|x\\| | EPD max \\|x\\| over the last 10 s | EPD ∫\\|u\\|² | Astolfi |\n|---|---|---|---|---|");
+    let _ = writeln!(
+        report,
+        "| seed | EPD peak \\|x\\| | EPD max \\|x\\| over the last 10 s | EPD ∫\\|u\\|² | Astolfi |\n|---|---|---|---|---|"
+    );
     for (seed, a, b, tail) in &e3_rows {
         let ast = match &b.stop {
-            Some(s) => format!("stopped at t = {}: {} (peak \\|x\\| {} before)", fmt(s.t), s.reason.replace('|', "\\|"), fmt(b.peak_state)),
+            Some(s) => format!(
+                "stopped at t = {}: {} (peak \\|x\\| {} before)",
+                fmt(s.t),
+                s.reason.replace('|', "\\|"),
+                fmt(b.peak_state)
+            ),
             None => format!("ran to T; peak \\|x\\| {}, peak \\|u\\| {}", fmt(b.peak_state), fmt(b.peak_control)),
         };
         let _ = writeln!(report, "| {seed} | {} | {} | {} | {ast} |", fmt(a.peak_state), fmt(*tail), fmt(a.effort));
@@ -399,7 +439,12 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
         horizon.check_every, c.target_tol, c.set_tol, c.set_tol, c.away_tol, c.away_tol, c.away_tol
     );
     if let Some(((a, ca), (b, cb))) = line.bracket {
-        let _ = writeln!(report, "Bisection bracket: x4(0) ∈ [{a:.6}, {b:.6}] ({} at {a:.6}, {} at {b:.6}).\n", ca.word(), cb.word());
+        let _ = writeln!(
+            report,
+            "Bisection bracket: x4(0) ∈ [{a:.6}, {b:.6}] ({} at {a:.6}, {} at {b:.6}).\n",
+            ca.word(),
+            cb.word()
+        );
     }
     let counts: Vec<String> = grid.counts().iter().map(|(c, k)| format!("{} {k}", c.word())).collect();
     let _ = writeln!(
@@ -432,7 +477,12 @@ pub fn tail_peak(o: &Outcome, window: f64) -> f64 {
 
 fn astolfi_outcome(o: &Outcome) -> String {
     match &o.summary.stop {
-        Some(s) => format!("stopped at t = {} ({}), peak \\|x\\| {}", fmt(s.t), s.reason.replace('|', "\\|"), fmt(o.summary.peak_state)),
+        Some(s) => format!(
+            "stopped at t = {} ({}), peak \\|x\\| {}",
+            fmt(s.t),
+            s.reason.replace('|', "\\|"),
+            fmt(o.summary.peak_state)
+        ),
         None => format!("ran to T, peak \\|x\\| {}", fmt(o.summary.peak_state)),
     }
 }

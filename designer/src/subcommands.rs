@@ -271,8 +271,9 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode, Error> {
             if let Some(dir) = &args.out {
                 out_dir(dir)?;
             }
-            let line = crate::sweep::line::sweep(&setup, axis, args.from, args.to, args.scan, args.resolution, &horizon)
-                .map_err(input)?;
+            let line =
+                crate::sweep::line::sweep(&setup, axis, args.from, args.to, args.scan, args.resolution, &horizon)
+                    .map_err(input)?;
             let mut points = line.points.clone();
             points.sort_by(|a, b| a.value.total_cmp(&b.value));
             let name = axis.name();
@@ -354,10 +355,15 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode, Error> {
                 setup.gamma,
                 setup.beta
             );
-            let figure = grid.heat_map(&title).map_err(|reason| Error::Output { what: "--out", path: dir.clone(), reason })?;
+            let figure =
+                grid.heat_map(&title).map_err(|reason| Error::Output { what: "--out", path: dir.clone(), reason })?;
             let written = crate::simulate::write_all(
                 dir,
-                &[("sweep.csv", grid.csv().as_bytes()), ("sweep.svg", figure.svg.as_bytes()), ("sweep.png", &figure.png)],
+                &[
+                    ("sweep.csv", grid.csv().as_bytes()),
+                    ("sweep.svg", figure.svg.as_bytes()),
+                    ("sweep.png", &figure.png),
+                ],
             )?;
             for (class, count) in grid.counts() {
                 println!("{}: {count} cell(s)", class.word());

@@ -16,7 +16,8 @@ fn e1_energy_regulation_reaches_beta_with_x3_to_zero() {
         assert!(o.summary.energy_error < 1e-6, "β = {beta}: |H_l(T) − β| = {}", o.summary.energy_error);
         assert!(o.summary.x3 < 1e-6, "β = {beta}: |x3(T)| = {}", o.summary.x3);
         // V = Hs²/2 + x3²/2 never increases (V̇ = −Q ≤ 0), up to integration error.
-        let v: Vec<f64> = o.trajectory.samples.iter().map(|s| designer::simulate::summary::lyapunov(&s.x, beta)).collect();
+        let v: Vec<f64> =
+            o.trajectory.samples.iter().map(|s| designer::simulate::summary::lyapunov(&s.x, beta)).collect();
         assert!(v.windows(2).all(|w| w[1] <= w[0] + 1e-9));
     }
 }
@@ -64,7 +65,9 @@ fn e3_noise_is_seeded() {
 #[test]
 fn e4_runs_end_where_the_paper_says_and_the_critical_value_is_bracketed() {
     let h = Horizon::default();
-    let class = |gamma: f64, x4: f64| classify(&experiments::e4_setup(gamma, x4, 400.0), &h.criteria, h.check_every).unwrap().class;
+    let class = |gamma: f64, x4: f64| {
+        classify(&experiments::e4_setup(gamma, x4, 400.0), &h.criteria, h.check_every).unwrap().class
+    };
     assert_eq!(class(0.5, 0.5), Class::Target);
     assert_eq!(class(0.5, 2.0), Class::Undesired);
     assert_eq!(class(5.0, 1.0), Class::Target);

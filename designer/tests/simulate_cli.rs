@@ -27,7 +27,10 @@ fn files(dir: &Path) -> Vec<String> {
 
 fn no_licence_box(o: &Output) {
     for text in [stdout(o), stderr(o)] {
-        assert!(!text.contains("restricted Symbolica") && !text.contains("Symbolica"), "numeric path touched Symbolica: {text}");
+        assert!(
+            !text.contains("restricted Symbolica") && !text.contains("Symbolica"),
+            "numeric path touched Symbolica: {text}"
+        );
     }
 }
 
@@ -35,7 +38,9 @@ fn no_licence_box(o: &Output) {
 fn simulate_writes_the_trajectory_and_figures_and_never_touches_symbolica() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().to_str().unwrap();
-    let o = designer(&["simulate", "--order", "3", "--gamma", "5", "--beta", "0.5", "--x0", "3,2,2", "--t-end", "60", "--out", out]);
+    let o = designer(&[
+        "simulate", "--order", "3", "--gamma", "5", "--beta", "0.5", "--x0", "3,2,2", "--t-end", "60", "--out", out,
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     no_licence_box(&o);
     assert_eq!(files(dir.path()), vec!["trajectory.csv", "trajectory.png", "trajectory.svg"]);
@@ -49,7 +54,8 @@ fn simulate_writes_the_trajectory_and_figures_and_never_touches_symbolica() {
     let first: Vec<f64> = csv.lines().nth(1).unwrap().split(',').map(|v| v.parse().unwrap()).collect();
     assert_eq!(&first[..4], &[0.0, 3.0, 2.0, 2.0]);
     let text = stdout(&o);
-    for needle in ["final state", "|H_l - beta|", "|x3|", "peak |u|", "int |u|^2 dt", "zero crossings", "settling time"] {
+    for needle in ["final state", "|H_l - beta|", "|x3|", "peak |u|", "int |u|^2 dt", "zero crossings", "settling time"]
+    {
         assert!(text.contains(needle), "summary shows {needle}: {text}");
     }
     let png = std::fs::read(dir.path().join("trajectory.png")).unwrap();
@@ -63,12 +69,28 @@ fn simulate_higher_orders_and_baselines() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().to_str().unwrap();
     // An order that is not compiled into `generated` runs on the nalgebra reference.
-    let o = designer(&["simulate", "--order", "9", "--gamma", "2", "--beta", "0.5", "--x0", "0.5,1,0.1,0.2,0.1,0,0,0,0.1", "--t-end", "1", "--out", out]);
+    let o = designer(&[
+        "simulate",
+        "--order",
+        "9",
+        "--gamma",
+        "2",
+        "--beta",
+        "0.5",
+        "--x0",
+        "0.5,1,0.1,0.2,0.1,0,0,0,0.1",
+        "--t-end",
+        "1",
+        "--out",
+        out,
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(stdout(&o).contains("nalgebra reference"), "{}", stdout(&o));
-    let header = std::fs::read_to_string(dir.path().join("trajectory.csv")).unwrap().lines().next().unwrap().to_string();
+    let header =
+        std::fs::read_to_string(dir.path().join("trajectory.csv")).unwrap().lines().next().unwrap().to_string();
     assert_eq!(header, "t,x1,x2,x3,x4,x5,x6,x7,x8,x9,u1,u2,H_l,V");
-    let o = designer(&["simulate", "--order", "3", "--controller", "pomet", "--x0", "3,2,2", "--t-end", "2", "--out", out]);
+    let o =
+        designer(&["simulate", "--order", "3", "--controller", "pomet", "--x0", "3,2,2", "--t-end", "2", "--out", out]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(stdout(&o).contains("Pomet"));
     no_licence_box(&o);
@@ -78,7 +100,19 @@ fn simulate_higher_orders_and_baselines() {
 fn astolfi_singularity_stops_the_run_with_time_and_state() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().to_str().unwrap();
-    let o = designer(&["simulate", "--order", "3", "--controller", "astolfi", "--x0", "0,1,1", "--t-end", "5", "--out", out]);
+    let o = designer(&[
+        "simulate",
+        "--order",
+        "3",
+        "--controller",
+        "astolfi",
+        "--x0",
+        "0,1,1",
+        "--t-end",
+        "5",
+        "--out",
+        out,
+    ]);
     assert_eq!(o.status.code(), Some(1), "a run that stops early exits 1: {}", stderr(&o));
     let text = stdout(&o);
     assert!(text.contains("stopped") && text.contains("last state"), "{text}");
@@ -98,11 +132,12 @@ fn bad_input_is_one_line_exit_2_and_nothing_written() {
     let file = dir.path().join("a-file");
     std::fs::write(&file, "").unwrap();
     let base = |extra: &[&str]| -> Vec<String> {
-        let mut v: Vec<String> =
-            ["simulate", "--order", "3", "--gamma", "5", "--beta", "0.5", "--x0", "3,2,2", "--t-end", "1", "--out", out]
-                .iter()
-                .map(|s| s.to_string())
-                .collect();
+        let mut v: Vec<String> = [
+            "simulate", "--order", "3", "--gamma", "5", "--beta", "0.5", "--x0", "3,2,2", "--t-end", "1", "--out", out,
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
         for pair in extra.chunks(2) {
             match v.iter().position(|a| a == pair[0]) {
                 Some(i) => v[i + 1] = pair[1].to_string(),
@@ -124,14 +159,23 @@ fn bad_input_is_one_line_exit_2_and_nothing_written() {
         (base(&["--t-end", "0"]), "--t-end must be > 0"),
         (base(&["--t-end", "-3"]), "--t-end must be > 0"),
         (base(&["--t-end", "NaN"]), "--t-end must be a finite number"),
-        (base(&["--order", "4", "--x0", "1,1,1,1", "--controller", "pomet"]), "--controller pomet is defined for --order 3 only"),
-        (base(&["--order", "5", "--x0", "1,1,1,1,1", "--controller", "astolfi"]), "--controller astolfi is defined for --order 3 only"),
+        (
+            base(&["--order", "4", "--x0", "1,1,1,1", "--controller", "pomet"]),
+            "--controller pomet is defined for --order 3 only",
+        ),
+        (
+            base(&["--order", "5", "--x0", "1,1,1,1,1", "--controller", "astolfi"]),
+            "--controller astolfi is defined for --order 3 only",
+        ),
         (base(&["--controller", "bogus"]), "--controller"),
         (base(&["--order", "2", "--x0", "1,1"]), "outside 3..=200"),
         (base(&["--noise", "-0.1"]), "--noise must be > 0"),
         (base(&["--noise", "0.1", "--noise-dt", "0"]), "--noise-dt must be > 0"),
         (base(&["--rtol", "0"]), "--rtol must be > 0"),
-        (base(&["--order", "9", "--x0", "1,1,1,1,1,1,1,1,1", "--implementation", "generated"]), "not compiled into the generated crate"),
+        (
+            base(&["--order", "9", "--x0", "1,1,1,1,1,1,1,1,1", "--implementation", "generated"]),
+            "not compiled into the generated crate",
+        ),
         (base(&["--out", missing.to_str().unwrap()]), "does not exist"),
         (base(&["--out", file.to_str().unwrap()]), "not a directory"),
         (base(&["--out", "/proc"]), "not writable"),
@@ -151,10 +195,24 @@ fn bad_input_is_one_line_exit_2_and_nothing_written() {
             "--x0 has 3 entries",
         ),
         (
-            vec!["sweep", "--order", "4", "--gamma", "-1", "--x0", "0.5,1,0.1,0.5", "--vary", "x4", "--from", "0.5", "--to", "2"]
-                .into_iter()
-                .map(String::from)
-                .collect(),
+            vec![
+                "sweep",
+                "--order",
+                "4",
+                "--gamma",
+                "-1",
+                "--x0",
+                "0.5,1,0.1,0.5",
+                "--vary",
+                "x4",
+                "--from",
+                "0.5",
+                "--to",
+                "2",
+            ]
+            .into_iter()
+            .map(String::from)
+            .collect(),
             "--gamma must be > 0",
         ),
         (
@@ -166,8 +224,23 @@ fn bad_input_is_one_line_exit_2_and_nothing_written() {
         ),
         (
             vec![
-                "sweep", "--order", "4", "--x0", "0.5,1,0.1,0.5", "--vary", "x4", "--from", "0.5", "--to", "2", "--grid", "gamma",
-                "--grid-from", "0.5", "--grid-to", "5",
+                "sweep",
+                "--order",
+                "4",
+                "--x0",
+                "0.5,1,0.1,0.5",
+                "--vary",
+                "x4",
+                "--from",
+                "0.5",
+                "--to",
+                "2",
+                "--grid",
+                "gamma",
+                "--grid-from",
+                "0.5",
+                "--grid-to",
+                "5",
             ]
             .into_iter()
             .map(String::from)
@@ -191,7 +264,23 @@ fn bad_input_is_one_line_exit_2_and_nothing_written() {
 
 #[test]
 fn the_line_sweep_call_that_other_tools_rely_on() {
-    let o = designer(&["sweep", "--order", "4", "--gamma", "0.5", "--beta", "0.5", "--x0", "0.5,1,0.1,0.5", "--vary", "x4", "--from", "0.5", "--to", "2"]);
+    let o = designer(&[
+        "sweep",
+        "--order",
+        "4",
+        "--gamma",
+        "0.5",
+        "--beta",
+        "0.5",
+        "--x0",
+        "0.5,1,0.1,0.5",
+        "--vary",
+        "x4",
+        "--from",
+        "0.5",
+        "--to",
+        "2",
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     no_licence_box(&o);
     let text = stdout(&o);
@@ -206,8 +295,33 @@ fn the_grid_sweep_writes_csv_and_a_heat_map() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().to_str().unwrap();
     let o = designer(&[
-        "sweep", "--order", "4", "--gamma", "0.5", "--beta", "0.5", "--x0", "0.5,1,0.1,0.5", "--vary", "x4", "--from", "0.5", "--to", "2",
-        "--steps", "3", "--grid", "gamma", "--grid-from", "0.5", "--grid-to", "5", "--grid-steps", "2", "--out", out,
+        "sweep",
+        "--order",
+        "4",
+        "--gamma",
+        "0.5",
+        "--beta",
+        "0.5",
+        "--x0",
+        "0.5,1,0.1,0.5",
+        "--vary",
+        "x4",
+        "--from",
+        "0.5",
+        "--to",
+        "2",
+        "--steps",
+        "3",
+        "--grid",
+        "gamma",
+        "--grid-from",
+        "0.5",
+        "--grid-to",
+        "5",
+        "--grid-steps",
+        "2",
+        "--out",
+        out,
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     no_licence_box(&o);

@@ -129,7 +129,9 @@ impl Law {
             Law::Generated { n, .. } => format!("EPD IDA-PBC (generated::order{n})"),
             Law::Reference { chained, .. } => format!("EPD IDA-PBC (nalgebra reference, order {})", chained.n()),
             Law::Pomet => "Pomet's time-varying law (E2)".into(),
-            Law::Astolfi => format!("Astolfi's discontinuous law (k = {ASTOLFI_K}, p2 = {ASTOLFI_P2}, p3 = {ASTOLFI_P3})"),
+            Law::Astolfi => {
+                format!("Astolfi's discontinuous law (k = {ASTOLFI_K}, p2 = {ASTOLFI_P2}, p3 = {ASTOLFI_P3})")
+            }
         }
     }
 

@@ -187,8 +187,14 @@ pub fn integrate_until(
     let mut h: f64 = 0.0;
     for (i, &(a, b)) in segments.iter().enumerate() {
         let broke = RefCell::new(None);
-        let system =
-            Segment { law, n, offset: &offsets[i], bound, measured: RefCell::new(Vec::with_capacity(n)), broke: &broke };
+        let system = Segment {
+            law,
+            n,
+            offset: &offsets[i],
+            bound,
+            measured: RefCell::new(Vec::with_capacity(n)),
+            broke: &broke,
+        };
         let (outcome, times, states) = match method {
             Method::Adaptive { tolerances, .. } => {
                 let h_max = b - a;

@@ -110,7 +110,8 @@ impl Setup {
         if self.t_end <= 0.0 {
             return Err(format!("--t-end must be > 0, got {}", self.t_end));
         }
-        for (flag, v) in [("--rtol", self.tolerances.rtol), ("--atol", self.tolerances.atol), ("--dt-out", self.dt_out)] {
+        for (flag, v) in [("--rtol", self.tolerances.rtol), ("--atol", self.tolerances.atol), ("--dt-out", self.dt_out)]
+        {
             finite(flag, v)?;
             if v <= 0.0 {
                 return Err(format!("{flag} must be > 0, got {v}"));
@@ -160,11 +161,9 @@ impl Setup {
     pub fn method(&self) -> Method {
         match self.noise {
             None => Method::Adaptive { tolerances: self.tolerances, dt_out: self.dt_out },
-            Some(noise) => Method::Held {
-                noise,
-                step: self.step,
-                every: ((self.dt_out / noise.dt).round() as usize).max(1),
-            },
+            Some(noise) => {
+                Method::Held { noise, step: self.step, every: ((self.dt_out / noise.dt).round() as usize).max(1) }
+            }
         }
     }
 
@@ -208,7 +207,14 @@ impl Outcome {
         let csv = csv::render(&self.trajectory, self.setup.beta);
         let figure = plot::render(&self.title(), &plot::standard_panels(&self.trajectory, self.setup.beta))
             .map_err(|reason| Error::Output { what: "--out", path: dir.to_path_buf(), reason })?;
-        write_all(dir, &[("trajectory.csv", csv.as_bytes()), ("trajectory.svg", figure.svg.as_bytes()), ("trajectory.png", &figure.png)])
+        write_all(
+            dir,
+            &[
+                ("trajectory.csv", csv.as_bytes()),
+                ("trajectory.svg", figure.svg.as_bytes()),
+                ("trajectory.png", &figure.png),
+            ],
+        )
     }
 }
 

@@ -22,7 +22,9 @@ impl Noise {
     /// The last one is shorter when `t_end` is not a multiple of `dt`.
     pub fn intervals(&self, t_end: f64) -> Vec<(f64, f64)> {
         let count = ((t_end / self.dt) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
-        (0..count).map(|k| (k as f64 * self.dt, if k + 1 == count { t_end } else { (k + 1) as f64 * self.dt })).collect()
+        (0..count)
+            .map(|k| (k as f64 * self.dt, if k + 1 == count { t_end } else { (k + 1) as f64 * self.dt }))
+            .collect()
     }
 
     /// One sample of dimension `n` per interval, in order.

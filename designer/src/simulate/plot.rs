@@ -5,8 +5,8 @@
 
 use std::sync::Once;
 
-use plotters::coord::Shift;
 use image::ImageEncoder;
+use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::integrate::Trajectory;
@@ -165,10 +165,11 @@ where
             let xs = range(curves.iter().flat_map(|c| c.points.iter().map(|p| p.0)));
             let ys = range(curves.iter().flat_map(|c| c.points.iter().map(|p| p.1)));
             let zs = range(curves.iter().flat_map(|c| c.points.iter().map(|p| p.2)));
-            let mut chart = ChartBuilder::on(area)
-                .caption(title, (FONT, 20))
-                .margin(12)
-                .build_cartesian_3d(xs.0..xs.1, zs.0..zs.1, ys.0..ys.1)?;
+            let mut chart = ChartBuilder::on(area).caption(title, (FONT, 20)).margin(12).build_cartesian_3d(
+                xs.0..xs.1,
+                zs.0..zs.1,
+                ys.0..ys.1,
+            )?;
             chart.with_projection(|mut p| {
                 p.yaw = 0.6;
                 p.pitch = 0.35;
@@ -318,12 +319,7 @@ pub fn energy_curves(run: &Trajectory, beta: f64, suffix: &str, first_color: usi
             color: first_color + 1,
             dashed: false,
         },
-        Curve {
-            label: format!("beta = {beta}"),
-            points: vec![(0.0, beta), (t_end, beta)],
-            color: 6,
-            dashed: true,
-        },
+        Curve { label: format!("beta = {beta}"), points: vec![(0.0, beta), (t_end, beta)], color: 6, dashed: true },
     ]
 }
 
@@ -336,7 +332,10 @@ pub fn space_curve(run: &Trajectory, label: &str, color: usize) -> Curve3 {
 /// The four panels of one run: state space, `H_ℓ` with `x3`, states, controls.
 pub fn standard_panels(run: &Trajectory, beta: f64) -> Vec<Panel> {
     vec![
-        Panel::Space { title: "(a) trajectory in state space (x1, x2, x3)".into(), curves: vec![space_curve(run, "x(t)", 0)] },
+        Panel::Space {
+            title: "(a) trajectory in state space (x1, x2, x3)".into(),
+            curves: vec![space_curve(run, "x(t)", 0)],
+        },
         Panel::Lines {
             title: "(b) partial energy H_l(t) and x3(t)".into(),
             x_label: "t".into(),
@@ -377,14 +376,22 @@ mod tests {
             title: "a title".into(),
             x_label: "t".into(),
             y_label: "y".into(),
-            curves: vec![Curve { label: "sin".into(), points: (0..50).map(|i| (i as f64, (i as f64).sin())).collect(), color: 0, dashed: false }],
+            curves: vec![Curve {
+                label: "sin".into(),
+                points: (0..50).map(|i| (i as f64, (i as f64).sin())).collect(),
+                color: 0,
+                dashed: false,
+            }],
         };
         let fig = render("test figure", &[panel]).unwrap();
         assert!(fig.svg.starts_with("<svg") && fig.svg.contains("test figure") && fig.svg.contains("sin"));
         assert_eq!(&fig.png[1..4], b"PNG");
         // Text was rasterised: the title row holds dark pixels.
         let decoded = image::load_from_memory(&fig.png).unwrap().to_rgb8();
-        let dark = (0..SIZE.0).flat_map(|x| (5..30).map(move |y| (x, y))).filter(|&(x, y)| decoded.get_pixel(x, y).0[0] < 100).count();
+        let dark = (0..SIZE.0)
+            .flat_map(|x| (5..30).map(move |y| (x, y)))
+            .filter(|&(x, y)| decoded.get_pixel(x, y).0[0] < 100)
+            .count();
         assert!(dark > 50, "the title was drawn ({dark} dark pixels)");
     }
 }

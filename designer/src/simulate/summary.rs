@@ -96,10 +96,8 @@ pub fn summarize(run: &Trajectory, beta: f64, to_origin: bool, band: f64) -> Sum
             count
         })
         .collect();
-    let path_length = s
-        .windows(2)
-        .map(|w| norm(&w[1].x.iter().zip(&w[0].x).map(|(a, b)| a - b).collect::<Vec<_>>()))
-        .sum();
+    let path_length =
+        s.windows(2).map(|w| norm(&w[1].x.iter().zip(&w[0].x).map(|(a, b)| a - b).collect::<Vec<_>>())).sum();
     Summary {
         t_final: last.t,
         x_final: last.x.clone(),
@@ -140,12 +138,9 @@ impl Summary {
             out.push('\n');
         };
         match &self.stop {
-            Some(stop) => line(format!(
-                "stopped     at t = {} : {}; last state {}",
-                stop.t,
-                stop.reason,
-                vector(&stop.x)
-            )),
+            Some(stop) => {
+                line(format!("stopped     at t = {} : {}; last state {}", stop.t, stop.reason, vector(&stop.x)))
+            }
             None => line(format!("reached     t = {}", self.t_final)),
         }
         line(format!("final state x = {}", vector(&self.x_final)));

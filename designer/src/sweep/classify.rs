@@ -161,7 +161,11 @@ pub fn classify(setup: &Setup, criteria: &Criteria, check_every: f64) -> Result<
         decide(x, gamma, beta, criteria).is_some()
     });
     let last = run.samples.last().expect("a run has its initial row");
-    let class = if run.stop.is_some() { Class::Undecided } else { decide(&last.x, gamma, beta, criteria).unwrap_or(Class::Undecided) };
+    let class = if run.stop.is_some() {
+        Class::Undecided
+    } else {
+        decide(&last.x, gamma, beta, criteria).unwrap_or(Class::Undecided)
+    };
     Ok(Verdict {
         class,
         t: last.t,

@@ -83,22 +83,23 @@ pub fn sweep(
     let (a, ca) = (points[i].value, points[i].verdict.class);
     let (b, cb) = (points[j].value, points[j].verdict.class);
     // Edge of class `ca` coming from `a`: `lo` is `ca`, `hi` is not.
-    let bisect = |mut lo: f64, mut hi: f64, class: Class, points: &mut Vec<Point>| -> Result<(f64, f64, Class), String> {
-        let mut beyond = points.iter().find(|p| p.value == hi).map_or(Class::Undecided, |p| p.verdict.class);
-        while (hi - lo).abs() > resolution {
-            let mid = 0.5 * (lo + hi);
-            let p = run(setup, axis, mid, horizon)?;
-            let c = p.verdict.class;
-            points.push(p);
-            if c == class {
-                lo = mid;
-            } else {
-                hi = mid;
-                beyond = c;
+    let bisect =
+        |mut lo: f64, mut hi: f64, class: Class, points: &mut Vec<Point>| -> Result<(f64, f64, Class), String> {
+            let mut beyond = points.iter().find(|p| p.value == hi).map_or(Class::Undecided, |p| p.verdict.class);
+            while (hi - lo).abs() > resolution {
+                let mid = 0.5 * (lo + hi);
+                let p = run(setup, axis, mid, horizon)?;
+                let c = p.verdict.class;
+                points.push(p);
+                if c == class {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                    beyond = c;
+                }
             }
-        }
-        Ok((lo, hi, beyond))
-    };
+            Ok((lo, hi, beyond))
+        };
     let (a_edge, a_beyond, beyond) = bisect(a, b, ca, &mut points)?;
     let mut incomplete = None;
     let b_edge = if beyond == cb {
