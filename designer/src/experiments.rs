@@ -270,11 +270,18 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
     );
     let comparison = e2_comparison(&epd, &pomet);
     let wins = comparison.iter().filter(|c| c.3).count();
+    let verdict = if wins == comparison.len() {
+        "yes".to_string()
+    } else if wins == 0 {
+        "**no**".to_string()
+    } else {
+        let lost: Vec<&str> = comparison.iter().filter(|c| !c.3).map(|c| c.0.as_str()).collect();
+        format!("**partly**: not on {}", lost.join("; "))
+    };
     let _ = writeln!(
         table,
-        "| E2 | EPD's transient better than Pomet's | \"significantly improved transient\", fewer oscillations | EPD better on {wins} of {} measures (table below) | {} |",
+        "| E2 | EPD's transient better than Pomet's | \"significantly improved transient\", fewer oscillations | EPD better on {wins} of {} measures (table below) | {verdict} |",
         comparison.len(),
-        yes(wins * 2 > comparison.len())
     );
     let panels = vec![
         Panel::Space {
