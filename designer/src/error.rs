@@ -41,6 +41,9 @@ pub enum Error {
     /// A spec file is malformed (with its line and column).
     #[error(transparent)]
     Spec(#[from] crate::spec::SpecError),
+    /// A value outside its accepted range; the message names the flag.
+    #[error("{0}")]
+    Input(String),
     /// The file template failed to produce Rust (a bug: please report it).
     #[error(transparent)]
     Template(#[from] crate::codegen::template::TemplateError),
