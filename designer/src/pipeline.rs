@@ -40,6 +40,9 @@ pub struct FunctionCost {
     pub function: &'static str,
     /// Its operations.
     pub ops: OpCount,
+    /// The operations of the same function factored by hand
+    /// ([`codegen::hand`]), where the design has such a baseline.
+    pub hand: Option<OpCount>,
 }
 
 /// Everything the design step found and produced, as plain data.
@@ -77,15 +80,21 @@ impl Controller {
     }
 }
 
-/// Designs, certifies and emits the chained-form controller of order `n`.
+/// Designs, certifies and emits the chained-form controller of order `n`,
+/// with the hand-factored operation counts beside the emitted ones.
 pub fn chained(n: usize) -> Result<Controller, TemplateError> {
-    engine::run(move || {
+    let mut controller = engine::run(move || {
         let plant = Plant::chained(n);
         let design = Design::proposition4(&plant);
         let law = ControlLaw::derive(&plant, &design);
         let certificate = Certificate::certify(&plant, &design, &law);
         finish(&plant, &design, &law, certificate)
-    })
+    })?;
+    let hand = codegen::hand::HandLaw::chained(n);
+    for cost in &mut controller.costs {
+        cost.hand = hand.cost(cost.function);
+    }
+    Ok(controller)
 }
 
 /// Completes a certified design: formulas, errata and, when the law is a
@@ -154,7 +163,7 @@ pub fn finish(
     let mut emitted = codegen::lower(&law_polys);
     checks.push(faithfulness(&emitted.verify()));
     let costs: Vec<FunctionCost> =
-        emitted.counts().into_iter().map(|(function, ops)| FunctionCost { function, ops }).collect();
+        emitted.counts().into_iter().map(|(function, ops)| FunctionCost { function, ops, hand: None }).collect();
     let docs: Vec<Vec<String>> =
         emitted.program.functions.iter().zip(&costs).map(|(f, c)| function_doc(&emitted.program, f, c.ops)).collect();
     for (f, doc) in emitted.program.functions.iter_mut().zip(docs) {

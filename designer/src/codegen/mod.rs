@@ -5,6 +5,7 @@
 //!   products of the shifted energy are first rewritten in terms of a named
 //!   intermediate `Hs` (by exact division modulo `hs − Hs(x)`), so `Q` and `V`
 //!   cost `O(n)` instead of the `O(n²)` of their expansion;
+//! - [`hand`] is the hand-factored law, the baseline of the operation counts;
 //! - [`tokens`] turns each function into a `quote` token tree, in `f64` and `f32`;
 //! - [`template`] renders the file skeleton with tera, parses it back with
 //!   `syn::parse_file` and formats it with `prettyplease`.
@@ -14,6 +15,7 @@
 //! the file is certified to compute exactly the certified law.
 
 pub mod expr;
+pub mod hand;
 pub mod horner;
 pub mod math;
 pub mod program;

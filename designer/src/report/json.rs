@@ -13,7 +13,7 @@
 //! | `conditions` | array of `{id, condition, source, verdict, detail, residual}` | one per check; `verdict` is `holds`, `fails` or `not_proven`; `residual` is `null` unless it fails |
 //! | `derived` | object | `u`, `energy_shaping`, `pumping_damping`, `shifted_energy`, `shifted_energy_rate`, `zero_dynamics` (`[name, formula]` pairs), `dissipation`: strings in the paper's notation |
 //! | `paper` | array of `{location, printed, agrees, finding}` | the printed formulas against the derived ones |
-//! | `costs` | array of `{function, ops: {mul, add, neg}}` | operations per call of each emitted function |
+//! | `costs` | array of `{function, ops: {mul, add, neg}, hand}` | operations per call of each emitted function; `hand` is the same `{mul, add, neg}` for the law factored by hand (`control`, `energy_shaping`, `pumping_damping` of the chained form; see `codegen::hand`), else `null` |
 
 use serde::{Deserialize, Serialize};
 

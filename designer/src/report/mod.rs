@@ -57,11 +57,15 @@ pub fn text(c: &Controller) -> String {
         let _ = writeln!(w);
         let _ = writeln!(w, "Emitted code, operations per call (shared subexpressions once)");
         for cost in &c.costs {
-            let _ = writeln!(
+            let _ = write!(
                 w,
                 "  {:<16} {:>4} mul {:>4} add {:>3} neg",
                 cost.function, cost.ops.mul, cost.ops.add, cost.ops.neg
             );
+            if let Some(hand) = cost.hand {
+                let _ = write!(w, "    factored by hand: {:>4} mul {:>4} add {:>3} neg", hand.mul, hand.add, hand.neg);
+            }
+            let _ = writeln!(w);
         }
     }
     let _ = writeln!(w);
