@@ -123,7 +123,10 @@ mod tests {
             }
             let es = eval(&law.graph, law.energy_shaping[1], &vars);
             let epd = eval(&law.graph, law.pumping_damping[1], &vars);
-            assert!((es + epd - reference[1]).abs() <= 1e-12 * reference[1].abs().max(1.0), "order {n}: u = u_ES + u_EPD");
+            assert!(
+                (es + epd - reference[1]).abs() <= 1e-12 * reference[1].abs().max(1.0),
+                "order {n}: u = u_ES + u_EPD"
+            );
         }
     }
 
