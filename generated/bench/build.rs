@@ -20,7 +20,7 @@ fn main() {
         let failing: Vec<&str> = emission.controller.failures().map(|c| c.id).collect();
         assert!(failing.is_empty(), "order {n}: conditions do not hold: {failing:?}");
         let path = dir.join(format!("order{n}.rs"));
-        let _ = writeln!(modules, "#[path = {:?}]\n#[rustfmt::skip]\npub mod order{n};", path.display().to_string());
+        let _ = writeln!(modules, "#[path = {:?}]\n#[rustfmt::skip]\n#[allow(dead_code)]\npub mod order{n};", path.display().to_string());
     }
     let index = out.join("orders.rs");
     std::fs::write(&index, modules).unwrap_or_else(|e| panic!("{}: {e}", index.display()));
