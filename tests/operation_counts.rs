@@ -18,7 +18,7 @@ fn emitted_control_is_within_25_percent_of_the_hand_count_for_orders_3_to_30() {
         let c = designer::Config::new(n).design().expect("design");
         let cost = c.costs.iter().find(|k| k.function == "control").expect("control is emitted");
         let hand = cost.hand.expect("the chained form has a hand count");
-        assert_eq!(hand, OpCount { mul: 2 * n + 1, add: 2 * n - 3, neg: 1 }, "order {n}: the hand count");
+        assert_eq!(hand, OpCount { mul: 2 * n + 1, add: 2 * n - 3, neg: 1, div: 0 }, "order {n}: the hand count");
         let OpCount { mul, add, .. } = cost.ops;
         assert!(within_a_quarter(mul, hand.mul), "order {n}: {mul} multiplications emitted, {} by hand", hand.mul);
         assert!(within_a_quarter(add, hand.add), "order {n}: {add} additions emitted, {} by hand", hand.add);

@@ -105,6 +105,7 @@ mod tests {
             Node::Sub(a, b) => eval(g, a, vars) - eval(g, b, vars),
             Node::Mul(a, b) => eval(g, a, vars) * eval(g, b, vars),
             Node::Neg(a) => -eval(g, a, vars),
+            Node::Div(a, b) => eval(g, a, vars) / eval(g, b, vars),
         }
     }
 
@@ -173,9 +174,21 @@ mod tests {
     fn the_counts_are_those_of_the_table() {
         for n in 3..=40 {
             let law = HandLaw::chained(n);
-            assert_eq!(law.cost("control"), Some(OpCount { mul: 2 * n + 1, add: 2 * n - 3, neg: 1 }), "order {n}");
-            assert_eq!(law.cost("energy_shaping"), Some(OpCount { mul: n - 1, add: n - 3, neg: 1 }), "order {n}");
-            assert_eq!(law.cost("pumping_damping"), Some(OpCount { mul: n + 2, add: n - 1, neg: 1 }), "order {n}");
+            assert_eq!(
+                law.cost("control"),
+                Some(OpCount { mul: 2 * n + 1, add: 2 * n - 3, neg: 1, div: 0 }),
+                "order {n}"
+            );
+            assert_eq!(
+                law.cost("energy_shaping"),
+                Some(OpCount { mul: n - 1, add: n - 3, neg: 1, div: 0 }),
+                "order {n}"
+            );
+            assert_eq!(
+                law.cost("pumping_damping"),
+                Some(OpCount { mul: n + 2, add: n - 1, neg: 1, div: 0 }),
+                "order {n}"
+            );
             assert_eq!(law.cost("lyapunov"), None);
         }
     }
