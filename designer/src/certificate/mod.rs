@@ -15,7 +15,7 @@ pub mod plant;
 pub mod sign;
 pub mod structure;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::algebra::{Poly, display};
 use crate::control_law::ControlLaw;
@@ -28,7 +28,7 @@ pub use identities::Derived;
 const RESIDUAL_TERMS: usize = 6;
 
 /// The outcome of one check.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Verdict {
     /// Proven exactly.

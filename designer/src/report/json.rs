@@ -1,4 +1,7 @@
-//! The certificate as JSON (`--report FILE`).
+//! The certificate as JSON (`--report FILE`, or [`crate::Certified::certificate`]
+//! from the library), and back: [`Report`] is the typed certificate, and
+//! [`Report::from_json`] reads a file written by any build with the same
+//! [`SCHEMA_VERSION`].
 //!
 //! Schema (version 1), one object:
 //!
@@ -10,14 +13,40 @@
 //! | `source` | string | the proposition the design instantiates |
 //! | `holds` | bool | every condition holds |
 //! | `parameters` | array of `{name, assumption}` | declared signs (`> 0`, `>= 0`) |
-//! | `conditions` | array of `{id, condition, source, verdict, detail, residual}` | one per check; `verdict` is `holds`, `fails` or `not_proven`; `residual` is `null` unless it fails |
+//! | `conditions` | array of condition objects (below) | one per check, in the order they were checked |
 //! | `derived` | object | `u`, `energy_shaping`, `pumping_damping`, `shifted_energy`, `shifted_energy_rate`, `zero_dynamics` (`[name, formula]` pairs), `dissipation`: strings in the paper's notation |
 //! | `paper` | array of `{location, printed, agrees, finding}` | the printed formulas against the derived ones |
 //! | `costs` | array of `{function, ops: {mul, add, neg}}` | operations per call of each emitted function |
+//!
+//! A condition object:
+//!
+//! | field | type | meaning |
+//! |---|---|---|
+//! | `id` | string | stable identifier, e.g. `C1.matching`, `C2.epd`, `emit.faithful` |
+//! | `condition` | string | the condition in the paper's notation |
+//! | `source` | string | where in the paper it comes from |
+//! | `verdict` | string | `holds`, `fails` or `not_proven` |
+//! | `detail` | string | why it holds, or what fails |
+//! | `residual` | string or `null` | the first nonzero residual terms or the counterexample; `null` unless it fails |
+//!
+//! ```
+//! use designer::report::json::Report;
+//! use designer::certificate::Verdict;
+//!
+//! let text = r#"{"schema_version": 1, "generator": "designer 0.1.0", "order": 3,
+//!   "source": "Proposition 2", "holds": true, "parameters": [],
+//!   "conditions": [{"id": "C1.matching", "condition": "…", "source": "C1",
+//!                   "verdict": "holds", "detail": "…", "residual": null}],
+//!   "derived": {}, "paper": [], "costs": []}"#;
+//! let report = Report::from_json(text)?;
+//! assert_eq!(report.condition("C1.matching").unwrap().verdict, Verdict::Holds);
+//! # Ok::<(), designer::report::json::ReadError>(())
+//! ```
 
 use serde::{Deserialize, Serialize};
 
 use crate::algebra::Assumption;
+use crate::certificate::Verdict;
 use crate::pipeline::Controller;
 
 /// The version of the schema written by this build.
@@ -33,7 +62,7 @@ pub struct Condition {
     /// Where in the paper it comes from.
     pub source: String,
     /// `holds`, `fails` or `not_proven`.
-    pub verdict: String,
+    pub verdict: Verdict,
     /// Why it holds, or what fails.
     pub detail: String,
     /// The residual or counterexample, when it fails.
@@ -95,10 +124,7 @@ impl Report {
                 id: k.id.to_string(),
                 condition: k.condition.clone(),
                 source: k.source.to_string(),
-                verdict: serde_json::to_value(k.verdict)
-                    .ok()
-                    .and_then(|v| v.as_str().map(str::to_string))
-                    .unwrap_or_default(),
+                verdict: k.verdict,
                 detail: k.detail.clone(),
                 residual: k.residual.clone(),
             })
@@ -117,10 +143,43 @@ impl Report {
         }
     }
 
+    /// Reads a report back, refusing a schema version this build does not write.
+    pub fn from_json(text: &str) -> Result<Report, ReadError> {
+        let value: serde_json::Value = serde_json::from_str(text).map_err(ReadError::Json)?;
+        match value.get("schema_version").and_then(serde_json::Value::as_u64) {
+            Some(v) if v == u64::from(SCHEMA_VERSION) => serde_json::from_value(value).map_err(ReadError::Json),
+            found => Err(ReadError::Version { found }),
+        }
+    }
+
+    /// The condition with identifier `id` (`C1.matching`).
+    pub fn condition(&self, id: &str) -> Option<&Condition> {
+        self.conditions.iter().find(|c| c.id == id)
+    }
+
+    /// The conditions that do not hold.
+    pub fn failures(&self) -> impl Iterator<Item = &Condition> {
+        self.conditions.iter().filter(|c| c.verdict != Verdict::Holds)
+    }
+
     /// Pretty-printed JSON with a trailing newline.
     pub fn to_json(&self) -> String {
         let mut s = serde_json::to_string_pretty(self).unwrap_or_default();
         s.push('\n');
         s
     }
+}
+
+/// Why a JSON certificate could not be read back.
+#[derive(Debug, thiserror::Error)]
+pub enum ReadError {
+    /// Not JSON, or not of this schema.
+    #[error("not a designer certificate: {0}")]
+    Json(serde_json::Error),
+    /// Written with another schema version.
+    #[error("certificate schema_version {} is not {SCHEMA_VERSION}, the version this build reads", found.map_or("missing".to_string(), |v| v.to_string()))]
+    Version {
+        /// The version found, if any.
+        found: Option<u64>,
+    },
 }
