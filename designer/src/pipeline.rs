@@ -63,6 +63,9 @@ pub struct Controller {
     pub code: Option<String>,
     /// Operation counts of the emitted functions.
     pub costs: Vec<FunctionCost>,
+    /// The certified straight-line program behind `code`, for other backends
+    /// (C: [`codegen::c`]); present exactly when `code` is.
+    pub program: Option<codegen::program::Program>,
 }
 
 impl Controller {
@@ -112,6 +115,7 @@ pub fn finish(
             summary,
             code: None,
             costs: vec![],
+            program: None,
         });
     };
     let ring = &plant.ring;
@@ -193,9 +197,10 @@ pub fn finish(
     } else {
         None
     };
+    let program = code.as_ref().map(|_| emitted.program);
     let summary = summary(plant, design);
     let parameters = plant.ring.parameters().to_vec();
-    Ok(Controller { order, source, checks, formulas, errata, parameters, summary, code, costs })
+    Ok(Controller { order, source, checks, formulas, errata, parameters, summary, code, costs, program })
 }
 
 /// The plant and the design in a few lines.

@@ -13,9 +13,11 @@
 //! function back into a polynomial and compares it with the derived one, so
 //! the file is certified to compute exactly the certified law.
 
+pub mod c;
 pub mod expr;
 pub mod horner;
 pub mod math;
+pub mod module;
 pub mod program;
 pub mod template;
 pub mod tokens;

@@ -1,0 +1,465 @@
+//! The C backend: a certified [`Program`] becomes self-contained C99 files,
+//! `epd_orderN.h` / `epd_orderN.c` in `double` and `epd_orderNf.h` /
+//! `epd_orderNf.c` in `float` (the `f` suffix of C's own `sqrtf`, `fabsf`).
+//!
+//! The functions are the Rust API's, named `epd_orderN_<function>` (and
+//! `epd_orderNf_<function>`): `Params` becomes the scalar arguments `gamma`,
+//! `beta`, an array result becomes an output array (`u[2]`, `xdot[N]`), a
+//! scalar result the return value. For example
+//! `void epd_order6_control(const double x[6], double gamma, double beta, double u[2]);`.
+//!
+//! The bodies come from the same expression graph and the same schedule as the
+//! Rust file (the same temporaries, the same operand order), printed with the
+//! same structural precedence rule as [`super::tokens`]: an operand is wrapped
+//! in parentheses exactly when its precedence is lower than its position needs.
+//! With IEEE arithmetic and no contraction of `a*b + c` into a fused
+//! multiply-add (C99 mode does not contract on GCC and Clang), each C function
+//! returns bit for bit what its Rust twin returns.
+//!
+//! Every input is read into a local before any output is written, so an output
+//! array may alias `x`. No `#include` besides the file's own header, no libm,
+//! no globals, no loops, no branches.
+
+use serde::Serialize;
+use tera::{Context, Tera};
+
+use super::expr::{Id, Node, VarKind};
+use super::math;
+use super::program::{Binding, Function, Program, Schedule, Shape};
+use super::template::TemplateError;
+use crate::certificate::Check;
+
+/// The skeleton of a header.
+pub const HEADER: &str = include_str!("../../../templates/c_header.h.tera");
+/// The skeleton of a source file.
+pub const SOURCE: &str = include_str!("../../../templates/c_source.c.tera");
+
+/// The floating-point type of the emitted C.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CFloat {
+    /// `double`, files `epd_orderN.{h,c}`.
+    Double,
+    /// `float`, files `epd_orderNf.{h,c}`.
+    Float,
+}
+
+impl CFloat {
+    /// Both precisions, in file order.
+    pub const ALL: [CFloat; 2] = [CFloat::Double, CFloat::Float];
+
+    fn ty(self) -> &'static str {
+        match self {
+            CFloat::Double => "double",
+            CFloat::Float => "float",
+        }
+    }
+
+    /// A constant as a C literal that parses to the same value as the Rust
+    /// literal of [`super::tokens`] (shortest round-trip digits).
+    fn literal(self, value: f64) -> String {
+        match self {
+            CFloat::Double => format!("{value:?}"),
+            CFloat::Float => format!("{:?}f", value as f32),
+        }
+    }
+
+    /// `epd_order6` or `epd_order6f`.
+    pub fn stem(self, order: usize) -> String {
+        match self {
+            CFloat::Double => format!("epd_order{order}"),
+            CFloat::Float => format!("epd_order{order}f"),
+        }
+    }
+}
+
+/// One emitted C file.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct CFile {
+    /// File name (`epd_order6.h`).
+    pub name: String,
+    /// Its text.
+    pub text: String,
+}
+
+/// The four file names of order `order`, in the order [`files`] returns them.
+pub fn file_names(order: usize) -> Vec<String> {
+    CFloat::ALL.iter().flat_map(|f| [format!("{}.h", f.stem(order)), format!("{}.c", f.stem(order))]).collect()
+}
+
+/// Binding strength of a C expression (the subset the graph needs: `+ - *`
+/// and unary minus have the same relative precedence in C as in Rust).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum Prec {
+    Sum = 1,
+    Product = 2,
+    Unary = 3,
+    Atom = 4,
+}
+
+struct Printer<'a> {
+    program: &'a Program,
+    schedule: &'a Schedule,
+    float: CFloat,
+}
+
+impl Printer<'_> {
+    fn ident(&self, v: usize) -> &str {
+        &self.program.vars[v].ident
+    }
+
+    fn expr(&self, id: Id) -> (String, Prec) {
+        if let Some(k) = self.schedule.temp_of[id] {
+            return (format!("t{k}"), Prec::Atom);
+        }
+        let named = self.schedule.bindings.iter().find_map(|b| match *b {
+            Binding::Named { var, root } if root == id => Some(var),
+            _ => None,
+        });
+        if let Some(var) = named {
+            return (self.ident(var).to_string(), Prec::Atom);
+        }
+        self.inline(id)
+    }
+
+    /// The node itself, without looking up a binding for it.
+    fn inline(&self, id: Id) -> (String, Prec) {
+        match self.program.graph.node(id) {
+            Node::Var(v) => (self.ident(v).to_string(), Prec::Atom),
+            Node::Const(c) => (self.float.literal(c.to_f64()), Prec::Atom),
+            Node::Add(a, b) => {
+                (format!("{} + {}", self.operand(a, Prec::Sum, false), self.operand(b, Prec::Sum, true)), Prec::Sum)
+            }
+            Node::Sub(a, b) => {
+                (format!("{} - {}", self.operand(a, Prec::Sum, false), self.operand(b, Prec::Sum, true)), Prec::Sum)
+            }
+            Node::Mul(a, b) => (
+                format!("{} * {}", self.operand(a, Prec::Product, false), self.operand(b, Prec::Product, true)),
+                Prec::Product,
+            ),
+            Node::Neg(a) => {
+                // `- -x` would read as the decrement `--x` if the space were lost:
+                // a negated negation is parenthesised.
+                let (inner, prec) = self.expr(a);
+                let inner = if prec < Prec::Unary || inner.starts_with('-') { format!("({inner})") } else { inner };
+                (format!("-{inner}"), Prec::Unary)
+            }
+        }
+    }
+
+    /// An operand at a position needing `min` precedence; a right operand of a
+    /// left-associative operator also needs strictly higher precedence.
+    fn operand(&self, id: Id, min: Prec, right: bool) -> String {
+        let (text, prec) = self.expr(id);
+        if prec < min || (right && prec == min) { format!("({text})") } else { text }
+    }
+}
+
+/// The name of a function's output array, or `None` for a scalar result.
+fn output_array(f: &Function) -> Option<&'static str> {
+    match f.shape {
+        Shape::Scalar => None,
+        Shape::Array(_) => Some("u"),
+        Shape::State => Some("xdot"),
+    }
+}
+
+fn order_of(program: &Program) -> usize {
+    program.vars.iter().filter(|v| matches!(v.kind, VarKind::State(_))).count()
+}
+
+fn params(program: &Program) -> Vec<usize> {
+    (0..program.vars.len()).filter(|&v| program.vars[v].kind == VarKind::Param).collect()
+}
+
+/// The C prototype of `f` (without the trailing `;`).
+pub fn prototype(program: &Program, f: &Function, float: CFloat) -> String {
+    let ty = float.ty();
+    let n = order_of(program);
+    let mut args = vec![format!("const {ty} x[{n}]")];
+    if f.takes_params {
+        args.extend(params(program).into_iter().map(|v| format!("{ty} {}", program.vars[v].ident)));
+    }
+    match f.shape {
+        Shape::Scalar => {}
+        Shape::Array(k) => args.push(format!("{ty} u[{k}]")),
+        Shape::State => args.push(format!("{ty} xdot[{n}]")),
+    }
+    let ret = if f.shape == Shape::Scalar { ty } else { "void" };
+    format!("{ret} {}_{}({})", float.stem(n), f.name, args.join(", "))
+}
+
+/// The C definition of `f`: prototype and body, four-space indented.
+pub fn definition(program: &Program, f: &Function, float: CFloat) -> String {
+    let schedule = program.schedule(f);
+    let p = Printer { program, schedule: &schedule, float };
+    let ty = float.ty();
+    let mut body: Vec<String> = Vec::new();
+
+    let state_reads = program.reads(f, |k| matches!(k, VarKind::State(_)));
+    let mut states: Vec<(usize, usize)> = state_reads
+        .iter()
+        .filter_map(|&v| match program.vars[v].kind {
+            VarKind::State(i) => Some((i, v)),
+            _ => None,
+        })
+        .collect();
+    states.sort_unstable();
+    for &(i, v) in &states {
+        body.push(format!("const {ty} {} = x[{i}];", p.ident(v)));
+    }
+
+    let callee = f.inputs_from.and_then(|name| program.function(name));
+    let inputs = program.reads(f, |k| *k == VarKind::Input);
+    let reads_params = program.reads(f, |k| *k == VarKind::Param);
+    let passes_params = callee.is_some_and(|c| c.takes_params) && !inputs.is_empty();
+    if states.is_empty() && (callee.is_none() || inputs.is_empty()) {
+        body.push("(void)x;".to_string());
+    }
+    if f.takes_params && !passes_params {
+        for v in params(program).into_iter().filter(|v| !reads_params.contains(v)) {
+            body.push(format!("(void){};", p.ident(v)));
+        }
+    }
+    if let (Some(callee), false) = (callee, inputs.is_empty()) {
+        let all_inputs: Vec<usize> =
+            (0..program.vars.len()).filter(|&v| program.vars[v].kind == VarKind::Input).collect();
+        let local = if output_array(f) == Some("u") { "u_of_x" } else { "u" };
+        body.push(format!("{ty} {local}[{}];", all_inputs.len()));
+        let mut args = vec!["x".to_string()];
+        if callee.takes_params {
+            args.extend(params(program).into_iter().map(|v| p.ident(v).to_string()));
+        }
+        args.push(local.to_string());
+        body.push(format!("{}_{}({});", float.stem(order_of(program)), callee.name, args.join(", ")));
+        for (k, &v) in all_inputs.iter().enumerate().filter(|(_, v)| inputs.contains(v)) {
+            body.push(format!("const {ty} {} = {local}[{k}];", p.ident(v)));
+        }
+    }
+
+    for b in &schedule.bindings {
+        match *b {
+            Binding::Named { var, root } => body.push(format!("const {ty} {} = {};", p.ident(var), p.inline(root).0)),
+            Binding::Temp { id, index } => body.push(format!("const {ty} t{index} = {};", p.inline(id).0)),
+        }
+    }
+    match output_array(f) {
+        None => body.push(format!("return {};", p.expr(f.outputs[0]).0)),
+        Some(out) => {
+            for (k, &o) in f.outputs.iter().enumerate() {
+                body.push(format!("{out}[{k}] = {};", p.expr(o).0));
+            }
+        }
+    }
+    let mut text = prototype(program, f, float);
+    text.push_str("\n{\n");
+    for line in body {
+        text.push_str("    ");
+        text.push_str(&line);
+        text.push('\n');
+    }
+    text.push('}');
+    text
+}
+
+/// A C block comment of `lines` (the Rust doc comments' fenced code becomes
+/// indented text).
+fn comment(lines: &[String]) -> String {
+    let mut out = vec!["/*".to_string()];
+    let mut fenced = false;
+    for line in lines {
+        if line.starts_with("```") {
+            fenced = !fenced;
+            continue;
+        }
+        let line = line.replace("*/", "* /");
+        let line = if fenced { format!("    {line}") } else { line };
+        out.push(if line.is_empty() { " *".to_string() } else { format!(" * {line}") });
+    }
+    out.push(" */".to_string());
+    out.join("\n")
+}
+
+#[derive(Serialize)]
+struct FileContext {
+    order: usize,
+    source: String,
+    stem: String,
+    guard: String,
+    ty: &'static str,
+    precision: &'static str,
+    law: Vec<String>,
+    certificate: Vec<String>,
+    declarations: String,
+    definitions: String,
+}
+
+fn render(name: &'static str, source: &str, context: &FileContext) -> Result<String, TemplateError> {
+    let fail = |e: tera::Error| {
+        let mut message = e.to_string();
+        let mut cause = std::error::Error::source(&e);
+        while let Some(c) = cause {
+            message.push_str(": ");
+            message.push_str(&c.to_string());
+            cause = c.source();
+        }
+        TemplateError::Render { name, message }
+    };
+    let mut tera = Tera::default();
+    tera.autoescape_on(vec![]);
+    tera.add_raw_template(name, source).map_err(fail)?;
+    let context = Context::from_serialize(context).map_err(fail)?;
+    let text = tera.render(name, &context).map_err(fail)?;
+    balanced(name, text)
+}
+
+/// A cheap structural check before anything is written: braces and
+/// parentheses balance and every comment is closed.
+fn balanced(name: &'static str, text: String) -> Result<String, TemplateError> {
+    let mut depth = [0i64; 2];
+    let mut in_comment = false;
+    let bytes = text.as_bytes();
+    let mut i = 0;
+    while i < bytes.len() {
+        match (in_comment, bytes[i], bytes.get(i + 1)) {
+            (false, b'/', Some(b'*')) => {
+                in_comment = true;
+                i += 1;
+            }
+            (true, b'*', Some(b'/')) => {
+                in_comment = false;
+                i += 1;
+            }
+            (false, b'{', _) => depth[0] += 1,
+            (false, b'}', _) => depth[0] -= 1,
+            (false, b'(', _) => depth[1] += 1,
+            (false, b')', _) => depth[1] -= 1,
+            _ => {}
+        }
+        if depth.iter().any(|&d| d < 0) {
+            break;
+        }
+        i += 1;
+    }
+    if in_comment || depth != [0, 0] {
+        return Err(TemplateError::Parse { name, message: "unbalanced braces, parentheses or comments".into() });
+    }
+    Ok(text)
+}
+
+/// The four C files of a certified controller: the `double` header and
+/// source, then the `float` ones.
+pub fn files(order: usize, source: &str, checks: &[Check], program: &Program) -> Result<Vec<CFile>, TemplateError> {
+    let mut law: Vec<String> = Vec::new();
+    if let Some(control) = program.function("control") {
+        law.extend(
+            control.outputs.iter().enumerate().map(|(k, &o)| format!("u{} = {}", k + 1, math::render(program, o))),
+        );
+    }
+    for d in &program.definitions {
+        law.push(format!("{} = {}", program.vars[d.var].math, math::render_definition(program, d.root)));
+    }
+    let certificate: Vec<String> = checks
+        .iter()
+        .map(|c| format!("{}: {} — {}", c.id, c.condition, c.verdict.word()).replace("*/", "* /"))
+        .collect();
+    let mut out = Vec::new();
+    for float in CFloat::ALL {
+        let stem = float.stem(order);
+        let declarations = program
+            .functions
+            .iter()
+            .map(|f| format!("{}\n{};", comment(&f.doc), prototype(program, f, float)))
+            .collect::<Vec<_>>()
+            .join("\n\n");
+        let definitions = program
+            .functions
+            .iter()
+            .map(|f| format!("/* {} */\n{}", f.doc[0].replace("*/", "* /"), definition(program, f, float)))
+            .collect::<Vec<_>>()
+            .join("\n\n");
+        let context = FileContext {
+            order,
+            source: source.to_string(),
+            guard: stem.to_uppercase(),
+            stem: stem.clone(),
+            ty: float.ty(),
+            precision: match float {
+                CFloat::Double => "double precision",
+                CFloat::Float => "single precision",
+            },
+            law: law.clone(),
+            certificate: certificate.clone(),
+            declarations,
+            definitions,
+        };
+        out.push(CFile { name: format!("{stem}.h"), text: render("c_header.h.tera", HEADER, &context)? });
+        out.push(CFile { name: format!("{stem}.c"), text: render("c_source.c.tera", SOURCE, &context)? });
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::expr::{Coef, Graph, Var};
+    use super::*;
+
+    fn var(ident: &str, kind: VarKind) -> Var {
+        Var { ident: ident.into(), math: ident.into(), kind }
+    }
+
+    /// `x1 − (x2 − x3)`, `−(x1·x2)`, `x1·(x2·x3)`, `−(−x1)`-free negations and a
+    /// rational constant: the printer parenthesises exactly where C needs it.
+    #[test]
+    fn precedence_is_structural() {
+        let mut graph = Graph::new();
+        let (x1, x2, x3) = (graph.var(0), graph.var(1), graph.var(2));
+        let inner = graph.sub(x2, x3);
+        let a = graph.sub(x1, inner);
+        let m = graph.mul(x1, x2);
+        let b = graph.neg(m);
+        let c23 = graph.mul(x2, x3);
+        let c = graph.mul(x1, c23);
+        let third = graph.constant(Coef { num: 1, den: 3 });
+        let sum = graph.add(x1, x2);
+        let d = graph.mul(third, sum);
+        let nx1 = graph.neg(x1);
+        let e = graph.sub(x2, nx1);
+        let vars = vec![var("x1", VarKind::State(0)), var("x2", VarKind::State(1)), var("x3", VarKind::State(2))];
+        let f = Function {
+            name: "f",
+            doc: vec!["F.".into()],
+            takes_params: false,
+            shape: Shape::Array(5),
+            outputs: vec![a, b, c, d, e],
+            output_names: vec![],
+            inputs_from: None,
+        };
+        let program = Program { vars, graph, definitions: vec![], functions: vec![f.clone()] };
+        let text = definition(&program, &f, CFloat::Double);
+        assert!(text.starts_with("void epd_order3_f(const double x[3], double u[5])\n{\n"), "{text}");
+        for line in [
+            "u[0] = x1 - (x2 - x3);",
+            "u[1] = -(x1 * x2);",
+            "u[2] = x1 * (x2 * x3);",
+            "u[3] = 0.3333333333333333 * (x1 + x2);",
+            "u[4] = x2 - -x1;",
+        ] {
+            assert!(text.contains(line), "{line} in\n{text}");
+        }
+        let single = definition(&program, &f, CFloat::Float);
+        assert!(single.contains("u[3] = 0.33333334f * (x1 + x2);"), "{single}");
+        assert!(single.starts_with("void epd_order3f_f(const float x[3], float u[5])"), "{single}");
+    }
+
+    #[test]
+    fn unbalanced_text_is_refused() {
+        assert!(balanced("t", "int f(void) { return (1; }".into()).is_err());
+        assert!(balanced("t", "/* open".into()).is_err());
+        assert!(balanced("t", "/* ( */ int f(void) { return 1; }".into()).is_ok());
+    }
+
+    #[test]
+    fn file_names_pair_headers_and_sources() {
+        assert_eq!(file_names(6), ["epd_order6.h", "epd_order6.c", "epd_order6f.h", "epd_order6f.c"]);
+    }
+}
