@@ -11,6 +11,7 @@ use std::process::ExitCode;
 use clap::{Args, Parser};
 
 use crate::config::Config;
+use crate::emit::{self, Lang};
 use crate::error::Error;
 use crate::report;
 
@@ -29,9 +30,12 @@ pub struct DesignArgs {
     /// Order n of the chained form (3 ≤ n ≤ 200).
     #[arg(long, value_name = "N", value_parser = parse_order, allow_negative_numbers = true, required = true)]
     order: Option<usize>,
-    /// Directory for orderN.rs (and lib.rs) [default: generated/src of the workspace].
+    /// Directory for orderN.rs (and lib.rs) [default: generated/src of the workspace; with --lang c, generated/c].
     #[arg(long, value_name = "DIR")]
     out_dir: Option<PathBuf>,
+    /// The language of the emitted controller: rust (orderN.rs) or c (epd_orderN.h/.c, epd_orderNf.h/.c).
+    #[arg(long, value_enum, value_name = "LANG", default_value_t = Lang::Rust)]
+    lang: Lang,
     /// Certify and compare with the file on disk; write no code.
     #[arg(long)]
     check: bool,
@@ -82,20 +86,32 @@ pub fn main_with(args: impl IntoIterator<Item = OsString>) -> ExitCode {
 fn run(args: DesignArgs) -> Result<ExitCode, Error> {
     let order = args.order.expect("clap requires --order");
     let mut config = Config::new(order);
-    if let Some(dir) = args.out_dir {
-        config = config.out_dir(dir);
+    match (args.out_dir, args.lang) {
+        (Some(dir), _) => config = config.out_dir(dir),
+        (None, Lang::C) => config = config.out_dir(emit::default_c_dir()),
+        (None, Lang::Rust) => {}
     }
     if let Some(path) = args.report {
         config = config.report(path);
     }
     if args.check {
-        let drift = config.check()?;
+        let drift = match args.lang {
+            Lang::Rust => config.check()?,
+            Lang::C => config.check_c()?,
+        };
         print!("{}", report::text(&drift.controller));
         if !drift.controller.holds() {
             return Ok(certificate_failed(&drift.controller));
         }
         if drift.differences.is_empty() {
-            println!("check: {} matches the certified design", config.controller_path().display());
+            match args.lang {
+                Lang::Rust => println!("check: {} matches the certified design", config.controller_path().display()),
+                Lang::C => println!(
+                    "check: {} in {} match the certified design",
+                    crate::codegen::c::file_names(order).join(", "),
+                    config.output_dir().display()
+                ),
+            }
             return Ok(ExitCode::SUCCESS);
         }
         for d in &drift.differences {
@@ -107,7 +123,10 @@ fn run(args: DesignArgs) -> Result<ExitCode, Error> {
         );
         return Ok(ExitCode::from(1));
     }
-    let emission = config.emit()?;
+    let emission = match args.lang {
+        Lang::Rust => config.emit()?,
+        Lang::C => config.emit_c()?,
+    };
     print!("{}", report::text(&emission.controller));
     for path in &emission.written {
         println!("wrote {}", path.display());

@@ -80,12 +80,22 @@ impl Config {
         self.order
     }
 
+    /// The directory outputs go to.
+    pub fn output_dir(&self) -> &Path {
+        &self.out_dir
+    }
+
+    /// The JSON report's path, if one was asked for.
+    pub fn report_path(&self) -> Option<&Path> {
+        self.report.as_deref()
+    }
+
     /// The file the controller goes to.
     pub fn controller_path(&self) -> PathBuf {
         self.out_dir.join(format!("order{}.rs", self.order))
     }
 
-    fn validate(&self) -> Result<(), Error> {
+    pub(crate) fn validate(&self) -> Result<(), Error> {
         if !ORDERS.contains(&self.order) {
             return Err(Error::Order { order: self.order });
         }
@@ -103,7 +113,7 @@ impl Config {
         Ok(pipeline::chained(self.order)?)
     }
 
-    fn write_report(&self, controller: &Controller, written: &mut Vec<PathBuf>) -> Result<(), Error> {
+    pub(crate) fn write_report(&self, controller: &Controller, written: &mut Vec<PathBuf>) -> Result<(), Error> {
         if let Some(path) = &self.report {
             output::write_atomic(path, Report::new(controller).to_json().as_bytes())?;
             written.push(path.clone());

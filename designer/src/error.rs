@@ -1,5 +1,7 @@
 //! Errors of the designer: bad input or an environment that refuses a write.
-//! A certificate that does not hold is not an error; it is a result.
+//! A certificate that does not hold is not an error for [`crate::Config::emit`]
+//! (it is a result); for the build-script calls [`crate::Config::emit_to`] and
+//! [`crate::Config::emit_c_to`] it is [`Error::NotCertified`], so `?` fails the build.
 
 use std::path::PathBuf;
 
@@ -38,7 +40,27 @@ pub enum Error {
         /// The cause.
         source: std::io::Error,
     },
+    /// The certificate does not hold, so no code was written (the JSON report,
+    /// if one was asked for, was).
+    #[error("order {}: the certificate does not hold, so no code was written: {}", report.order, first_failure(report))]
+    NotCertified {
+        /// The certificate, with the failing conditions.
+        report: Box<crate::report::json::Report>,
+    },
     /// The file template failed to produce Rust (a bug: please report it).
     #[error(transparent)]
     Template(#[from] crate::codegen::template::TemplateError),
+}
+
+fn first_failure(report: &crate::report::json::Report) -> String {
+    let mut failures = report.failures();
+    match failures.next() {
+        None => "no condition failed (a bug: please report it)".into(),
+        Some(c) => {
+            let more = failures.count();
+            let more = if more > 0 { format!(" (and {more} more)") } else { String::new() };
+            let verdict = crate::certificate::Verdict::word(c.verdict);
+            format!("{} {verdict}: {}{more}", c.id, c.detail)
+        }
+    }
 }

@@ -8,6 +8,7 @@ pub mod codegen;
 pub mod config;
 pub mod control_law;
 pub mod design;
+pub mod emit;
 pub mod engine;
 pub mod error;
 pub mod output;
@@ -18,5 +19,6 @@ pub mod reference;
 pub mod report;
 
 pub use config::{Config, Drift, Emission};
+pub use emit::{Certified, Lang};
 pub use error::Error;
 pub use pipeline::Controller;

@@ -1,0 +1,237 @@
+//! Design, certify and emit from code: the build-script API (the pattern of
+//! `prost-build` and `bindgen`: a library call in `build.rs` that writes into
+//! `OUT_DIR`, and `include!` in your code).
+//!
+//! ```no_run
+//! // build.rs — with `designer` as a build-dependency
+//! fn main() {
+//!     let out = std::path::PathBuf::from(std::env::var_os("OUT_DIR").unwrap());
+//!     match designer::Config::new(6).emit_to(out.join("order6.rs")) {
+//!         Ok(certified) => {
+//!             // The certificate as a typed value: every condition, each with its verdict.
+//!             let c1 = certified.certificate.condition("C1.matching").unwrap();
+//!             assert_eq!(c1.verdict, designer::certificate::Verdict::Holds);
+//!         }
+//!         Err(e) => {
+//!             // Bad input, an unusable path, or a certificate that does not hold:
+//!             // one line, and nothing was written.
+//!             eprintln!("designer: {e}");
+//!             std::process::exit(1);
+//!         }
+//!     }
+//!     println!("cargo::rerun-if-changed=build.rs");
+//! }
+//! ```
+//!
+//! ```ignore
+//! // src/main.rs (or lib.rs): the file is one `pub mod order6 { … }`.
+//! include!(concat!(env!("OUT_DIR"), "/order6.rs"));
+//!
+//! let u = order6::control(&[0.5, 1.0, 0.1, 0.5, 0.0, 0.0], &order6::Params { gamma: 5.0, beta: 0.5 });
+//! ```
+//!
+//! C, for firmware: [`Config::emit_c_to`] writes `epd_orderN.h`/`.c` (`double`)
+//! and `epd_orderNf.h`/`.c` (`float`) into a directory (see [`crate::codegen::c`]);
+//! compile them with the `cc` crate, or copy them into your firmware tree.
+//!
+//! `γ` and `β` are always run-time arguments (`Params`, or the C functions'
+//! `gamma`, `beta`): the certificate holds for every `γ > 0`, `β ≥ 0`, so no
+//! value is baked in and one generated file serves every tuning.
+//!
+//! # Symbolica's restricted mode in build scripts
+//!
+//! The design step runs Symbolica. Without a licence key, Symbolica allows
+//! **one Symbolica thread per user at a time, across all processes**; a second
+//! one aborts its process. Cargo runs build scripts in parallel, so two crates
+//! of one build (or two builds of the same user) whose build scripts design at
+//! the same time would crash. They do not: every design holds a per-user
+//! advisory file lock (`designer::engine::lock_path()`), so the second build
+//! script *waits* for the first (printing `designer: waiting for another design
+//! to finish` once on its stderr, which cargo shows with `-vv`) and then runs.
+//! The price is that designs of one user never run in parallel; each takes
+//! about a second (order 6) to a few seconds (order 30).
+//!
+//! Other consequences for a build script:
+//! - Symbolica prints its licence box on stdout at first use; cargo ignores
+//!   build-script stdout lines that do not start with `cargo:`.
+//! - The designer is a build-dependency, so Symbolica is compiled for the host
+//!   once per target directory (minutes, not seconds). Put
+//!   `[profile.dev.package.symbolica] opt-level = 3` (as this workspace does)
+//!   in your root `Cargo.toml`, or the design runs unoptimised and slowly.
+//! - The generated code itself depends on nothing: not on Symbolica, not on
+//!   `designer`, not on `std`.
+
+// The example is a build script, whose `fn main` is the point.
+#![allow(clippy::needless_doctest_main)]
+
+use std::path::{Path, PathBuf};
+
+use crate::codegen::{self, c};
+use crate::config::{Config, Drift, Emission};
+use crate::error::Error;
+use crate::output;
+use crate::pipeline::Controller;
+use crate::report::json::Report;
+
+/// The language `designer --lang` writes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum Lang {
+    /// `orderN.rs`, `no_std`, `f64` and `f32` (module `single`).
+    #[default]
+    Rust,
+    /// `epd_orderN.{h,c}` (`double`) and `epd_orderNf.{h,c}` (`float`), C99.
+    C,
+}
+
+/// A certified controller and the files it was written to, from
+/// [`Config::emit_to`] or [`Config::emit_c_to`].
+#[derive(Clone, Debug)]
+pub struct Certified {
+    /// The files written, in order (the JSON report last, if one was asked for).
+    pub files: Vec<PathBuf>,
+    /// The certificate: every condition with its verdict (all `holds`), the
+    /// derived formulas and the operation counts, as the JSON report has them.
+    pub certificate: Report,
+}
+
+/// The workspace's `generated/c`, where `designer --lang c` writes by default.
+pub fn default_c_dir() -> PathBuf {
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    manifest.parent().unwrap_or(manifest).join("generated").join("c")
+}
+
+fn certified(controller: &Controller) -> Result<Report, Error> {
+    let report = Report::new(controller);
+    if controller.holds() { Ok(report) } else { Err(Error::NotCertified { report: Box::new(report) }) }
+}
+
+impl Config {
+    /// Designs, certifies and writes the Rust controller to the one file
+    /// `path` (typically `$OUT_DIR/orderN.rs` in a build script), as a single
+    /// `pub mod orderN { … }` so that `include!` accepts it. Writes nothing
+    /// but the JSON report (if asked for) when a condition does not hold, and
+    /// returns [`Error::NotCertified`] then.
+    pub fn emit_to(&self, path: impl AsRef<Path>) -> Result<Certified, Error> {
+        let path = path.as_ref();
+        self.validate()?;
+        output::writable_file("emit_to", path)?;
+        let controller = self.design()?;
+        let mut files = Vec::new();
+        let mut report_written = Vec::new();
+        self.write_report(&controller, &mut report_written)?;
+        let certificate = certified(&controller)?;
+        let code =
+            controller.code.as_deref().ok_or_else(|| Error::NotCertified { report: Box::new(certificate.clone()) })?;
+        let module = codegen::module::wrap(code, &format!("order{}", self.order()))?;
+        output::write_atomic(path, module.as_bytes())?;
+        files.push(path.to_path_buf());
+        files.extend(report_written);
+        Ok(Certified { files, certificate })
+    }
+
+    /// Designs, certifies and — only if every condition holds — writes the C
+    /// files of [`crate::codegen::c`] into the output directory (set it with
+    /// [`Config::out_dir`]; `designer --lang c` defaults to `generated/c`).
+    /// The JSON report is written either way.
+    pub fn emit_c(&self) -> Result<Emission, Error> {
+        self.validate()?;
+        output::writable_dir("--out-dir", self.output_dir())?;
+        let controller = self.design()?;
+        let mut written = Vec::new();
+        self.write_report(&controller, &mut written)?;
+        if controller.holds() {
+            for file in self.c_files(&controller)? {
+                let path = self.output_dir().join(&file.name);
+                output::write_atomic(&path, file.text.as_bytes())?;
+                written.push(path);
+            }
+        }
+        Ok(Emission { controller, written, library_skipped: None })
+    }
+
+    /// [`Config::emit_c`] into `dir`, for build scripts: a certificate that does
+    /// not hold is [`Error::NotCertified`].
+    pub fn emit_c_to(&self, dir: impl Into<PathBuf>) -> Result<Certified, Error> {
+        let emission = self.clone().out_dir(dir).emit_c()?;
+        let certificate = certified(&emission.controller)?;
+        Ok(Certified { files: emission.written, certificate })
+    }
+
+    /// Designs and certifies, then compares the C files with those in the
+    /// output directory. Writes no code.
+    pub fn check_c(&self) -> Result<Drift, Error> {
+        self.validate()?;
+        let dir = self.output_dir();
+        if !dir.is_dir() {
+            return Err(Error::Output {
+                what: "--out-dir",
+                path: dir.to_path_buf(),
+                reason: "is not an existing directory".into(),
+            });
+        }
+        let controller = self.design()?;
+        self.write_report(&controller, &mut Vec::new())?;
+        let mut differences = Vec::new();
+        if controller.holds() {
+            for file in self.c_files(&controller)? {
+                differences.extend(output::compare(&dir.join(&file.name), &file.text));
+            }
+        }
+        Ok(Drift { controller, differences })
+    }
+
+    fn c_files(&self, controller: &Controller) -> Result<Vec<c::CFile>, Error> {
+        let program = controller
+            .program
+            .as_ref()
+            .ok_or_else(|| Error::NotCertified { report: Box::new(Report::new(controller)) })?;
+        Ok(c::files(controller.order, &controller.source, &controller.checks, program)?)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::certificate::{Check, Verdict};
+
+    fn controller(verdict: Verdict) -> Controller {
+        let check = |id, verdict| Check {
+            id,
+            condition: "a condition".into(),
+            source: "a source",
+            verdict,
+            detail: "what was found".into(),
+            residual: (verdict == Verdict::Fails).then(|| "x1·x2".into()),
+        };
+        Controller {
+            order: 5,
+            source: "Proposition 4".into(),
+            checks: vec![check("plant.rank", Verdict::Holds), check("C1.matching", verdict), check("C2.epd", verdict)],
+            formulas: Default::default(),
+            errata: vec![],
+            parameters: vec![],
+            summary: vec![],
+            code: None,
+            costs: vec![],
+            program: None,
+        }
+    }
+
+    #[test]
+    fn a_certificate_that_does_not_hold_is_a_one_line_error() {
+        let Err(e) = certified(&controller(Verdict::Fails)) else { panic!("not certified") };
+        let text = e.to_string();
+        assert_eq!(text.lines().count(), 1, "{text}");
+        assert!(text.contains("order 5") && text.contains("C1.matching FAILS: what was found (and 1 more)"), "{text}");
+        let Error::NotCertified { report } = e else { panic!("NotCertified") };
+        assert_eq!(report.failures().map(|c| c.id.as_str()).collect::<Vec<_>>(), ["C1.matching", "C2.epd"]);
+        assert_eq!(report.condition("C1.matching").unwrap().residual.as_deref(), Some("x1·x2"));
+    }
+
+    #[test]
+    fn a_certificate_that_holds_is_returned() {
+        let report = certified(&controller(Verdict::Holds)).expect("certified");
+        assert!(report.holds);
+        assert_eq!(report.conditions.len(), 3);
+    }
+}
