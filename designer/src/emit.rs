@@ -23,7 +23,7 @@
 //! }
 //! ```
 //!
-//! ```ignore
+//! ```text
 //! // src/main.rs (or lib.rs): the file is one `pub mod order6 { … }`.
 //! include!(concat!(env!("OUT_DIR"), "/order6.rs"));
 //!
@@ -48,16 +48,19 @@
 //! advisory file lock (`designer::engine::lock_path()`), so the second build
 //! script *waits* for the first (printing `designer: waiting for another design
 //! to finish` once on its stderr, which cargo shows with `-vv`) and then runs.
-//! The price is that designs of one user never run in parallel; each takes
-//! about a second (order 6) to a few seconds (order 30).
+//! The price is that designs of one user never run in parallel; each takes a
+//! fraction of a second (0.14 s for order 6, 0.8 s for order 30, debug build).
 //!
 //! Other consequences for a build script:
 //! - Symbolica prints its licence box on stdout at first use; cargo ignores
 //!   build-script stdout lines that do not start with `cargo:`.
-//! - The designer is a build-dependency, so Symbolica is compiled for the host
-//!   once per target directory (minutes, not seconds). Put
-//!   `[profile.dev.package.symbolica] opt-level = 3` (as this workspace does)
-//!   in your root `Cargo.toml`, or the design runs unoptimised and slowly.
+//! - The designer is a build-dependency, so it and Symbolica are compiled for
+//!   the host, once per target directory: minutes, not seconds. In your root
+//!   `Cargo.toml`, `[profile.dev.package.symbolica] opt-level = 3` (as this
+//!   workspace has) keeps the design fast, and `[profile.dev.build-override]
+//!   debug = true` (as this workspace has) compiles build-dependencies with
+//!   the same profile as this workspace, so a target directory shared with it
+//!   reuses its compiled Symbolica.
 //! - The generated code itself depends on nothing: not on Symbolica, not on
 //!   `designer`, not on `std`.
 
