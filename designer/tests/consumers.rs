@@ -254,4 +254,8 @@ fn parallel_build_scripts_do_not_crash_the_build() {
     for crate_name in ["a", "b"] {
         assert!(stderr.contains(&format!("Compiling {crate_name} v0.1.0")), "{crate_name} was built: {stderr}");
     }
+    // Whether the two designs overlapped this time (then one of them waited):
+    // shown with --nocapture, not asserted (it depends on scheduling).
+    let waited = stderr.matches("designer: waiting for another design to finish").count();
+    eprintln!("parallel build scripts: {waited} of 2 waited for the other");
 }
