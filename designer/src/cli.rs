@@ -14,6 +14,7 @@ use std::process::ExitCode;
 use clap::{Args, Parser, Subcommand};
 
 use crate::config::Config;
+use crate::emit::{self, Lang};
 use crate::error::Error;
 use crate::report;
 
@@ -56,9 +57,12 @@ pub struct DesignArgs {
     /// A spec file describing any polynomial driftless system and its design (see designer/specs/).
     #[arg(long, value_name = "FILE")]
     spec: Option<PathBuf>,
-    /// Directory for the controller (and lib.rs) [default: generated/src of the workspace].
+    /// Directory for the controller (and lib.rs) [default: generated/src of the workspace; with --lang c, generated/c].
     #[arg(long, value_name = "DIR")]
     out_dir: Option<PathBuf>,
+    /// The language of the emitted controller: rust (orderN.rs) or c (epd_orderN.h/.c, epd_orderNf.h/.c).
+    #[arg(long, value_enum, value_name = "LANG", default_value_t = Lang::Rust)]
+    lang: Lang,
     /// Certify and compare with the file on disk; write no code.
     #[arg(long)]
     check: bool,
@@ -75,6 +79,34 @@ pub(crate) fn parse_order(s: &str) -> Result<usize, String> {
     Ok(n as usize)
 }
 
+/// A clap error as the one line `designer` prints (after `error: `).
+fn one_line(e: &clap::Error) -> String {
+    let text = e.to_string();
+    let mut lines = text.lines().map(str::trim).filter(|l| !l.is_empty());
+    let mut first = lines.next().unwrap_or("invalid arguments").to_string();
+    if first.ends_with(':')
+        && let Some(next) = lines.next()
+    {
+        first = format!("{first} {next}");
+    }
+    first.strip_prefix("error: ").unwrap_or(&first).to_string()
+}
+
+/// Parses a command line (`args[0]` is the program name) exactly as
+/// [`main_with`] does, without running anything: `Ok` when it parses (or is
+/// `--help`/`--version`), else the one-line message `designer` would print.
+/// Range checks that need the whole command (`--x0` against `--order`, an
+/// output directory) happen later, in the run. The fuzz target `cli_args`
+/// (`designer/fuzz`) calls this; `designer/tests/fuzz_corpus.rs` replays its
+/// corpus.
+pub fn parse_only(args: impl IntoIterator<Item = OsString>) -> Result<(), String> {
+    match Cli::try_parse_from(args) {
+        Ok(_) => Ok(()),
+        Err(e) if !e.use_stderr() => Ok(()),
+        Err(e) => Err(one_line(&e)),
+    }
+}
+
 /// Parses `args` and runs; every error is one line on stderr.
 pub fn main_with(args: impl IntoIterator<Item = OsString>) -> ExitCode {
     let cli = match Cli::try_parse_from(args) {
@@ -84,16 +116,7 @@ pub fn main_with(args: impl IntoIterator<Item = OsString>) -> ExitCode {
             return ExitCode::SUCCESS;
         }
         Err(e) => {
-            let text = e.to_string();
-            let mut lines = text.lines().map(str::trim).filter(|l| !l.is_empty());
-            let mut first = lines.next().unwrap_or("invalid arguments").to_string();
-            if first.ends_with(':')
-                && let Some(next) = lines.next()
-            {
-                first = format!("{first} {next}");
-            }
-            let first = first.strip_prefix("error: ").unwrap_or(&first);
-            eprintln!("error: {first}");
+            eprintln!("error: {}", one_line(&e));
             return ExitCode::from(2);
         }
     };
@@ -118,20 +141,32 @@ fn run(args: DesignArgs) -> Result<ExitCode, Error> {
         (None, Some(spec)) => Config::from_spec(spec),
         (None, None) => unreachable!("clap requires --order or --spec"),
     };
-    if let Some(dir) = args.out_dir {
-        config = config.out_dir(dir);
+    match (args.out_dir, args.lang) {
+        (Some(dir), _) => config = config.out_dir(dir),
+        (None, Lang::C) => config = config.out_dir(emit::default_c_dir()),
+        (None, Lang::Rust) => {}
     }
     if let Some(path) = args.report {
         config = config.report(path);
     }
     if args.check {
-        let drift = config.check()?;
+        let drift = match args.lang {
+            Lang::Rust => config.check()?,
+            Lang::C => config.check_c()?,
+        };
         print!("{}", report::text(&drift.controller));
         if !drift.controller.holds() {
             return Ok(certificate_failed(&drift.controller));
         }
         if drift.differences.is_empty() {
-            println!("check: {} matches the certified design", config.controller_path()?.display());
+            match args.lang {
+                Lang::Rust => println!("check: {} matches the certified design", config.controller_path()?.display()),
+                Lang::C => println!(
+                    "check: {} in {} match the certified design",
+                    crate::codegen::c::file_names(&drift.controller.name).join(", "),
+                    config.output_dir().display()
+                ),
+            }
             return Ok(ExitCode::SUCCESS);
         }
         for d in &drift.differences {
@@ -143,7 +178,10 @@ fn run(args: DesignArgs) -> Result<ExitCode, Error> {
         );
         return Ok(ExitCode::from(1));
     }
-    let emission = config.emit()?;
+    let emission = match args.lang {
+        Lang::Rust => config.emit()?,
+        Lang::C => config.emit_c()?,
+    };
     print!("{}", report::text(&emission.controller));
     for path in &emission.written {
         println!("wrote {}", path.display());

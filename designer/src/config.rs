@@ -102,12 +102,22 @@ impl Config {
         }
     }
 
+    /// The directory outputs go to.
+    pub fn output_dir(&self) -> &Path {
+        &self.out_dir
+    }
+
+    /// The JSON report's path, if one was asked for.
+    pub fn report_path(&self) -> Option<&Path> {
+        self.report.as_deref()
+    }
+
     /// The file the controller goes to.
     pub fn controller_path(&self) -> Result<PathBuf, Error> {
         Ok(self.out_dir.join(format!("{}.rs", self.module_name()?)))
     }
 
-    fn validate(&self) -> Result<(), Error> {
+    pub(crate) fn validate(&self) -> Result<(), Error> {
         match &self.source {
             Source::Chained(n) if !ORDERS.contains(n) => return Err(Error::Order { order: *n }),
             Source::Chained(_) => {}
@@ -130,7 +140,7 @@ impl Config {
         }
     }
 
-    fn write_report(&self, controller: &Controller, written: &mut Vec<PathBuf>) -> Result<(), Error> {
+    pub(crate) fn write_report(&self, controller: &Controller, written: &mut Vec<PathBuf>) -> Result<(), Error> {
         if let Some(path) = &self.report {
             output::write_atomic(path, Report::new(controller).to_json().as_bytes())?;
             written.push(path.clone());

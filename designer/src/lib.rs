@@ -8,9 +8,11 @@ pub mod codegen;
 pub mod config;
 pub mod control_law;
 pub mod design;
+pub mod emit;
 pub mod engine;
 pub mod error;
 pub mod experiments;
+pub mod fuzzing;
 pub mod output;
 pub mod paper;
 pub mod pipeline;
@@ -23,5 +25,6 @@ pub mod subcommands;
 pub mod sweep;
 
 pub use config::{Config, Drift, Emission};
+pub use emit::{Certified, Lang};
 pub use error::Error;
 pub use pipeline::Controller;

@@ -42,10 +42,10 @@ pub struct LoopArgs {
     #[arg(long, value_name = "N", value_parser = crate::cli::parse_order, allow_negative_numbers = true)]
     order: usize,
     /// γ > 0, gain of the pumping-and-damping term.
-    #[arg(long, value_name = "G", default_value_t = 1.0, allow_negative_numbers = true)]
+    #[arg(long, value_name = "G", default_value_t = 1.0, allow_hyphen_values = true)]
     gamma: f64,
     /// β ≥ 0, target level of H_ℓ (0 regulates the state to the origin).
-    #[arg(long, value_name = "B", default_value_t = 0.0, allow_negative_numbers = true)]
+    #[arg(long, value_name = "B", default_value_t = 0.0, allow_hyphen_values = true)]
     beta: f64,
     /// Initial state, N comma-separated numbers, e.g. 3,2,2.
     #[arg(long, value_name = "X1,X2,...", value_parser = parse_state, allow_hyphen_values = true)]
@@ -70,28 +70,28 @@ pub struct SimulateArgs {
     #[command(flatten)]
     common: LoopArgs,
     /// Horizon T > 0 (the last row of trajectory.csv is at t = T).
-    #[arg(long, value_name = "T", allow_negative_numbers = true)]
+    #[arg(long, value_name = "T", allow_hyphen_values = true)]
     t_end: f64,
     /// The feedback law (pomet and astolfi exist for --order 3 only).
     #[arg(long, value_enum, default_value_t = ControllerArg::Epd)]
     controller: ControllerArg,
     /// Measurement noise: uniform in [−A, A] on every state, held for --noise-dt.
-    #[arg(long, value_name = "A", allow_negative_numbers = true)]
+    #[arg(long, value_name = "A", allow_hyphen_values = true)]
     noise: Option<f64>,
     /// Sample time of the noise (a new sample every DT seconds).
-    #[arg(long, value_name = "DT", default_value_t = 0.01, allow_negative_numbers = true)]
+    #[arg(long, value_name = "DT", default_value_t = 0.01, allow_hyphen_values = true)]
     noise_dt: f64,
     /// Seed of the noise.
     #[arg(long, value_name = "S", default_value_t = 1)]
     seed: u64,
     /// Fixed RK4 step of noisy runs (shortened to divide each hold interval).
-    #[arg(long, value_name = "H", default_value_t = 0.001, allow_negative_numbers = true)]
+    #[arg(long, value_name = "H", default_value_t = 0.001, allow_hyphen_values = true)]
     step: f64,
     /// Interval between the rows of trajectory.csv.
-    #[arg(long, value_name = "DT", default_value_t = 0.01, allow_negative_numbers = true)]
+    #[arg(long, value_name = "DT", default_value_t = 0.01, allow_hyphen_values = true)]
     dt_out: f64,
     /// Settling band, as a fraction of the initial error.
-    #[arg(long, value_name = "FRACTION", default_value_t = crate::simulate::BAND, allow_negative_numbers = true)]
+    #[arg(long, value_name = "FRACTION", default_value_t = crate::simulate::BAND, allow_hyphen_values = true)]
     band: f64,
     /// Directory for trajectory.csv, trajectory.svg and trajectory.png (must exist).
     #[arg(long, value_name = "DIR")]
@@ -107,22 +107,22 @@ pub struct SweepArgs {
     #[arg(long, value_name = "AXIS")]
     vary: String,
     /// First value of --vary.
-    #[arg(long, value_name = "V", allow_negative_numbers = true)]
+    #[arg(long, value_name = "V", allow_hyphen_values = true)]
     from: f64,
     /// Last value of --vary.
-    #[arg(long, value_name = "V", allow_negative_numbers = true)]
+    #[arg(long, value_name = "V", allow_hyphen_values = true)]
     to: f64,
     /// Line mode: points of the first (parallel) scan before bisecting.
     #[arg(long, value_name = "K", default_value_t = 9)]
     scan: usize,
     /// Line mode: bisect until the bracket is this narrow.
-    #[arg(long, value_name = "W", default_value_t = 1e-4, allow_negative_numbers = true)]
+    #[arg(long, value_name = "W", default_value_t = 1e-4, allow_hyphen_values = true)]
     resolution: f64,
     /// Horizon of each run; a run still undecided then is reported undecided.
-    #[arg(long, value_name = "T", default_value_t = 400.0, allow_negative_numbers = true)]
+    #[arg(long, value_name = "T", default_value_t = 400.0, allow_hyphen_values = true)]
     t_end: f64,
     /// Check the class every this many seconds (a decided run stops there).
-    #[arg(long, value_name = "DT", default_value_t = 0.5, allow_negative_numbers = true)]
+    #[arg(long, value_name = "DT", default_value_t = 0.5, allow_hyphen_values = true)]
     check_every: f64,
     /// Target when √(2V) = √(Hs² + x3²) ≤ this.
     #[arg(long, value_name = "TOL", default_value_t = Criteria::default().target_tol)]
@@ -137,10 +137,10 @@ pub struct SweepArgs {
     #[arg(long, value_name = "AXIS")]
     grid: Option<String>,
     /// Grid mode: first value of --grid.
-    #[arg(long, value_name = "V", allow_negative_numbers = true, requires = "grid")]
+    #[arg(long, value_name = "V", allow_hyphen_values = true, requires = "grid")]
     grid_from: Option<f64>,
     /// Grid mode: last value of --grid.
-    #[arg(long, value_name = "V", allow_negative_numbers = true, requires = "grid")]
+    #[arg(long, value_name = "V", allow_hyphen_values = true, requires = "grid")]
     grid_to: Option<f64>,
     /// Grid mode: values of --grid.
     #[arg(long, value_name = "M", default_value_t = 12)]

@@ -104,3 +104,35 @@ fn baselines_are_refused_above_order_3() {
     let s = Setup::epd(1.0, 0.0, &[1.0, 1.0, 1.0, 1.0], 1.0).with_kind(Kind::Pomet);
     assert!(s.run().unwrap_err().contains("--order 3 only"));
 }
+
+/// Issue 6: along simulated closed-loop trajectories of several orders, gains
+/// and targets, `V` never increases beyond integration error (`V̇ = −Q ≤ 0`,
+/// certified exactly; here seen numerically, sample to sample).
+#[test]
+fn lyapunov_never_increases_along_simulated_trajectories() {
+    let cases: [(&[f64], f64, f64); 6] = [
+        (&[3.0, 2.0, 2.0], 1.0, 0.0),
+        (&[-1.0, 0.5, 0.7], 20.0, 1.5),
+        (&[0.5, 1.0, 0.1, 0.5], 0.5, 0.5),
+        (&[0.3, -0.8, 0.2, -0.4, 0.1], 5.0, 0.0),
+        (&[1.0, 0.5, -0.2, 0.3, 0.1, -0.1], 2.0, 1.0),
+        (&[0.2, 0.9, 0.1, 0.05, -0.05, 0.02, 0.01, -0.01], 3.0, 0.25),
+    ];
+    for (x0, gamma, beta) in cases {
+        let o = Setup::epd(gamma, beta, x0, 20.0).run().unwrap();
+        assert!(o.summary.stop.is_none(), "{x0:?}");
+        let v: Vec<f64> =
+            o.trajectory.samples.iter().map(|s| designer::simulate::summary::lyapunov(&s.x, beta)).collect();
+        assert!(v.len() > 100, "{x0:?}: {} samples", v.len());
+        let scale = v[0].max(1.0);
+        for (k, w) in v.windows(2).enumerate() {
+            assert!(
+                w[1] <= w[0] + 1e-8 * scale,
+                "{x0:?}, γ = {gamma}, β = {beta}: V rose from {} to {} at sample {k}",
+                w[0],
+                w[1]
+            );
+        }
+        assert!(v.last().unwrap() < &v[0], "{x0:?}: V decreased overall");
+    }
+}

@@ -151,6 +151,20 @@ fn bad_input_is_one_line_exit_2_and_nothing_written() {
         (base(&["--x0", "3,2,2,1"]), "--x0 has 4 entries"),
         (base(&["--x0", "3,two,2"]), "`two` is not a number"),
         (base(&["--x0", "3,NaN,2"]), "--x0 entry x2 must be a finite number"),
+        (base(&["--x0", ""]), "--x0"),
+        (base(&["--x0", "1,,2"]), "`` is not a number"),
+        (base(&["--x0", "3,1e999,2"]), "--x0 entry x2 must be a finite number"),
+        (base(&["--x0", "3,2,2,"]), "`` is not a number"),
+        (base(&["--order", "0", "--x0", "1"]), "outside 3..=200"),
+        (base(&["--order", "1", "--x0", "1"]), "outside 3..=200"),
+        (base(&["--order", "201", "--x0", "1"]), "outside 3..=200"),
+        (base(&["--order", "-3", "--x0", "1"]), "outside 3..=200"),
+        (base(&["--order", "six"]), "not an integer"),
+        (base(&["--order", "6.5"]), "not an integer"),
+        (base(&["--gamma", "inf"]), "--gamma must be a finite number"),
+        (base(&["--gamma", "-inf"]), "--gamma"),
+        (base(&["--gamma", "1e999"]), "--gamma must be a finite number"),
+        (base(&["--t-end", "inf"]), "--t-end must be a finite number"),
         (base(&["--gamma", "0"]), "--gamma must be > 0"),
         (base(&["--gamma", "-1"]), "--gamma must be > 0"),
         (base(&["--gamma", "NaN"]), "--gamma must be a finite number"),
@@ -332,4 +346,40 @@ fn the_grid_sweep_writes_csv_and_a_heat_map() {
     assert_eq!(rows.len(), 1 + 3 * 2);
     assert!(rows.iter().any(|r| r.starts_with("0.5,0.5,target,")), "{csv}");
     assert!(rows.iter().any(|r| r.starts_with("2,0.5,undesired,")), "{csv}");
+}
+
+/// Issue 6: a seeded noisy simulation is bit-identical across processes
+/// (the CSV prints shortest round-trip digits, so equal text is equal bits).
+#[test]
+fn seeded_simulation_is_bit_identical_across_runs() {
+    let run = |seed: &str| {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().to_str().unwrap();
+        let o = designer(&[
+            "simulate",
+            "--order",
+            "3",
+            "--gamma",
+            "1",
+            "--beta",
+            "0",
+            "--x0",
+            "3,2,2",
+            "--t-end",
+            "3",
+            "--noise",
+            "0.1",
+            "--noise-dt",
+            "0.01",
+            "--seed",
+            seed,
+            "--out",
+            out,
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        std::fs::read(dir.path().join("trajectory.csv")).unwrap()
+    };
+    let (a, b, c) = (run("7"), run("7"), run("8"));
+    assert_eq!(a, b, "the same seed gives the same bytes");
+    assert_ne!(a, c, "another seed gives another trajectory: the noise is in the run");
 }

@@ -1,0 +1,37 @@
+//! The properties the fuzz targets of `designer/fuzz` check, here so that the
+//! corpus regression test (`designer/tests/fuzz_corpus.rs`, run by
+//! `cargo test`) checks the very same ones. A violated property panics: in
+//! `cargo fuzz` that is a finding, in the test a failure.
+//!
+//! Neither property runs anything: no design, no Symbolica, no files.
+
+use std::ffi::OsString;
+
+/// Splits fuzz input into command-line arguments: NUL bytes separate them
+/// (so an argument may contain spaces, commas, `=`, anything else).
+pub fn arguments(data: &[u8]) -> Vec<OsString> {
+    let text = String::from_utf8_lossy(data);
+    std::iter::once(OsString::from("designer")).chain(text.split('\0').map(OsString::from)).collect()
+}
+
+/// Any command line parses or gets the one-line message `designer` prints:
+/// non-empty, one line, no panic.
+pub fn cli_args(data: &[u8]) {
+    if let Err(message) = crate::cli::parse_only(arguments(data)) {
+        assert!(!message.trim().is_empty(), "an empty error message");
+        assert_eq!(message.lines().count(), 1, "not one line: {message:?}");
+    }
+}
+
+/// Any `--x0` text parses into one number per comma-separated entry, or gets a
+/// one-line message naming the entry that is not a number.
+pub fn x0(data: &[u8]) {
+    let text = String::from_utf8_lossy(data);
+    match crate::subcommands::parse_vector(&text) {
+        Ok(v) => assert_eq!(v.len(), text.split(',').count(), "{text:?} gave {v:?}"),
+        Err(message) => {
+            assert_eq!(message.lines().count(), 1, "not one line: {message:?}");
+            assert!(message.contains("is not a number"), "{message:?}");
+        }
+    }
+}

@@ -1,0 +1,49 @@
+//! The fuzz corpus of `designer/fuzz` as regression tests: every input the
+//! fuzzer kept (seeds, and any finding added to the corpus) is replayed
+//! through the same property the fuzz target checks (`designer::fuzzing`).
+//! No design runs, so no Symbolica.
+
+use std::path::{Path, PathBuf};
+
+fn corpus(target: &str) -> Vec<PathBuf> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz").join("corpus").join(target);
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.is_file())
+        .collect();
+    files.sort();
+    files
+}
+
+fn replay(target: &str, property: fn(&[u8])) {
+    let files = corpus(target);
+    assert!(files.len() >= 10, "{target}: the corpus has {} inputs; the seeds alone are more", files.len());
+    for file in files {
+        let data = std::fs::read(&file).unwrap();
+        let outcome = std::panic::catch_unwind(|| property(&data));
+        assert!(outcome.is_ok(), "{}: the property failed on {:?}", file.display(), String::from_utf8_lossy(&data));
+    }
+}
+
+#[test]
+fn cli_args_corpus_parses_or_gets_one_line() {
+    replay("cli_args", designer::fuzzing::cli_args);
+}
+
+#[test]
+fn x0_corpus_parses_or_names_the_bad_entry() {
+    replay("x0", designer::fuzzing::x0);
+}
+
+/// The properties themselves can fail: a message of two lines, or a count
+/// that does not match, is caught.
+#[test]
+fn the_properties_are_not_vacuous() {
+    assert_eq!(designer::fuzzing::arguments(b"--order\x006").len(), 3);
+    assert_eq!(designer::subcommands::parse_vector("1,,2").unwrap_err(), "`` is not a number (expected e.g. 3,2,2)");
+    assert_eq!(designer::subcommands::parse_vector("1e999").unwrap(), vec![f64::INFINITY]);
+    let err = designer::cli::parse_only(designer::fuzzing::arguments(b"--order\x00six")).unwrap_err();
+    assert!(err.contains("--order") && err.contains("not an integer"), "{err}");
+    assert!(designer::cli::parse_only(designer::fuzzing::arguments(b"--order\x006")).is_ok());
+}
