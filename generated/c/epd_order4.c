@@ -71,7 +71,7 @@ double epd_order4_total_energy(const double x[4])
     const double x2 = x[1];
     const double x3 = x[2];
     const double x4 = x[3];
-    return 0.5 * (x1 * x1 + x2 * x2 + x3 * x3 + x4 * x4);
+    return 0.5 * (x1 * x1 + x2 * x2 + (x3 * x3 + x4 * x4));
 }
 
 /* The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)). */

@@ -71,7 +71,7 @@ float epd_order4f_total_energy(const float x[4])
     const float x2 = x[1];
     const float x3 = x[2];
     const float x4 = x[3];
-    return 0.5f * (x1 * x1 + x2 * x2 + x3 * x3 + x4 * x4);
+    return 0.5f * (x1 * x1 + x2 * x2 + (x3 * x3 + x4 * x4));
 }
 
 /* The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)). */

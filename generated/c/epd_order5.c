@@ -14,7 +14,7 @@ void epd_order5_control(const double x[5], double gamma, double beta, double u[2
     const double x3 = x[2];
     const double x4 = x[3];
     const double x5 = x[4];
-    const double hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5) - beta;
+    const double hs = 0.5 * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5)) - beta;
     u[0] = -(x2 * x3);
     u[1] = x3 * (x4 * (x3 + x5) + x1) - x2 * gamma * hs;
 }
@@ -38,7 +38,7 @@ void epd_order5_pumping_damping(const double x[5], double gamma, double beta, do
     const double x2 = x[1];
     const double x4 = x[3];
     const double x5 = x[4];
-    const double hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5) - beta;
+    const double hs = 0.5 * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5)) - beta;
     u[0] = 0.0;
     u[1] = -(x2 * gamma * hs);
 }
@@ -67,7 +67,7 @@ double epd_order5_partial_energy(const double x[5])
     const double x2 = x[1];
     const double x4 = x[3];
     const double x5 = x[4];
-    return 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5);
+    return 0.5 * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5));
 }
 
 /* The total energy `H = H_ℓ + H_0`. */
@@ -78,7 +78,7 @@ double epd_order5_total_energy(const double x[5])
     const double x3 = x[2];
     const double x4 = x[3];
     const double x5 = x[4];
-    return 0.5 * (x1 * x1 + x2 * x2 + x3 * x3 + x4 * x4 + x5 * x5);
+    return 0.5 * (x1 * x1 + x2 * x2 + x3 * x3 + (x4 * x4 + x5 * x5));
 }
 
 /* The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)). */
@@ -90,7 +90,7 @@ double epd_order5_lyapunov(const double x[5], double gamma, double beta)
     const double x4 = x[3];
     const double x5 = x[4];
     (void)gamma;
-    const double hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5) - beta;
+    const double hs = 0.5 * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5)) - beta;
     return 0.5 * (x3 * x3 + hs * hs);
 }
 
@@ -103,6 +103,6 @@ double epd_order5_dissipation(const double x[5], double gamma, double beta)
     const double x4 = x[3];
     const double x5 = x[4];
     const double t0 = x2 * x2;
-    const double hs = 0.5 * (x1 * x1 + t0 + x4 * x4 + x5 * x5) - beta;
+    const double hs = 0.5 * (x1 * x1 + t0 + (x4 * x4 + x5 * x5)) - beta;
     return t0 * (x3 * x3 + gamma * (hs * hs));
 }

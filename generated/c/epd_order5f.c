@@ -14,7 +14,7 @@ void epd_order5f_control(const float x[5], float gamma, float beta, float u[2])
     const float x3 = x[2];
     const float x4 = x[3];
     const float x5 = x[4];
-    const float hs = 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5) - beta;
+    const float hs = 0.5f * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5)) - beta;
     u[0] = -(x2 * x3);
     u[1] = x3 * (x4 * (x3 + x5) + x1) - x2 * gamma * hs;
 }
@@ -38,7 +38,7 @@ void epd_order5f_pumping_damping(const float x[5], float gamma, float beta, floa
     const float x2 = x[1];
     const float x4 = x[3];
     const float x5 = x[4];
-    const float hs = 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5) - beta;
+    const float hs = 0.5f * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5)) - beta;
     u[0] = 0.0f;
     u[1] = -(x2 * gamma * hs);
 }
@@ -67,7 +67,7 @@ float epd_order5f_partial_energy(const float x[5])
     const float x2 = x[1];
     const float x4 = x[3];
     const float x5 = x[4];
-    return 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5);
+    return 0.5f * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5));
 }
 
 /* The total energy `H = H_ℓ + H_0`. */
@@ -78,7 +78,7 @@ float epd_order5f_total_energy(const float x[5])
     const float x3 = x[2];
     const float x4 = x[3];
     const float x5 = x[4];
-    return 0.5f * (x1 * x1 + x2 * x2 + x3 * x3 + x4 * x4 + x5 * x5);
+    return 0.5f * (x1 * x1 + x2 * x2 + x3 * x3 + (x4 * x4 + x5 * x5));
 }
 
 /* The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)). */
@@ -90,7 +90,7 @@ float epd_order5f_lyapunov(const float x[5], float gamma, float beta)
     const float x4 = x[3];
     const float x5 = x[4];
     (void)gamma;
-    const float hs = 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5) - beta;
+    const float hs = 0.5f * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5)) - beta;
     return 0.5f * (x3 * x3 + hs * hs);
 }
 
@@ -103,6 +103,6 @@ float epd_order5f_dissipation(const float x[5], float gamma, float beta)
     const float x4 = x[3];
     const float x5 = x[4];
     const float t0 = x2 * x2;
-    const float hs = 0.5f * (x1 * x1 + t0 + x4 * x4 + x5 * x5) - beta;
+    const float hs = 0.5f * (x1 * x1 + t0 + (x4 * x4 + x5 * x5)) - beta;
     return t0 * (x3 * x3 + gamma * (hs * hs));
 }

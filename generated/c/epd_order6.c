@@ -15,7 +15,7 @@ void epd_order6_control(const double x[6], double gamma, double beta, double u[2
     const double x4 = x[3];
     const double x5 = x[4];
     const double x6 = x[5];
-    const double hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6) - beta;
+    const double hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6)) - beta;
     u[0] = -(x2 * x3);
     u[1] = x3 * (x4 * (x3 + x5) + (x1 + x5 * x6)) - x2 * gamma * hs;
 }
@@ -41,7 +41,7 @@ void epd_order6_pumping_damping(const double x[6], double gamma, double beta, do
     const double x4 = x[3];
     const double x5 = x[4];
     const double x6 = x[5];
-    const double hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6) - beta;
+    const double hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6)) - beta;
     u[0] = 0.0;
     u[1] = -(x2 * gamma * hs);
 }
@@ -73,7 +73,7 @@ double epd_order6_partial_energy(const double x[6])
     const double x4 = x[3];
     const double x5 = x[4];
     const double x6 = x[5];
-    return 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6);
+    return 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6));
 }
 
 /* The total energy `H = H_ℓ + H_0`. */
@@ -85,7 +85,7 @@ double epd_order6_total_energy(const double x[6])
     const double x4 = x[3];
     const double x5 = x[4];
     const double x6 = x[5];
-    return 0.5 * (x1 * x1 + x2 * x2 + x3 * x3 + x4 * x4 + x5 * x5 + x6 * x6);
+    return 0.5 * (x1 * x1 + x2 * x2 + x3 * x3 + (x4 * x4 + x5 * x5 + x6 * x6));
 }
 
 /* The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)). */
@@ -98,7 +98,7 @@ double epd_order6_lyapunov(const double x[6], double gamma, double beta)
     const double x5 = x[4];
     const double x6 = x[5];
     (void)gamma;
-    const double hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6) - beta;
+    const double hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6)) - beta;
     return 0.5 * (x3 * x3 + hs * hs);
 }
 
@@ -112,6 +112,6 @@ double epd_order6_dissipation(const double x[6], double gamma, double beta)
     const double x5 = x[4];
     const double x6 = x[5];
     const double t0 = x2 * x2;
-    const double hs = 0.5 * (x1 * x1 + t0 + x4 * x4 + x5 * x5 + x6 * x6) - beta;
+    const double hs = 0.5 * (x1 * x1 + t0 + x4 * x4 + (x5 * x5 + x6 * x6)) - beta;
     return t0 * (x3 * x3 + gamma * (hs * hs));
 }

@@ -15,7 +15,7 @@ void epd_order6f_control(const float x[6], float gamma, float beta, float u[2])
     const float x4 = x[3];
     const float x5 = x[4];
     const float x6 = x[5];
-    const float hs = 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6) - beta;
+    const float hs = 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6)) - beta;
     u[0] = -(x2 * x3);
     u[1] = x3 * (x4 * (x3 + x5) + (x1 + x5 * x6)) - x2 * gamma * hs;
 }
@@ -41,7 +41,7 @@ void epd_order6f_pumping_damping(const float x[6], float gamma, float beta, floa
     const float x4 = x[3];
     const float x5 = x[4];
     const float x6 = x[5];
-    const float hs = 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6) - beta;
+    const float hs = 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6)) - beta;
     u[0] = 0.0f;
     u[1] = -(x2 * gamma * hs);
 }
@@ -73,7 +73,7 @@ float epd_order6f_partial_energy(const float x[6])
     const float x4 = x[3];
     const float x5 = x[4];
     const float x6 = x[5];
-    return 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6);
+    return 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6));
 }
 
 /* The total energy `H = H_ℓ + H_0`. */
@@ -85,7 +85,7 @@ float epd_order6f_total_energy(const float x[6])
     const float x4 = x[3];
     const float x5 = x[4];
     const float x6 = x[5];
-    return 0.5f * (x1 * x1 + x2 * x2 + x3 * x3 + x4 * x4 + x5 * x5 + x6 * x6);
+    return 0.5f * (x1 * x1 + x2 * x2 + x3 * x3 + (x4 * x4 + x5 * x5 + x6 * x6));
 }
 
 /* The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)). */
@@ -98,7 +98,7 @@ float epd_order6f_lyapunov(const float x[6], float gamma, float beta)
     const float x5 = x[4];
     const float x6 = x[5];
     (void)gamma;
-    const float hs = 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6) - beta;
+    const float hs = 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6)) - beta;
     return 0.5f * (x3 * x3 + hs * hs);
 }
 
@@ -112,6 +112,6 @@ float epd_order6f_dissipation(const float x[6], float gamma, float beta)
     const float x5 = x[4];
     const float x6 = x[5];
     const float t0 = x2 * x2;
-    const float hs = 0.5f * (x1 * x1 + t0 + x4 * x4 + x5 * x5 + x6 * x6) - beta;
+    const float hs = 0.5f * (x1 * x1 + t0 + x4 * x4 + (x5 * x5 + x6 * x6)) - beta;
     return t0 * (x3 * x3 + gamma * (hs * hs));
 }

@@ -16,7 +16,7 @@ void epd_order7_control(const double x[7], double gamma, double beta, double u[2
     const double x5 = x[4];
     const double x6 = x[5];
     const double x7 = x[6];
-    const double hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7) - beta;
+    const double hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6 + x7 * x7)) - beta;
     u[0] = -(x2 * x3);
     u[1] = x3 * (x4 * (x3 + x5) + (x6 * (x5 + x7) + x1)) - x2 * gamma * hs;
 }
@@ -44,7 +44,7 @@ void epd_order7_pumping_damping(const double x[7], double gamma, double beta, do
     const double x5 = x[4];
     const double x6 = x[5];
     const double x7 = x[6];
-    const double hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7) - beta;
+    const double hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6 + x7 * x7)) - beta;
     u[0] = 0.0;
     u[1] = -(x2 * gamma * hs);
 }
@@ -79,7 +79,7 @@ double epd_order7_partial_energy(const double x[7])
     const double x5 = x[4];
     const double x6 = x[5];
     const double x7 = x[6];
-    return 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7);
+    return 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6 + x7 * x7));
 }
 
 /* The total energy `H = H_ℓ + H_0`. */
@@ -92,7 +92,7 @@ double epd_order7_total_energy(const double x[7])
     const double x5 = x[4];
     const double x6 = x[5];
     const double x7 = x[6];
-    return 0.5 * (x1 * x1 + x2 * x2 + x3 * x3 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7);
+    return 0.5 * (x1 * x1 + x2 * x2 + (x3 * x3 + x4 * x4) + (x5 * x5 + x6 * x6 + x7 * x7));
 }
 
 /* The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)). */
@@ -106,7 +106,7 @@ double epd_order7_lyapunov(const double x[7], double gamma, double beta)
     const double x6 = x[5];
     const double x7 = x[6];
     (void)gamma;
-    const double hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7) - beta;
+    const double hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6 + x7 * x7)) - beta;
     return 0.5 * (x3 * x3 + hs * hs);
 }
 
@@ -121,6 +121,6 @@ double epd_order7_dissipation(const double x[7], double gamma, double beta)
     const double x6 = x[5];
     const double x7 = x[6];
     const double t0 = x2 * x2;
-    const double hs = 0.5 * (x1 * x1 + t0 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7) - beta;
+    const double hs = 0.5 * (x1 * x1 + t0 + x4 * x4 + (x5 * x5 + x6 * x6 + x7 * x7)) - beta;
     return t0 * (x3 * x3 + gamma * (hs * hs));
 }

@@ -16,7 +16,7 @@ void epd_order7f_control(const float x[7], float gamma, float beta, float u[2])
     const float x5 = x[4];
     const float x6 = x[5];
     const float x7 = x[6];
-    const float hs = 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7) - beta;
+    const float hs = 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6 + x7 * x7)) - beta;
     u[0] = -(x2 * x3);
     u[1] = x3 * (x4 * (x3 + x5) + (x6 * (x5 + x7) + x1)) - x2 * gamma * hs;
 }
@@ -44,7 +44,7 @@ void epd_order7f_pumping_damping(const float x[7], float gamma, float beta, floa
     const float x5 = x[4];
     const float x6 = x[5];
     const float x7 = x[6];
-    const float hs = 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7) - beta;
+    const float hs = 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6 + x7 * x7)) - beta;
     u[0] = 0.0f;
     u[1] = -(x2 * gamma * hs);
 }
@@ -79,7 +79,7 @@ float epd_order7f_partial_energy(const float x[7])
     const float x5 = x[4];
     const float x6 = x[5];
     const float x7 = x[6];
-    return 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7);
+    return 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6 + x7 * x7));
 }
 
 /* The total energy `H = H_ℓ + H_0`. */
@@ -92,7 +92,7 @@ float epd_order7f_total_energy(const float x[7])
     const float x5 = x[4];
     const float x6 = x[5];
     const float x7 = x[6];
-    return 0.5f * (x1 * x1 + x2 * x2 + x3 * x3 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7);
+    return 0.5f * (x1 * x1 + x2 * x2 + (x3 * x3 + x4 * x4) + (x5 * x5 + x6 * x6 + x7 * x7));
 }
 
 /* The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)). */
@@ -106,7 +106,7 @@ float epd_order7f_lyapunov(const float x[7], float gamma, float beta)
     const float x6 = x[5];
     const float x7 = x[6];
     (void)gamma;
-    const float hs = 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7) - beta;
+    const float hs = 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6 + x7 * x7)) - beta;
     return 0.5f * (x3 * x3 + hs * hs);
 }
 
@@ -121,6 +121,6 @@ float epd_order7f_dissipation(const float x[7], float gamma, float beta)
     const float x6 = x[5];
     const float x7 = x[6];
     const float t0 = x2 * x2;
-    const float hs = 0.5f * (x1 * x1 + t0 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7) - beta;
+    const float hs = 0.5f * (x1 * x1 + t0 + x4 * x4 + (x5 * x5 + x6 * x6 + x7 * x7)) - beta;
     return t0 * (x3 * x3 + gamma * (hs * hs));
 }

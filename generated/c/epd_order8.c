@@ -17,7 +17,7 @@ void epd_order8_control(const double x[8], double gamma, double beta, double u[2
     const double x6 = x[5];
     const double x7 = x[6];
     const double x8 = x[7];
-    const double hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8) - beta;
+    const double hs = 0.5 * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5) + (x6 * x6 + x7 * x7 + x8 * x8)) - beta;
     u[0] = -(x2 * x3);
     u[1] = x3 * (x4 * (x3 + x5) + (x6 * (x5 + x7) + (x1 + x7 * x8))) - x2 * gamma * hs;
 }
@@ -47,7 +47,7 @@ void epd_order8_pumping_damping(const double x[8], double gamma, double beta, do
     const double x6 = x[5];
     const double x7 = x[6];
     const double x8 = x[7];
-    const double hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8) - beta;
+    const double hs = 0.5 * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5) + (x6 * x6 + x7 * x7 + x8 * x8)) - beta;
     u[0] = 0.0;
     u[1] = -(x2 * gamma * hs);
 }
@@ -85,7 +85,7 @@ double epd_order8_partial_energy(const double x[8])
     const double x6 = x[5];
     const double x7 = x[6];
     const double x8 = x[7];
-    return 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8);
+    return 0.5 * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5) + (x6 * x6 + x7 * x7 + x8 * x8));
 }
 
 /* The total energy `H = H_ℓ + H_0`. */
@@ -99,7 +99,7 @@ double epd_order8_total_energy(const double x[8])
     const double x6 = x[5];
     const double x7 = x[6];
     const double x8 = x[7];
-    return 0.5 * (x1 * x1 + x2 * x2 + x3 * x3 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8);
+    return 0.5 * (x1 * x1 + x2 * x2 + (x3 * x3 + x4 * x4) + (x5 * x5 + x6 * x6 + (x7 * x7 + x8 * x8)));
 }
 
 /* The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)). */
@@ -114,7 +114,7 @@ double epd_order8_lyapunov(const double x[8], double gamma, double beta)
     const double x7 = x[6];
     const double x8 = x[7];
     (void)gamma;
-    const double hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8) - beta;
+    const double hs = 0.5 * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5) + (x6 * x6 + x7 * x7 + x8 * x8)) - beta;
     return 0.5 * (x3 * x3 + hs * hs);
 }
 
@@ -130,6 +130,6 @@ double epd_order8_dissipation(const double x[8], double gamma, double beta)
     const double x7 = x[6];
     const double x8 = x[7];
     const double t0 = x2 * x2;
-    const double hs = 0.5 * (x1 * x1 + t0 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8) - beta;
+    const double hs = 0.5 * (x1 * x1 + t0 + (x4 * x4 + x5 * x5) + (x6 * x6 + x7 * x7 + x8 * x8)) - beta;
     return t0 * (x3 * x3 + gamma * (hs * hs));
 }

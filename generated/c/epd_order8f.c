@@ -17,7 +17,7 @@ void epd_order8f_control(const float x[8], float gamma, float beta, float u[2])
     const float x6 = x[5];
     const float x7 = x[6];
     const float x8 = x[7];
-    const float hs = 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8) - beta;
+    const float hs = 0.5f * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5) + (x6 * x6 + x7 * x7 + x8 * x8)) - beta;
     u[0] = -(x2 * x3);
     u[1] = x3 * (x4 * (x3 + x5) + (x6 * (x5 + x7) + (x1 + x7 * x8))) - x2 * gamma * hs;
 }
@@ -47,7 +47,7 @@ void epd_order8f_pumping_damping(const float x[8], float gamma, float beta, floa
     const float x6 = x[5];
     const float x7 = x[6];
     const float x8 = x[7];
-    const float hs = 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8) - beta;
+    const float hs = 0.5f * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5) + (x6 * x6 + x7 * x7 + x8 * x8)) - beta;
     u[0] = 0.0f;
     u[1] = -(x2 * gamma * hs);
 }
@@ -85,7 +85,7 @@ float epd_order8f_partial_energy(const float x[8])
     const float x6 = x[5];
     const float x7 = x[6];
     const float x8 = x[7];
-    return 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8);
+    return 0.5f * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5) + (x6 * x6 + x7 * x7 + x8 * x8));
 }
 
 /* The total energy `H = H_ℓ + H_0`. */
@@ -99,7 +99,7 @@ float epd_order8f_total_energy(const float x[8])
     const float x6 = x[5];
     const float x7 = x[6];
     const float x8 = x[7];
-    return 0.5f * (x1 * x1 + x2 * x2 + x3 * x3 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8);
+    return 0.5f * (x1 * x1 + x2 * x2 + (x3 * x3 + x4 * x4) + (x5 * x5 + x6 * x6 + (x7 * x7 + x8 * x8)));
 }
 
 /* The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)). */
@@ -114,7 +114,7 @@ float epd_order8f_lyapunov(const float x[8], float gamma, float beta)
     const float x7 = x[6];
     const float x8 = x[7];
     (void)gamma;
-    const float hs = 0.5f * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8) - beta;
+    const float hs = 0.5f * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5) + (x6 * x6 + x7 * x7 + x8 * x8)) - beta;
     return 0.5f * (x3 * x3 + hs * hs);
 }
 
@@ -130,6 +130,6 @@ float epd_order8f_dissipation(const float x[8], float gamma, float beta)
     const float x7 = x[6];
     const float x8 = x[7];
     const float t0 = x2 * x2;
-    const float hs = 0.5f * (x1 * x1 + t0 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8) - beta;
+    const float hs = 0.5f * (x1 * x1 + t0 + (x4 * x4 + x5 * x5) + (x6 * x6 + x7 * x7 + x8 * x8)) - beta;
     return t0 * (x3 * x3 + gamma * (hs * hs));
 }

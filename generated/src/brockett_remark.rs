@@ -156,7 +156,7 @@ pub fn total_energy(x: &[f64; ORDER]) -> f64 {
 /// The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)).
 ///
 /// ```text
-/// lyapunov = 1/8·(4·β·(β − z1² − z2²) + z1·(z1·(z1² + 3·z2²) − 2·z2·z3) + z2²·z2² + z3²)
+/// lyapunov = 1/8·(4·β·(β − (z1² + z2²)) + z1·(z1·(z1² + 3·z2²) − 2·z2·z3) + z2²·z2² + z3²)
 /// ```
 ///
 /// Cost: 12 multiplications, 7 additions, 0 negations.
@@ -168,7 +168,7 @@ pub fn lyapunov(x: &[f64; ORDER], p: &Params) -> f64 {
     let t0 = z1 * z1;
     let t1 = z2 * z2;
     0.125
-        * (4.0 * (beta * (beta - t0 - t1))
+        * (4.0 * (beta * (beta - (t0 + t1)))
             + (z1 * (z1 * (t0 + 3.0 * t1) - 2.0 * (z2 * z3)) + (t1 * t1 + z3 * z3)))
 }
 /// The dissipation `Q`, with `dV/dt = −Q ≤ 0` along the closed loop (eq. (dotv)).
@@ -300,7 +300,7 @@ pub mod single {
     /// The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)).
     ///
     /// ```text
-    /// lyapunov = 1/8·(4·β·(β − z1² − z2²) + z1·(z1·(z1² + 3·z2²) − 2·z2·z3) + z2²·z2² + z3²)
+    /// lyapunov = 1/8·(4·β·(β − (z1² + z2²)) + z1·(z1·(z1² + 3·z2²) − 2·z2·z3) + z2²·z2² + z3²)
     /// ```
     ///
     /// Cost: 12 multiplications, 7 additions, 0 negations.
@@ -312,7 +312,7 @@ pub mod single {
         let t0 = z1 * z1;
         let t1 = z2 * z2;
         0.125
-            * (4.0 * (beta * (beta - t0 - t1))
+            * (4.0 * (beta * (beta - (t0 + t1)))
                 + (z1 * (z1 * (t0 + 3.0 * t1) - 2.0 * (z2 * z3)) + (t1 * t1 + z3 * z3)))
     }
     /// The dissipation `Q`, with `dV/dt = −Q ≤ 0` along the closed loop (eq. (dotv)).

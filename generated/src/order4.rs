@@ -146,7 +146,7 @@ pub fn partial_energy(x: &[f64; ORDER]) -> f64 {
 #[must_use]
 pub fn total_energy(x: &[f64; ORDER]) -> f64 {
     let [x1, x2, x3, x4] = *x;
-    0.5 * (x1 * x1 + x2 * x2 + x3 * x3 + x4 * x4)
+    0.5 * (x1 * x1 + x2 * x2 + (x3 * x3 + x4 * x4))
 }
 /// The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)).
 ///
@@ -283,7 +283,7 @@ pub mod single {
     #[must_use]
     pub fn total_energy(x: &[f32; ORDER]) -> f32 {
         let [x1, x2, x3, x4] = *x;
-        0.5 * (x1 * x1 + x2 * x2 + x3 * x3 + x4 * x4)
+        0.5 * (x1 * x1 + x2 * x2 + (x3 * x3 + x4 * x4))
     }
     /// The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)).
     ///

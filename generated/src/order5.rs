@@ -71,7 +71,7 @@ pub struct Params {
 pub fn control(x: &[f64; ORDER], p: &Params) -> [f64; 2] {
     let [x1, x2, x3, x4, x5] = *x;
     let Params { gamma, beta } = *p;
-    let hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5) - beta;
+    let hs = 0.5 * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5)) - beta;
     [-(x2 * x3), x3 * (x4 * (x3 + x5) + x1) - x2 * gamma * hs]
 }
 /// The energy-shaping part `u_ES` of the law.
@@ -102,7 +102,7 @@ pub fn energy_shaping(x: &[f64; ORDER]) -> [f64; 2] {
 pub fn pumping_damping(x: &[f64; ORDER], p: &Params) -> [f64; 2] {
     let [x1, x2, _, x4, x5] = *x;
     let Params { gamma, beta } = *p;
-    let hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5) - beta;
+    let hs = 0.5 * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5)) - beta;
     [0.0, -(x2 * gamma * hs)]
 }
 /// The closed-loop vector field `ẋ = S(x)·u(x)`.
@@ -134,7 +134,7 @@ pub fn closed_loop(x: &[f64; ORDER], p: &Params) -> [f64; ORDER] {
 #[must_use]
 pub fn partial_energy(x: &[f64; ORDER]) -> f64 {
     let [x1, x2, _, x4, x5] = *x;
-    0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5)
+    0.5 * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5))
 }
 /// The total energy `H = H_ℓ + H_0`.
 ///
@@ -147,7 +147,7 @@ pub fn partial_energy(x: &[f64; ORDER]) -> f64 {
 #[must_use]
 pub fn total_energy(x: &[f64; ORDER]) -> f64 {
     let [x1, x2, x3, x4, x5] = *x;
-    0.5 * (x1 * x1 + x2 * x2 + x3 * x3 + x4 * x4 + x5 * x5)
+    0.5 * (x1 * x1 + x2 * x2 + x3 * x3 + (x4 * x4 + x5 * x5))
 }
 /// The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)).
 ///
@@ -162,7 +162,7 @@ pub fn total_energy(x: &[f64; ORDER]) -> f64 {
 pub fn lyapunov(x: &[f64; ORDER], p: &Params) -> f64 {
     let [x1, x2, x3, x4, x5] = *x;
     let Params { beta, .. } = *p;
-    let hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5) - beta;
+    let hs = 0.5 * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5)) - beta;
     0.5 * (x3 * x3 + hs * hs)
 }
 /// The dissipation `Q`, with `dV/dt = −Q ≤ 0` along the closed loop (eq. (dotv)).
@@ -179,7 +179,7 @@ pub fn dissipation(x: &[f64; ORDER], p: &Params) -> f64 {
     let [x1, x2, x3, x4, x5] = *x;
     let Params { gamma, beta } = *p;
     let t0 = x2 * x2;
-    let hs = 0.5 * (x1 * x1 + t0 + x4 * x4 + x5 * x5) - beta;
+    let hs = 0.5 * (x1 * x1 + t0 + (x4 * x4 + x5 * x5)) - beta;
     t0 * (x3 * x3 + gamma * (hs * hs))
 }
 /// The same controller in single precision (`f32`) for embedded targets without a
@@ -209,7 +209,7 @@ pub mod single {
     pub fn control(x: &[f32; ORDER], p: &Params) -> [f32; 2] {
         let [x1, x2, x3, x4, x5] = *x;
         let Params { gamma, beta } = *p;
-        let hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5) - beta;
+        let hs = 0.5 * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5)) - beta;
         [-(x2 * x3), x3 * (x4 * (x3 + x5) + x1) - x2 * gamma * hs]
     }
     /// The energy-shaping part `u_ES` of the law.
@@ -240,7 +240,7 @@ pub mod single {
     pub fn pumping_damping(x: &[f32; ORDER], p: &Params) -> [f32; 2] {
         let [x1, x2, _, x4, x5] = *x;
         let Params { gamma, beta } = *p;
-        let hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5) - beta;
+        let hs = 0.5 * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5)) - beta;
         [0.0, -(x2 * gamma * hs)]
     }
     /// The closed-loop vector field `ẋ = S(x)·u(x)`.
@@ -272,7 +272,7 @@ pub mod single {
     #[must_use]
     pub fn partial_energy(x: &[f32; ORDER]) -> f32 {
         let [x1, x2, _, x4, x5] = *x;
-        0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5)
+        0.5 * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5))
     }
     /// The total energy `H = H_ℓ + H_0`.
     ///
@@ -285,7 +285,7 @@ pub mod single {
     #[must_use]
     pub fn total_energy(x: &[f32; ORDER]) -> f32 {
         let [x1, x2, x3, x4, x5] = *x;
-        0.5 * (x1 * x1 + x2 * x2 + x3 * x3 + x4 * x4 + x5 * x5)
+        0.5 * (x1 * x1 + x2 * x2 + x3 * x3 + (x4 * x4 + x5 * x5))
     }
     /// The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)).
     ///
@@ -300,7 +300,7 @@ pub mod single {
     pub fn lyapunov(x: &[f32; ORDER], p: &Params) -> f32 {
         let [x1, x2, x3, x4, x5] = *x;
         let Params { beta, .. } = *p;
-        let hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5) - beta;
+        let hs = 0.5 * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5)) - beta;
         0.5 * (x3 * x3 + hs * hs)
     }
     /// The dissipation `Q`, with `dV/dt = −Q ≤ 0` along the closed loop (eq. (dotv)).
@@ -317,7 +317,7 @@ pub mod single {
         let [x1, x2, x3, x4, x5] = *x;
         let Params { gamma, beta } = *p;
         let t0 = x2 * x2;
-        let hs = 0.5 * (x1 * x1 + t0 + x4 * x4 + x5 * x5) - beta;
+        let hs = 0.5 * (x1 * x1 + t0 + (x4 * x4 + x5 * x5)) - beta;
         t0 * (x3 * x3 + gamma * (hs * hs))
     }
 }

@@ -71,7 +71,7 @@ pub struct Params {
 pub fn control(x: &[f64; ORDER], p: &Params) -> [f64; 2] {
     let [x1, x2, x3, x4, x5, x6] = *x;
     let Params { gamma, beta } = *p;
-    let hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6) - beta;
+    let hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6)) - beta;
     [-(x2 * x3), x3 * (x4 * (x3 + x5) + (x1 + x5 * x6)) - x2 * gamma * hs]
 }
 /// The energy-shaping part `u_ES` of the law.
@@ -102,7 +102,7 @@ pub fn energy_shaping(x: &[f64; ORDER]) -> [f64; 2] {
 pub fn pumping_damping(x: &[f64; ORDER], p: &Params) -> [f64; 2] {
     let [x1, x2, _, x4, x5, x6] = *x;
     let Params { gamma, beta } = *p;
-    let hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6) - beta;
+    let hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6)) - beta;
     [0.0, -(x2 * gamma * hs)]
 }
 /// The closed-loop vector field `ẋ = S(x)·u(x)`.
@@ -135,7 +135,7 @@ pub fn closed_loop(x: &[f64; ORDER], p: &Params) -> [f64; ORDER] {
 #[must_use]
 pub fn partial_energy(x: &[f64; ORDER]) -> f64 {
     let [x1, x2, _, x4, x5, x6] = *x;
-    0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6)
+    0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6))
 }
 /// The total energy `H = H_ℓ + H_0`.
 ///
@@ -148,7 +148,7 @@ pub fn partial_energy(x: &[f64; ORDER]) -> f64 {
 #[must_use]
 pub fn total_energy(x: &[f64; ORDER]) -> f64 {
     let [x1, x2, x3, x4, x5, x6] = *x;
-    0.5 * (x1 * x1 + x2 * x2 + x3 * x3 + x4 * x4 + x5 * x5 + x6 * x6)
+    0.5 * (x1 * x1 + x2 * x2 + x3 * x3 + (x4 * x4 + x5 * x5 + x6 * x6))
 }
 /// The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)).
 ///
@@ -163,7 +163,7 @@ pub fn total_energy(x: &[f64; ORDER]) -> f64 {
 pub fn lyapunov(x: &[f64; ORDER], p: &Params) -> f64 {
     let [x1, x2, x3, x4, x5, x6] = *x;
     let Params { beta, .. } = *p;
-    let hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6) - beta;
+    let hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6)) - beta;
     0.5 * (x3 * x3 + hs * hs)
 }
 /// The dissipation `Q`, with `dV/dt = −Q ≤ 0` along the closed loop (eq. (dotv)).
@@ -180,7 +180,7 @@ pub fn dissipation(x: &[f64; ORDER], p: &Params) -> f64 {
     let [x1, x2, x3, x4, x5, x6] = *x;
     let Params { gamma, beta } = *p;
     let t0 = x2 * x2;
-    let hs = 0.5 * (x1 * x1 + t0 + x4 * x4 + x5 * x5 + x6 * x6) - beta;
+    let hs = 0.5 * (x1 * x1 + t0 + x4 * x4 + (x5 * x5 + x6 * x6)) - beta;
     t0 * (x3 * x3 + gamma * (hs * hs))
 }
 /// The same controller in single precision (`f32`) for embedded targets without a
@@ -210,7 +210,7 @@ pub mod single {
     pub fn control(x: &[f32; ORDER], p: &Params) -> [f32; 2] {
         let [x1, x2, x3, x4, x5, x6] = *x;
         let Params { gamma, beta } = *p;
-        let hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6) - beta;
+        let hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6)) - beta;
         [-(x2 * x3), x3 * (x4 * (x3 + x5) + (x1 + x5 * x6)) - x2 * gamma * hs]
     }
     /// The energy-shaping part `u_ES` of the law.
@@ -241,7 +241,7 @@ pub mod single {
     pub fn pumping_damping(x: &[f32; ORDER], p: &Params) -> [f32; 2] {
         let [x1, x2, _, x4, x5, x6] = *x;
         let Params { gamma, beta } = *p;
-        let hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6) - beta;
+        let hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6)) - beta;
         [0.0, -(x2 * gamma * hs)]
     }
     /// The closed-loop vector field `ẋ = S(x)·u(x)`.
@@ -274,7 +274,7 @@ pub mod single {
     #[must_use]
     pub fn partial_energy(x: &[f32; ORDER]) -> f32 {
         let [x1, x2, _, x4, x5, x6] = *x;
-        0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6)
+        0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6))
     }
     /// The total energy `H = H_ℓ + H_0`.
     ///
@@ -287,7 +287,7 @@ pub mod single {
     #[must_use]
     pub fn total_energy(x: &[f32; ORDER]) -> f32 {
         let [x1, x2, x3, x4, x5, x6] = *x;
-        0.5 * (x1 * x1 + x2 * x2 + x3 * x3 + x4 * x4 + x5 * x5 + x6 * x6)
+        0.5 * (x1 * x1 + x2 * x2 + x3 * x3 + (x4 * x4 + x5 * x5 + x6 * x6))
     }
     /// The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)).
     ///
@@ -302,7 +302,7 @@ pub mod single {
     pub fn lyapunov(x: &[f32; ORDER], p: &Params) -> f32 {
         let [x1, x2, x3, x4, x5, x6] = *x;
         let Params { beta, .. } = *p;
-        let hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6) - beta;
+        let hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + (x5 * x5 + x6 * x6)) - beta;
         0.5 * (x3 * x3 + hs * hs)
     }
     /// The dissipation `Q`, with `dV/dt = −Q ≤ 0` along the closed loop (eq. (dotv)).
@@ -319,7 +319,7 @@ pub mod single {
         let [x1, x2, x3, x4, x5, x6] = *x;
         let Params { gamma, beta } = *p;
         let t0 = x2 * x2;
-        let hs = 0.5 * (x1 * x1 + t0 + x4 * x4 + x5 * x5 + x6 * x6) - beta;
+        let hs = 0.5 * (x1 * x1 + t0 + x4 * x4 + (x5 * x5 + x6 * x6)) - beta;
         t0 * (x3 * x3 + gamma * (hs * hs))
     }
 }

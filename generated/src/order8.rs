@@ -71,7 +71,8 @@ pub struct Params {
 pub fn control(x: &[f64; ORDER], p: &Params) -> [f64; 2] {
     let [x1, x2, x3, x4, x5, x6, x7, x8] = *x;
     let Params { gamma, beta } = *p;
-    let hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8)
+    let hs = 0.5
+        * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5) + (x6 * x6 + x7 * x7 + x8 * x8))
         - beta;
     [
         -(x2 * x3),
@@ -106,7 +107,8 @@ pub fn energy_shaping(x: &[f64; ORDER]) -> [f64; 2] {
 pub fn pumping_damping(x: &[f64; ORDER], p: &Params) -> [f64; 2] {
     let [x1, x2, _, x4, x5, x6, x7, x8] = *x;
     let Params { gamma, beta } = *p;
-    let hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8)
+    let hs = 0.5
+        * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5) + (x6 * x6 + x7 * x7 + x8 * x8))
         - beta;
     [0.0, -(x2 * gamma * hs)]
 }
@@ -142,7 +144,7 @@ pub fn closed_loop(x: &[f64; ORDER], p: &Params) -> [f64; ORDER] {
 #[must_use]
 pub fn partial_energy(x: &[f64; ORDER]) -> f64 {
     let [x1, x2, _, x4, x5, x6, x7, x8] = *x;
-    0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8)
+    0.5 * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5) + (x6 * x6 + x7 * x7 + x8 * x8))
 }
 /// The total energy `H = H_ℓ + H_0`.
 ///
@@ -155,7 +157,9 @@ pub fn partial_energy(x: &[f64; ORDER]) -> f64 {
 #[must_use]
 pub fn total_energy(x: &[f64; ORDER]) -> f64 {
     let [x1, x2, x3, x4, x5, x6, x7, x8] = *x;
-    0.5 * (x1 * x1 + x2 * x2 + x3 * x3 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8)
+    0.5
+        * (x1 * x1 + x2 * x2 + (x3 * x3 + x4 * x4)
+            + (x5 * x5 + x6 * x6 + (x7 * x7 + x8 * x8)))
 }
 /// The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)).
 ///
@@ -170,7 +174,8 @@ pub fn total_energy(x: &[f64; ORDER]) -> f64 {
 pub fn lyapunov(x: &[f64; ORDER], p: &Params) -> f64 {
     let [x1, x2, x3, x4, x5, x6, x7, x8] = *x;
     let Params { beta, .. } = *p;
-    let hs = 0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8)
+    let hs = 0.5
+        * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5) + (x6 * x6 + x7 * x7 + x8 * x8))
         - beta;
     0.5 * (x3 * x3 + hs * hs)
 }
@@ -188,7 +193,7 @@ pub fn dissipation(x: &[f64; ORDER], p: &Params) -> f64 {
     let [x1, x2, x3, x4, x5, x6, x7, x8] = *x;
     let Params { gamma, beta } = *p;
     let t0 = x2 * x2;
-    let hs = 0.5 * (x1 * x1 + t0 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8)
+    let hs = 0.5 * (x1 * x1 + t0 + (x4 * x4 + x5 * x5) + (x6 * x6 + x7 * x7 + x8 * x8))
         - beta;
     t0 * (x3 * x3 + gamma * (hs * hs))
 }
@@ -220,7 +225,7 @@ pub mod single {
         let [x1, x2, x3, x4, x5, x6, x7, x8] = *x;
         let Params { gamma, beta } = *p;
         let hs = 0.5
-            * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8)
+            * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5) + (x6 * x6 + x7 * x7 + x8 * x8))
             - beta;
         [
             -(x2 * x3),
@@ -256,7 +261,7 @@ pub mod single {
         let [x1, x2, _, x4, x5, x6, x7, x8] = *x;
         let Params { gamma, beta } = *p;
         let hs = 0.5
-            * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8)
+            * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5) + (x6 * x6 + x7 * x7 + x8 * x8))
             - beta;
         [0.0, -(x2 * gamma * hs)]
     }
@@ -292,7 +297,7 @@ pub mod single {
     #[must_use]
     pub fn partial_energy(x: &[f32; ORDER]) -> f32 {
         let [x1, x2, _, x4, x5, x6, x7, x8] = *x;
-        0.5 * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8)
+        0.5 * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5) + (x6 * x6 + x7 * x7 + x8 * x8))
     }
     /// The total energy `H = H_ℓ + H_0`.
     ///
@@ -306,8 +311,8 @@ pub mod single {
     pub fn total_energy(x: &[f32; ORDER]) -> f32 {
         let [x1, x2, x3, x4, x5, x6, x7, x8] = *x;
         0.5
-            * (x1 * x1 + x2 * x2 + x3 * x3 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7
-                + x8 * x8)
+            * (x1 * x1 + x2 * x2 + (x3 * x3 + x4 * x4)
+                + (x5 * x5 + x6 * x6 + (x7 * x7 + x8 * x8)))
     }
     /// The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)).
     ///
@@ -323,7 +328,7 @@ pub mod single {
         let [x1, x2, x3, x4, x5, x6, x7, x8] = *x;
         let Params { beta, .. } = *p;
         let hs = 0.5
-            * (x1 * x1 + x2 * x2 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8)
+            * (x1 * x1 + x2 * x2 + (x4 * x4 + x5 * x5) + (x6 * x6 + x7 * x7 + x8 * x8))
             - beta;
         0.5 * (x3 * x3 + hs * hs)
     }
@@ -341,7 +346,8 @@ pub mod single {
         let [x1, x2, x3, x4, x5, x6, x7, x8] = *x;
         let Params { gamma, beta } = *p;
         let t0 = x2 * x2;
-        let hs = 0.5 * (x1 * x1 + t0 + x4 * x4 + x5 * x5 + x6 * x6 + x7 * x7 + x8 * x8)
+        let hs = 0.5
+            * (x1 * x1 + t0 + (x4 * x4 + x5 * x5) + (x6 * x6 + x7 * x7 + x8 * x8))
             - beta;
         t0 * (x3 * x3 + gamma * (hs * hs))
     }

@@ -155,15 +155,39 @@ pub fn add_signed(g: &mut Graph, a: Signed, b: Signed) -> Signed {
     }
 }
 
-/// A sum with no shared variable: positive terms first, then subtractions.
+/// A sum with no shared variable: the positive terms summed pairwise, the
+/// negative ones summed pairwise, then one subtraction.
+///
+/// Pairwise (a balanced tree, `(a + b) + (c + d)`) rather than left to right:
+/// the same `k − 1` additions, but a dependency chain of `⌈log₂ k⌉` of them
+/// instead of `k − 1`. For `Hs = ½·(x1² + x2² + x4² + … + xn²) − β` that chain
+/// was the critical path of `control` (each addition waits for the previous
+/// one, about four cycles), so the order-96 law took as long as its `n` serial
+/// additions; the rounding differs from the left-to-right sum by a few ulps.
 fn plain_sum(g: &mut Graph, terms: &[Term]) -> Signed {
-    let mut signed: Vec<Signed> = terms.iter().map(|t| monomial(g, t)).collect();
-    signed.sort_by_key(|s| s.negative);
-    let mut acc = signed[0];
-    for &s in &signed[1..] {
-        acc = add_signed(g, acc, s);
+    let (negative, positive): (Vec<Signed>, Vec<Signed>) =
+        terms.iter().map(|t| monomial(g, t)).partition(|s| s.negative);
+    let magnitudes = |v: &[Signed]| v.iter().map(|s| s.id).collect::<Vec<Id>>();
+    match (pairwise(g, &magnitudes(&positive)), pairwise(g, &magnitudes(&negative))) {
+        (Some(p), Some(n)) => Signed { id: g.sub(p, n), negative: false },
+        (Some(p), None) => Signed { id: p, negative: false },
+        (None, Some(n)) => Signed { id: n, negative: true },
+        (None, None) => Signed { id: g.constant(Coef { num: 0, den: 1 }), negative: false },
     }
-    acc
+}
+
+/// `ids[0] + ids[1] + …` as a balanced tree (the left half one longer when
+/// the count is odd), or `None` for no terms.
+fn pairwise(g: &mut Graph, ids: &[Id]) -> Option<Id> {
+    match ids {
+        [] => None,
+        [one] => Some(*one),
+        _ => {
+            let (left, right) = ids.split_at(ids.len().div_ceil(2));
+            let (l, r) = (pairwise(g, left)?, pairwise(g, right)?);
+            Some(g.add(l, r))
+        }
+    }
 }
 
 /// `c · Π x_v^{e_v}` for one term.
@@ -215,6 +239,7 @@ fn power(g: &mut Graph, base: Id, e: u16) -> Id {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::codegen::expr::Node;
 
     fn term(num: i64, den: i64, exps: &[u16]) -> Term {
         Term { num, den, exps: exps.to_vec() }
@@ -244,6 +269,42 @@ mod tests {
         let c = g.count(&[id]);
         assert_eq!(c.mul, 3 + 1, "three squares and the ½ of ½·(x0² + x1² + x2²) − x3");
         assert_eq!(c.add, 3);
+    }
+
+    fn depth(g: &Graph, id: Id) -> usize {
+        g.children(id).iter().map(|&c| 1 + depth(g, c)).max().unwrap_or(0)
+    }
+
+    #[test]
+    fn a_sum_without_shared_variables_is_a_balanced_tree() {
+        // x0² + … + x15²: 15 additions, 16 multiplications, depth 1 + 4 (not 1 + 15).
+        let mut g = Graph::new();
+        let squares: Vec<Term> = (0..16)
+            .map(|v| {
+                let mut exps = vec![0; 16];
+                exps[v] = 2;
+                term(1, 1, &exps)
+            })
+            .collect();
+        let s = build(&mut g, &squares);
+        assert!(!s.negative);
+        assert_eq!(depth(&g, s.id), 5);
+        let c = g.count(&[s.id]);
+        assert_eq!((c.mul, c.add), (16, 15));
+        // With subtractions: (x0 + x1 + x2) − (x3 + x4), one subtraction.
+        let mut g = Graph::new();
+        let mixed: Vec<Term> = (0..5)
+            .map(|v| {
+                let mut exps = vec![0; 5];
+                exps[v] = 1;
+                term(if v < 3 { 1 } else { -1 }, 1, &exps)
+            })
+            .collect();
+        let s = build(&mut g, &mixed);
+        assert!(!s.negative);
+        let Node::Sub(p, n) = g.node(s.id) else { panic!("one subtraction at the root") };
+        assert_eq!((depth(&g, p), depth(&g, n)), (2, 1));
+        assert_eq!(g.count(&[s.id]).add, 4);
     }
 
     #[test]
