@@ -60,7 +60,7 @@ pub struct DesignArgs {
     /// Directory for the controller (and lib.rs) [default: generated/src of the workspace; with --lang c, generated/c].
     #[arg(long, value_name = "DIR")]
     out_dir: Option<PathBuf>,
-    /// The language of the emitted controller: rust (orderN.rs) or c (epd_orderN.h/.c, epd_orderNf.h/.c).
+    /// The language of the emitted controller: rust (<module>.rs) or c (epd_<module>.h/.c, epd_<module>f.h/.c).
     #[arg(long, value_enum, value_name = "LANG", default_value_t = Lang::Rust)]
     lang: Lang,
     /// Certify and compare with the file on disk; write no code.
@@ -128,6 +128,10 @@ pub fn main_with(args: impl IntoIterator<Item = OsString>) -> ExitCode {
     };
     match result {
         Ok(code) => code,
+        Err(e @ Error::Template(_)) => {
+            eprintln!("error: {e}");
+            ExitCode::from(3)
+        }
         Err(e) => {
             eprintln!("error: {e}");
             ExitCode::from(2)
@@ -160,7 +164,10 @@ fn run(args: DesignArgs) -> Result<ExitCode, Error> {
         }
         if drift.differences.is_empty() {
             match args.lang {
-                Lang::Rust => println!("check: {} matches the certified design", config.controller_path()?.display()),
+                Lang::Rust => println!(
+                    "check: {} matches the certified design",
+                    config.output_dir().join(format!("{}.rs", drift.controller.name)).display()
+                ),
                 Lang::C => println!(
                     "check: {} in {} match the certified design",
                     crate::codegen::c::file_names(&drift.controller.name).join(", "),

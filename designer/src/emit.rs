@@ -30,13 +30,20 @@
 //! let u = order6::control(&[0.5, 1.0, 0.1, 0.5, 0.0, 0.0], &order6::Params { gamma: 5.0, beta: 0.5 });
 //! ```
 //!
-//! C, for firmware: [`Config::emit_c_to`] writes `epd_orderN.h`/`.c` (`double`)
-//! and `epd_orderNf.h`/`.c` (`float`) into a directory (see [`crate::codegen::c`]);
-//! compile them with the `cc` crate, or copy them into your firmware tree.
+//! A spec file works the same way: `Config::from_spec("specs/brockett.toml")
+//! .emit_to(out.join("brockett.rs"))` writes `pub mod brockett { … }` (the
+//! module is the spec's `name`); add `cargo::rerun-if-changed` for the spec.
 //!
-//! `γ` and `β` are always run-time arguments (`Params`, or the C functions'
-//! `gamma`, `beta`): the certificate holds for every `γ > 0`, `β ≥ 0`, so no
-//! value is baked in and one generated file serves every tuning.
+//! C, for firmware: [`Config::emit_c_to`] writes `epd_<module>.h`/`.c`
+//! (`double`) and `epd_<module>f.h`/`.c` (`float`) into a directory (see
+//! [`crate::codegen::c`]); compile them with the `cc` crate, or copy them into
+//! your firmware tree.
+//!
+//! The parameters (`γ` and `β` of the chained form, a spec's declared ones)
+//! are always run-time arguments (`Params`, or the C functions' scalar
+//! arguments): the certificate holds for every admissible value (`γ > 0`,
+//! `β ≥ 0`), so no value is baked in and one generated file serves every
+//! tuning.
 //!
 //! # Symbolica's restricted mode in build scripts
 //!
@@ -70,7 +77,7 @@
 use std::path::{Path, PathBuf};
 
 use crate::codegen::{self, c};
-use crate::config::{Config, Drift, Emission, Source};
+use crate::config::{Config, Drift, Emission};
 use crate::error::Error;
 use crate::output;
 use crate::pipeline::Controller;
@@ -82,7 +89,7 @@ pub enum Lang {
     /// `orderN.rs`, `no_std`, `f64` and `f32` (module `single`).
     #[default]
     Rust,
-    /// `epd_orderN.{h,c}` (`double`) and `epd_orderNf.{h,c}` (`float`), C99.
+    /// `epd_<module>.{h,c}` (`double`) and `epd_<module>f.{h,c}` (`float`), C99.
     C,
 }
 
@@ -90,7 +97,7 @@ pub enum Lang {
 /// [`Config::emit_to`] or [`Config::emit_c_to`].
 #[derive(Clone, Debug)]
 pub struct Certified {
-    /// The files written, in order (the JSON report last, if one was asked for).
+    /// The files written: the code, then the JSON report if one was asked for.
     pub files: Vec<PathBuf>,
     /// The certificate: every condition with its verdict (all `holds`), the
     /// derived formulas and the operation counts, as the JSON report has them.
@@ -110,8 +117,10 @@ fn certified(controller: &Controller) -> Result<Report, Error> {
 
 impl Config {
     /// Designs, certifies and writes the Rust controller to the one file
-    /// `path` (typically `$OUT_DIR/orderN.rs` in a build script), as a single
-    /// `pub mod orderN { … }` so that `include!` accepts it. Writes nothing
+    /// `path` (typically `$OUT_DIR/order6.rs` in a build script), as a single
+    /// `pub mod <module> { … }` so that `include!` accepts it; the module is
+    /// `orderN` for [`Config::new`] and the spec's `name` for
+    /// [`Config::from_spec`], whatever the file is called. Writes nothing
     /// but the JSON report (if asked for) when a condition does not hold, and
     /// returns [`Error::NotCertified`] then.
     pub fn emit_to(&self, path: impl AsRef<Path>) -> Result<Certified, Error> {
@@ -157,7 +166,10 @@ impl Config {
     pub fn emit_c_to(&self, dir: impl Into<PathBuf>) -> Result<Certified, Error> {
         let emission = self.clone().out_dir(dir).emit_c()?;
         let certificate = certified(&emission.controller)?;
-        Ok(Certified { files: emission.written, certificate })
+        let (mut files, report): (Vec<PathBuf>, Vec<PathBuf>) =
+            emission.written.into_iter().partition(|p| Some(p.as_path()) != self.report_path());
+        files.extend(report);
+        Ok(Certified { files, certificate })
     }
 
     /// Designs and certifies, then compares the C files with those in the
@@ -204,12 +216,6 @@ impl Config {
             order: controller.order,
             title: controller.title.clone(),
             source: controller.source.clone(),
-            command: match self.source() {
-                Source::Chained(n) => format!("--order {n}"),
-                Source::Spec(path) => {
-                    format!("--spec {}", path.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default())
-                }
-            },
             plant: line("plant"),
             partition: line("partition"),
             coordinates: line("coordinates"),

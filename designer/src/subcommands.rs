@@ -172,7 +172,11 @@ fn parse_state(s: &str) -> Result<State, String> {
 /// Parses `a,b,c` into numbers (any finite or non-finite f64; ranges are checked later).
 pub fn parse_vector(s: &str) -> Result<Vec<f64>, String> {
     s.split(',')
-        .map(|p| p.trim().parse::<f64>().map_err(|_| format!("`{}` is not a number (expected e.g. 3,2,2)", p.trim())))
+        .map(|p| {
+            p.trim()
+                .parse::<f64>()
+                .map_err(|_| format!("`{}` is not a number (expected e.g. 3,2,2)", p.trim().escape_debug()))
+        })
         .collect()
 }
 

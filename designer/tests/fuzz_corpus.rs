@@ -36,13 +36,17 @@ fn x0_corpus_parses_or_names_the_bad_entry() {
     replay("x0", designer::fuzzing::x0);
 }
 
-/// The properties themselves can fail: a message of two lines, or a count
-/// that does not match, is caught.
+/// The parsers behave as the properties assume, on inputs chosen to break a
+/// careless parser: an empty entry, an overflow to infinity, a newline inside
+/// an entry (which must not make a two-line message), a non-integer order.
 #[test]
 fn the_properties_are_not_vacuous() {
     assert_eq!(designer::fuzzing::arguments(b"--order\x006").len(), 3);
     assert_eq!(designer::subcommands::parse_vector("1,,2").unwrap_err(), "`` is not a number (expected e.g. 3,2,2)");
     assert_eq!(designer::subcommands::parse_vector("1e999").unwrap(), vec![f64::INFINITY]);
+    let err = designer::subcommands::parse_vector("1\n2,3").unwrap_err();
+    assert_eq!(err.lines().count(), 1, "{err:?}");
+    designer::fuzzing::x0(b"1\n2,3");
     let err = designer::cli::parse_only(designer::fuzzing::arguments(b"--order\x00six")).unwrap_err();
     assert!(err.contains("--order") && err.contains("not an integer"), "{err}");
     assert!(designer::cli::parse_only(designer::fuzzing::arguments(b"--order\x006")).is_ok());

@@ -1,10 +1,11 @@
 //! The C backend: a certified [`Program`] becomes self-contained C99 files,
-//! `epd_orderN.h` / `epd_orderN.c` in `double` and `epd_orderNf.h` /
-//! `epd_orderNf.c` in `float` (the `f` suffix of C's own `sqrtf`, `fabsf`).
+//! `epd_<module>.h` / `epd_<module>.c` in `double` and `epd_<module>f.h` /
+//! `epd_<module>f.c` in `float` (the `f` suffix of C's own `sqrtf`, `fabsf`);
+//! the module is `orderN` for the chained form, a spec's `name` otherwise.
 //!
-//! The functions are the Rust API's, named `epd_orderN_<function>` (and
-//! `epd_orderNf_<function>`): `Params` becomes the scalar arguments `gamma`,
-//! `beta`, an array result becomes an output array (`u[2]`, `xdot[N]`), a
+//! The functions are the Rust API's, named `epd_<module>_<function>` (and
+//! `epd_<module>f_<function>`): `Params` becomes scalar arguments (`gamma`,
+//! `beta`, or a spec's parameters in declaration order), an array result becomes an output array (`u[2]`, `xdot[N]`), a
 //! scalar result the return value. For example
 //! `void epd_order6_control(const double x[6], double gamma, double beta, double u[2]);`.
 //!
@@ -37,9 +38,9 @@ pub const SOURCE: &str = include_str!("../../../templates/c_source.c.tera");
 /// The floating-point type of the emitted C.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CFloat {
-    /// `double`, files `epd_orderN.{h,c}`.
+    /// `double`, files `epd_<module>.{h,c}`.
     Double,
-    /// `float`, files `epd_orderNf.{h,c}`.
+    /// `float`, files `epd_<module>f.{h,c}`.
     Float,
 }
 
@@ -266,6 +267,11 @@ pub fn definition(module: &str, program: &Program, f: &Function, float: CFloat) 
     text
 }
 
+/// `text` on one line, with nothing that opens or closes a C comment.
+fn comment_safe(text: &str) -> String {
+    text.split_whitespace().collect::<Vec<_>>().join(" ").replace("*/", "* /").replace("/*", "/ *")
+}
+
 /// A C block comment of `lines` (the Rust doc comments' fenced code becomes
 /// indented text).
 fn comment(lines: &[String]) -> String {
@@ -296,8 +302,6 @@ pub struct About {
     pub title: String,
     /// The proposition the design instantiates.
     pub source: String,
-    /// The command-line flags that design it (`--order 6`, `--spec brockett.toml`).
-    pub command: String,
     /// The plant's equations.
     pub plant: String,
     /// The partition.
@@ -381,6 +385,15 @@ fn balanced(name: &'static str, text: String) -> Result<String, TemplateError> {
 /// source, then the `float` ones.
 pub fn files(about: &About, checks: &[Check], program: &Program) -> Result<Vec<CFile>, TemplateError> {
     let module = about.module.as_str();
+    // Free text from a spec file goes into block comments: no way out of them.
+    let about = &About {
+        title: comment_safe(&about.title),
+        source: comment_safe(&about.source),
+        plant: comment_safe(&about.plant),
+        partition: comment_safe(&about.partition),
+        coordinates: comment_safe(&about.coordinates),
+        ..about.clone()
+    };
     let mut law: Vec<String> = Vec::new();
     if let Some(control) = program.function("control") {
         law.extend(
@@ -406,7 +419,13 @@ pub fn files(about: &About, checks: &[Check], program: &Program) -> Result<Vec<C
         let definitions = program
             .functions
             .iter()
-            .map(|f| format!("/* {} */\n{}", f.doc[0].replace("*/", "* /"), definition(module, program, f, float)))
+            .map(|f| {
+                format!(
+                    "/* {} */\n{}",
+                    f.doc.first().map(String::as_str).unwrap_or(f.name).replace("*/", "* /"),
+                    definition(module, program, f, float)
+                )
+            })
             .collect::<Vec<_>>()
             .join("\n\n");
         let context = FileContext {

@@ -1,15 +1,14 @@
-//! The controller file as one `pub mod orderN { … }` item, for `include!`.
+//! The controller file as one `pub mod <module> { … }` item (`order6`, or a
+//! spec's `name`), for `include!`.
 //!
 //! `include!` cannot take a file that opens with inner attributes (`//!`
 //! docs), so the file written for a build script wraps the certified items in
 //! a module whose outer docs are the file's docs. The items are the same
 //! syntax tree, re-printed by `prettyplease`; nothing else changes.
 
-use proc_macro2::Span;
-
 use super::template::TemplateError;
 
-/// `code` (a whole `orderN.rs`) as the single item `pub mod name { … }`.
+/// `code` (a whole `<module>.rs`) as the single item `pub mod name { … }`.
 pub fn wrap(code: &str, name: &str) -> Result<String, TemplateError> {
     let parse = |e: syn::Error| TemplateError::Parse { name: "include!-module", message: e.to_string() };
     let file = syn::parse_file(code).map_err(parse)?;
@@ -26,7 +25,10 @@ pub fn wrap(code: &str, name: &str) -> Result<String, TemplateError> {
         vis: syn::parse_quote!(pub),
         unsafety: None,
         mod_token: Default::default(),
-        ident: syn::Ident::new(name, Span::call_site()),
+        ident: syn::parse_str::<syn::Ident>(name).map_err(|e| TemplateError::Parse {
+            name: "include!-module",
+            message: format!("`{name}` is not a module name: {e}"),
+        })?,
         content: Some((Default::default(), file.items)),
         semi: None,
     };

@@ -86,7 +86,9 @@ pub struct Report {
     pub schema_version: u32,
     /// `designer <version>`.
     pub generator: String,
-    /// The generated module's name (`order6`, `brockett`).
+    /// The generated module's name (`order6`, `brockett`); empty when read
+    /// from a report of a build that did not write it.
+    #[serde(default)]
     pub name: String,
     /// The order `n` (the dimension of the state).
     pub order: usize,

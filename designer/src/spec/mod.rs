@@ -41,7 +41,11 @@ const RESERVED: &[&str] = &[
     "static", "struct", "super", "trait", "true", "try", "type", "unsafe", "use", "where", "while", "abstract",
     "become", "box", "do", "final", "macro", "override", "priv", "typeof", "unsized", "virtual", "yield", "union",
     // names of the generated code
-    "x", "p", "hs", "Hs", "Params", "ORDER", "single", "core", "std", // Symbolica built-ins
+    "x", "p", "hs", "Hs", "Params", "ORDER", "single", "core", "std",
+    // names of the generated C, and C99 keywords
+    "u", "xdot", "u_of_x", "auto", "case", "char", "default", "double", "float", "goto", "inline", "int", "long",
+    "register", "restrict", "short", "signed", "sizeof", "switch", "typedef", "unsigned", "void", "volatile",
+    // Symbolica built-ins
     "e", "i", "pi", "exp", "log", "sin", "cos", "sqrt", "der", "coeff", "conj",
 ];
 
@@ -129,7 +133,7 @@ fn check(spec: &Spec) -> Result<(), SpecError> {
             return Err(spec.error(
                 Some(s.span()),
                 field,
-                format!("`{n}` is not usable as a name (a Rust identifier, not reserved)"),
+                format!("`{n}` is not usable as a name (an identifier, not reserved in Rust, C or the generated code)"),
             ));
         }
         if seen.contains(&n) {
@@ -267,6 +271,11 @@ R_zero = [["b^2"]]
         assert!(e.contains("parameter.sign"), "{e}");
         let e = err(&GOOD.replace("state = [\"a\", \"b\", \"c\"]", "state = [\"a\", \"b\", \"fn\"]"));
         assert!(e.contains("`fn` is not usable"), "{e}");
+        // Names the C output uses for itself, and C keywords, are refused too.
+        for name in ["u", "xdot", "int", "double"] {
+            let e = err(&GOOD.replace("state = [\"a\", \"b\", \"c\"]", &format!("state = [\"a\", \"b\", \"{name}\"]")));
+            assert!(e.contains(&format!("`{name}` is not usable")), "{e}");
+        }
         let e = err(&GOOD.replace("zero = [\"c\"]", "zero = [\"q\"]"));
         assert!(e.contains("`q` is not a state coordinate"), "{e}");
         let e = err(&format!("{GOOD}\nbogus = 1\n"));

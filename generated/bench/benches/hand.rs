@@ -1,8 +1,11 @@
 //! The law of Proposition 4 written by hand for speed in plain Rust: one pass
 //! over the state, no allocation, the order a compile-time constant so the
-//! loop is unrolled. It is the form whose operations `designer` reports as
-//! "factored by hand" (`designer::codegen::hand`): `2n + 1` multiplications,
-//! `2n − 3` additions.
+//! loop is unrolled, and four independent accumulators per sum so that the
+//! additions of a long sum do not each wait for the previous one (floating
+//! point addition is not reassociated by the compiler). Its operations are
+//! those `designer` reports as "factored by hand" (`designer::codegen::hand`:
+//! `2n + 1` multiplications, `2n − 3` additions) plus the few additions that
+//! combine the accumulators.
 //!
 //! ```text
 //! u1 = −x2·x3
@@ -13,12 +16,13 @@
 #[inline]
 pub fn control<const N: usize>(x: &[f64; N], gamma: f64, beta: f64) -> [f64; 2] {
     let (x1, x2, x3) = (x[0], x[1], x[2]);
-    let mut chain = x1;
-    let mut squares = x1 * x1 + x2 * x2;
+    let mut chain = [x1, 0.0, 0.0, 0.0];
+    let mut squares = [x1 * x1, x2 * x2, 0.0, 0.0];
     for k in 3..N {
-        chain += x[k - 1] * x[k];
-        squares += x[k] * x[k];
+        chain[k % 4] += x[k - 1] * x[k];
+        squares[k % 4] += x[k] * x[k];
     }
-    let hs = 0.5 * squares - beta;
+    let chain = (chain[0] + chain[1]) + (chain[2] + chain[3]);
+    let hs = 0.5 * ((squares[0] + squares[1]) + (squares[2] + squares[3])) - beta;
     [-(x2 * x3), x3 * chain - gamma * x2 * hs]
 }
