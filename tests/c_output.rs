@@ -16,7 +16,7 @@ const SAMPLES: usize = 1000;
 #[test]
 fn checked_in_c_files_are_identical_to_a_fresh_design() {
     let scratch = tempfile::tempdir().unwrap();
-    for n in 3..=8 {
+    for &n in generated::ORDERS {
         let emission = designer::Config::new(n).out_dir(scratch.path()).emit_c().expect("emit C");
         assert!(emission.controller.holds(), "order {n}");
         for name in designer::codegen::c::file_names(&format!("order{n}")) {

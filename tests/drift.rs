@@ -1,5 +1,5 @@
 //! The checked-in controllers are exactly what the designer writes today:
-//! orders 3..=8 are regenerated into a scratch directory and compared byte
+//! every order the generated crate has (`generated::ORDERS`) is regenerated into a scratch directory and compared byte
 //! for byte, and `--check` against `generated/src` finds nothing to change.
 
 use acceptance::generated_src;
@@ -7,7 +7,7 @@ use acceptance::generated_src;
 #[test]
 fn checked_in_controllers_are_identical_to_a_fresh_design() {
     let scratch = tempfile::tempdir().unwrap();
-    for n in 3..=8 {
+    for &n in generated::ORDERS {
         let emission = designer::Config::new(n).out_dir(scratch.path()).emit().expect("emit");
         assert!(emission.controller.holds(), "order {n}");
         let fresh = std::fs::read(scratch.path().join(format!("order{n}.rs"))).unwrap();
@@ -39,7 +39,7 @@ fn checked_in_spec_controllers_are_identical_to_a_fresh_design() {
 
 #[test]
 fn check_mode_finds_no_difference_in_generated_src() {
-    for n in 3..=8 {
+    for &n in generated::ORDERS {
         let drift = designer::Config::new(n).out_dir(generated_src()).check().expect("check");
         assert!(drift.differences.is_empty(), "order {n}: {:?}", drift.differences);
     }
