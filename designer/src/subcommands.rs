@@ -10,6 +10,7 @@ use clap::{Args, ValueEnum};
 
 use crate::error::Error;
 use crate::simulate::{Implementation, Kind, Noise, Setup, Tolerances};
+use crate::sweep::classify::Verdict;
 use crate::sweep::grid::Range;
 use crate::sweep::{Axis, Criteria, Horizon};
 
@@ -282,19 +283,9 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode, Error> {
             points.sort_by(|a, b| a.value.total_cmp(&b.value));
             let name = axis.name();
             if let Some(dir) = &args.out {
-                let mut csv = format!("{},class,t,Hs,x3,x2,w\n", axis.column());
+                let mut csv = format!("{},{}\n", axis.column(), Verdict::CSV_COLUMNS);
                 for p in &points {
-                    let v = &p.verdict;
-                    csv.push_str(&format!(
-                        "{},{},{},{},{},{},{}\n",
-                        p.value,
-                        v.class.word(),
-                        v.t,
-                        v.hs,
-                        v.x3,
-                        v.x2,
-                        v.w
-                    ));
+                    csv.push_str(&format!("{},{}\n", p.value, p.verdict.csv_fields()));
                 }
                 let path = dir.join("sweep.csv");
                 crate::output::write_atomic(&path, csv.as_bytes())?;

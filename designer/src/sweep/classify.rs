@@ -86,6 +86,14 @@ pub struct Verdict {
 }
 
 impl Verdict {
+    /// The CSV columns [`Verdict::csv_fields`] fills.
+    pub const CSV_COLUMNS: &'static str = "class,t,Hs,x3,x2,w";
+
+    /// `class,t,Hs,x3,x2,w` of this verdict, for a CSV row.
+    pub fn csv_fields(&self) -> String {
+        format!("{},{},{},{},{},{}", self.class.word(), self.t, self.hs, self.x3, self.x2, self.w)
+    }
+
     /// One line: class, time and the numbers.
     pub fn line(&self) -> String {
         let stop = self.stopped.as_deref().map(|s| format!("; stopped: {s}")).unwrap_or_default();

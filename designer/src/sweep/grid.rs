@@ -77,20 +77,10 @@ impl Grid {
     /// `a,b,class,t,Hs,x3,x2,w` per cell.
     pub fn csv(&self) -> String {
         let (av, bv) = (self.a.values(), self.b.values());
-        let mut out = format!("{},{},class,t,Hs,x3,x2,w\n", self.a.axis.column(), self.b.axis.column());
+        let mut out = format!("{},{},{}\n", self.a.axis.column(), self.b.axis.column(), Verdict::CSV_COLUMNS);
         for (j, row) in self.cells.iter().enumerate() {
             for (i, v) in row.iter().enumerate() {
-                out.push_str(&format!(
-                    "{},{},{},{},{},{},{},{}\n",
-                    av[i],
-                    bv[j],
-                    v.class.word(),
-                    v.t,
-                    v.hs,
-                    v.x3,
-                    v.x2,
-                    v.w
-                ));
+                out.push_str(&format!("{},{},{}\n", av[i], bv[j], v.csv_fields()));
             }
         }
         out
