@@ -38,6 +38,14 @@ pub enum Source {
     Spec(PathBuf),
 }
 
+/// A [`Source`] checked and read, ready to design.
+pub(crate) enum Loaded {
+    /// An order in [`ORDERS`].
+    Chained(usize),
+    /// A parsed and checked spec file.
+    Spec(Box<crate::spec::Spec>),
+}
+
 /// The result of [`Config::emit`].
 #[derive(Clone, Debug)]
 pub struct Emission {
@@ -117,26 +125,37 @@ impl Config {
         Ok(self.out_dir.join(format!("{}.rs", self.module_name()?)))
     }
 
-    pub(crate) fn validate(&self) -> Result<(), Error> {
+    /// The source checked and read: the order in range, the spec file parsed
+    /// and checked. Cheap, and before any symbolic work.
+    fn load(&self) -> Result<Loaded, Error> {
         match &self.source {
-            Source::Chained(n) if !ORDERS.contains(n) => return Err(Error::Order { order: *n }),
-            Source::Chained(_) => {}
-            Source::Spec(path) => {
-                crate::spec::load(path)?;
-            }
+            Source::Chained(n) if !ORDERS.contains(n) => Err(Error::Order { order: *n }),
+            Source::Chained(n) => Ok(Loaded::Chained(*n)),
+            Source::Spec(path) => Ok(Loaded::Spec(Box::new(crate::spec::load(path)?))),
         }
+    }
+
+    /// Everything that can be checked before the design: [`Config::load`] and
+    /// the report path. The source it read goes on to [`Config::design_loaded`],
+    /// so a spec file is read once per run.
+    pub(crate) fn validate(&self) -> Result<Loaded, Error> {
+        let loaded = self.load()?;
         if let Some(report) = &self.report {
             output::writable_file("--report", report)?;
         }
-        Ok(())
+        Ok(loaded)
     }
 
     /// Designs and certifies in memory; writes nothing.
     pub fn design(&self) -> Result<Controller, Error> {
-        match &self.source {
-            Source::Chained(n) if !ORDERS.contains(n) => Err(Error::Order { order: *n }),
-            Source::Chained(n) => pipeline::chained(*n),
-            Source::Spec(path) => pipeline::from_spec(crate::spec::load(path)?),
+        Self::design_loaded(self.load()?)
+    }
+
+    /// Designs and certifies what [`Config::validate`] read.
+    pub(crate) fn design_loaded(loaded: Loaded) -> Result<Controller, Error> {
+        match loaded {
+            Loaded::Chained(n) => pipeline::chained(n),
+            Loaded::Spec(spec) => pipeline::from_spec(*spec),
         }
     }
 
@@ -151,9 +170,9 @@ impl Config {
     /// Designs, certifies and — only if every condition holds — writes the
     /// controller and refreshes `lib.rs`. The JSON report is written either way.
     pub fn emit(&self) -> Result<Emission, Error> {
-        self.validate()?;
+        let loaded = self.validate()?;
         output::writable_dir("--out-dir", &self.out_dir)?;
-        let controller = self.design()?;
+        let controller = Self::design_loaded(loaded)?;
         let mut written = Vec::new();
         self.write_report(&controller, &mut written)?;
         let mut library_skipped = None;
@@ -173,6 +192,19 @@ impl Config {
         Ok(Emission { controller, written, library_skipped })
     }
 
+    /// The output directory, which `--check` compares against, so it must exist.
+    pub(crate) fn existing_out_dir(&self) -> Result<&Path, Error> {
+        if self.out_dir.is_dir() {
+            Ok(&self.out_dir)
+        } else {
+            Err(Error::Output {
+                what: "--out-dir",
+                path: self.out_dir.clone(),
+                reason: "is not an existing directory".into(),
+            })
+        }
+    }
+
     /// The `lib.rs` for the modules on disk plus `module`, or `None` when the
     /// directory has a `lib.rs` of its own.
     fn library(&self, module: &str) -> Result<Option<String>, Error> {
@@ -187,16 +219,9 @@ impl Config {
     /// the files on disk. Writes no code (the JSON report, if asked for, is
     /// written).
     pub fn check(&self) -> Result<Drift, Error> {
-        self.validate()?;
-        let dir = &self.out_dir;
-        if !dir.is_dir() {
-            return Err(Error::Output {
-                what: "--out-dir",
-                path: dir.clone(),
-                reason: "is not an existing directory".into(),
-            });
-        }
-        let controller = self.design()?;
+        let loaded = self.validate()?;
+        let dir = self.existing_out_dir()?;
+        let controller = Self::design_loaded(loaded)?;
         self.write_report(&controller, &mut Vec::new())?;
         let mut differences = Vec::new();
         if let Some(code) = &controller.code {

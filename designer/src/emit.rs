@@ -125,9 +125,9 @@ impl Config {
     /// returns [`Error::NotCertified`] then.
     pub fn emit_to(&self, path: impl AsRef<Path>) -> Result<Certified, Error> {
         let path = path.as_ref();
-        self.validate()?;
+        let loaded = self.validate()?;
         output::writable_file("emit_to", path)?;
-        let controller = self.design()?;
+        let controller = Self::design_loaded(loaded)?;
         let mut files = Vec::new();
         let mut report_written = Vec::new();
         self.write_report(&controller, &mut report_written)?;
@@ -146,9 +146,9 @@ impl Config {
     /// [`Config::out_dir`]; `designer --lang c` defaults to `generated/c`).
     /// The JSON report is written either way.
     pub fn emit_c(&self) -> Result<Emission, Error> {
-        self.validate()?;
+        let loaded = self.validate()?;
         output::writable_dir("--out-dir", self.output_dir())?;
-        let controller = self.design()?;
+        let controller = Self::design_loaded(loaded)?;
         let mut written = Vec::new();
         self.write_report(&controller, &mut written)?;
         if controller.holds() {
@@ -175,16 +175,9 @@ impl Config {
     /// Designs and certifies, then compares the C files with those in the
     /// output directory. Writes no code.
     pub fn check_c(&self) -> Result<Drift, Error> {
-        self.validate()?;
-        let dir = self.output_dir();
-        if !dir.is_dir() {
-            return Err(Error::Output {
-                what: "--out-dir",
-                path: dir.to_path_buf(),
-                reason: "is not an existing directory".into(),
-            });
-        }
-        let controller = self.design()?;
+        let loaded = self.validate()?;
+        let dir = self.existing_out_dir()?;
+        let controller = Self::design_loaded(loaded)?;
         self.write_report(&controller, &mut Vec::new())?;
         let mut differences = Vec::new();
         if controller.holds() {
@@ -202,34 +195,17 @@ impl Config {
             .ok_or_else(|| Error::NotCertified { report: Box::new(Report::new(controller)) })?;
         let line =
             |key: &str| controller.summary.iter().find(|(k, _)| k == key).map(|(_, v)| v.clone()).unwrap_or_default();
-        let mut states: Vec<(usize, &str)> = program
-            .vars
-            .iter()
-            .filter_map(|v| match v.kind {
-                codegen::expr::VarKind::State(i) => Some((i, v.ident.as_str())),
-                _ => None,
-            })
-            .collect();
-        states.sort_unstable();
         let about = c::About {
             module: controller.name.clone(),
-            order: controller.order,
             title: controller.title.clone(),
             source: controller.source.clone(),
             plant: line("plant"),
             partition: line("partition"),
             coordinates: line("coordinates"),
-            states: states.iter().map(|(_, s)| *s).collect::<Vec<_>>().join(", "),
             parameters: controller
                 .parameters
                 .iter()
-                .map(|p| {
-                    let sign = match p.assumption {
-                        crate::algebra::Assumption::Positive => "> 0",
-                        crate::algebra::Assumption::Nonnegative => ">= 0",
-                    };
-                    format!("{} {sign}", p.name)
-                })
+                .map(|p| format!("{} {}", p.name, p.assumption.relation()))
                 .collect::<Vec<_>>()
                 .join(", "),
         };

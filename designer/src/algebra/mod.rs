@@ -32,6 +32,17 @@ pub enum Assumption {
     Nonnegative,
 }
 
+impl Assumption {
+    /// The relation in ASCII, as the JSON report and the C header write it:
+    /// `> 0` or `>= 0`.
+    pub fn relation(self) -> &'static str {
+        match self {
+            Assumption::Positive => "> 0",
+            Assumption::Nonnegative => ">= 0",
+        }
+    }
+}
+
 /// A named tuning parameter of the design and its declared sign.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Parameter {

@@ -22,9 +22,9 @@
 //! no globals, no loops, no branches.
 
 use serde::Serialize;
-use tera::{Context, Tera};
+use tera::Context;
 
-use super::expr::{Id, Node, VarKind};
+use super::expr::{Id, Node, Prec, VarKind};
 use super::math;
 use super::program::{Binding, Function, Program, Schedule, Shape};
 use super::template::TemplateError;
@@ -86,16 +86,6 @@ pub struct CFile {
 /// in the order [`files`] returns them.
 pub fn file_names(module: &str) -> Vec<String> {
     CFloat::ALL.iter().flat_map(|f| [format!("{}.h", f.stem(module)), format!("{}.c", f.stem(module))]).collect()
-}
-
-/// Binding strength of a C expression (the subset the graph needs: `+ - *`
-/// and unary minus have the same relative precedence in C as in Rust).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-enum Prec {
-    Sum = 1,
-    Product = 2,
-    Unary = 3,
-    Atom = 4,
 }
 
 struct Printer<'a> {
@@ -296,8 +286,6 @@ fn comment(lines: &[String]) -> String {
 pub struct About {
     /// The module name (`order6`, `brockett`): file stem `epd_<module>`.
     pub module: String,
-    /// The number of state coordinates.
-    pub order: usize,
     /// What the plant is (`the chained-form system of order 6`).
     pub title: String,
     /// The proposition the design instantiates.
@@ -308,8 +296,6 @@ pub struct About {
     pub partition: String,
     /// The change of coordinates, or empty.
     pub coordinates: String,
-    /// The state coordinates in the order of `x`, comma-separated.
-    pub states: String,
     /// The run-time parameters and their declared signs (`gamma > 0, beta >= 0`).
     pub parameters: String,
 }
@@ -318,6 +304,10 @@ pub struct About {
 struct FileContext {
     #[serde(flatten)]
     about: About,
+    /// The number of state coordinates.
+    order: usize,
+    /// The state coordinates in the order of `x`, comma-separated.
+    states: String,
     stem: String,
     guard: String,
     ty: &'static str,
@@ -329,22 +319,9 @@ struct FileContext {
 }
 
 fn render(name: &'static str, source: &str, context: &FileContext) -> Result<String, TemplateError> {
-    let fail = |e: tera::Error| {
-        let mut message = e.to_string();
-        let mut cause = std::error::Error::source(&e);
-        while let Some(c) = cause {
-            message.push_str(": ");
-            message.push_str(&c.to_string());
-            cause = c.source();
-        }
-        TemplateError::Render { name, message }
-    };
-    let mut tera = Tera::default();
-    tera.autoescape_on(vec![]);
-    tera.add_raw_template(name, source).map_err(fail)?;
-    let context = Context::from_serialize(context).map_err(fail)?;
-    let text = tera.render(name, &context).map_err(fail)?;
-    balanced(name, text)
+    let context =
+        Context::from_serialize(context).map_err(|e| TemplateError::Render { name, message: e.to_string() })?;
+    balanced(name, super::template::render_text(name, source, &context)?)
 }
 
 /// A cheap structural check before anything is written: braces and
@@ -407,6 +384,16 @@ pub fn files(about: &About, checks: &[Check], program: &Program) -> Result<Vec<C
         .iter()
         .map(|c| format!("{}: {} — {}", c.id, c.condition, c.verdict.word()).replace("*/", "* /"))
         .collect();
+    let mut states: Vec<(usize, &str)> = program
+        .vars
+        .iter()
+        .filter_map(|v| match v.kind {
+            VarKind::State(i) => Some((i, v.ident.as_str())),
+            _ => None,
+        })
+        .collect();
+    states.sort_unstable();
+    let states = states.iter().map(|(_, s)| *s).collect::<Vec<_>>().join(", ");
     let mut out = Vec::new();
     for float in CFloat::ALL {
         let stem = float.stem(module);
@@ -430,6 +417,8 @@ pub fn files(about: &About, checks: &[Check], program: &Program) -> Result<Vec<C
             .join("\n\n");
         let context = FileContext {
             about: about.clone(),
+            order: order_of(program),
+            states: states.clone(),
             guard: stem.to_uppercase(),
             stem: stem.clone(),
             ty: float.ty(),

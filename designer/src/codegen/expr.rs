@@ -31,6 +31,17 @@ impl Coef {
     }
 }
 
+/// Binding strength of an expression, for the printers of the graph (Rust
+/// tokens, C, math notation): `+ −`, `· /` and unary minus have the same
+/// relative precedence in all three.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub(crate) enum Prec {
+    Sum = 1,
+    Product = 2,
+    Unary = 3,
+    Atom = 4,
+}
+
 /// One operation of straight-line code.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Node {

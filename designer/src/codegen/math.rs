@@ -1,16 +1,8 @@
 //! The expression graph in the paper's notation, for doc comments and reports:
 //! `x3·(x1 + x3·x4) − γ·x2·Hs`.
 
-use super::expr::{Coef, Id, Node};
+use super::expr::{Coef, Id, Node, Prec};
 use super::program::Program;
-
-#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-enum Prec {
-    Sum = 1,
-    Product = 2,
-    Unary = 3,
-    Atom = 4,
-}
 
 /// Renders node `id` of `program` in math notation (named intermediates by name).
 pub fn render(program: &Program, id: Id) -> String {

@@ -68,7 +68,9 @@ pub struct ParameterDoc {
     pub doc: String,
 }
 
-fn render(name: &'static str, source: &str, context: &Context) -> Result<String, TemplateError> {
+/// Fills the tera template `source` (called `name` in errors) with `context`,
+/// without autoescaping: the text as rendered, for any target language.
+pub(crate) fn render_text(name: &'static str, source: &str, context: &Context) -> Result<String, TemplateError> {
     let mut tera = Tera::default();
     tera.autoescape_on(vec![]);
     let fail = |e: tera::Error| {
@@ -82,7 +84,11 @@ fn render(name: &'static str, source: &str, context: &Context) -> Result<String,
         TemplateError::Render { name, message }
     };
     tera.add_raw_template(name, source).map_err(fail)?;
-    let text = tera.render(name, context).map_err(fail)?;
+    tera.render(name, context).map_err(fail)
+}
+
+fn render(name: &'static str, source: &str, context: &Context) -> Result<String, TemplateError> {
+    let text = render_text(name, source, context)?;
     let file = syn::parse_file(&text).map_err(|e| TemplateError::Parse { name, message: e.to_string() })?;
     Ok(prettyplease::unparse(&file))
 }

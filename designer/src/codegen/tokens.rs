@@ -7,7 +7,7 @@
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
-use super::expr::{Id, Node, VarKind};
+use super::expr::{Id, Node, Prec, VarKind};
 use super::program::{Binding, Function, Program, Schedule, Shape};
 
 /// The floating-point type of an emitted function.
@@ -33,15 +33,6 @@ impl Float {
             Float::F32 => Literal::f32_unsuffixed(value as f32),
         }
     }
-}
-
-/// Binding strength of an emitted expression.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-enum Prec {
-    Sum = 1,
-    Product = 2,
-    Unary = 3,
-    Atom = 4,
 }
 
 struct Emitter<'a> {

@@ -46,7 +46,6 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::algebra::Assumption;
 use crate::certificate::Verdict;
 use crate::pipeline::Controller;
 
@@ -114,13 +113,7 @@ impl Report {
         let parameters = c
             .parameters
             .iter()
-            .map(|p| Parameter {
-                name: p.name.clone(),
-                assumption: match p.assumption {
-                    Assumption::Positive => "> 0".into(),
-                    Assumption::Nonnegative => ">= 0".into(),
-                },
-            })
+            .map(|p| Parameter { name: p.name.clone(), assumption: p.assumption.relation().into() })
             .collect();
         let conditions = c
             .checks
