@@ -25,6 +25,8 @@ use std::panic::{self, AssertUnwindSafe};
 use std::path::PathBuf;
 use std::sync::Mutex;
 
+use crate::algebra::LimitExceeded;
+
 static JOBS: Mutex<()> = Mutex::new(());
 
 thread_local! {
@@ -32,10 +34,25 @@ thread_local! {
 }
 
 /// Runs `job` on the symbolic thread and returns its result. A panic inside the
-/// job is re-raised on the caller's thread. Nested calls run inline.
+/// job is re-raised on the caller's thread (so is a [`LimitExceeded`]; use
+/// [`try_run`] to receive it as a value). Nested calls run inline.
 pub fn run<R: Send + 'static>(job: impl FnOnce() -> R + Send + 'static) -> R {
+    match try_run(job) {
+        Ok(value) => value,
+        Err(limit) => panic::resume_unwind(Box::new(limit)),
+    }
+}
+
+/// [`run`], with a design that would exceed the exact arithmetic's limits
+/// ([`crate::algebra::mul`] raising [`LimitExceeded`]) returned as `Err`: the
+/// job is abandoned as a whole, nothing it computed survives.
+pub fn try_run<R: Send + 'static>(job: impl FnOnce() -> R + Send + 'static) -> Result<R, LimitExceeded> {
+    let limit = |payload: Box<dyn std::any::Any + Send>| match payload.downcast::<LimitExceeded>() {
+        Ok(limit) => Err(*limit),
+        Err(other) => panic::resume_unwind(other),
+    };
     if ON_ENGINE.with(|flag| flag.get()) {
-        return job();
+        return panic::catch_unwind(AssertUnwindSafe(job)).or_else(limit);
     }
     let _serial = JOBS.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     let _across_processes = ProcessLock::acquire();
@@ -48,8 +65,8 @@ pub fn run<R: Send + 'static>(job: impl FnOnce() -> R + Send + 'static) -> R {
         })
         .expect("spawn the symbolic thread");
     match worker.join() {
-        Ok(Ok(value)) => value,
-        Ok(Err(payload)) | Err(payload) => panic::resume_unwind(payload),
+        Ok(Ok(value)) => Ok(value),
+        Ok(Err(payload)) | Err(payload) => limit(payload),
     }
 }
 

@@ -46,6 +46,10 @@ pub enum Error {
     /// A value outside its accepted range; the message names the flag.
     #[error("{0}")]
     Input(String),
+    /// The design would exceed a limit of the exact arithmetic (an exponent
+    /// above [`crate::algebra::MAX_EXPONENT`]); the message names it.
+    #[error("{0}")]
+    Limit(#[from] crate::algebra::LimitExceeded),
     /// The certificate does not hold, so no code was written (the JSON report,
     /// if one was asked for, was).
     #[error("{}: the certificate does not hold, so no code was written: {}", report.name, first_failure(report))]

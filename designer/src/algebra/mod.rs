@@ -231,11 +231,71 @@ pub fn chained_parameters() -> Vec<Parameter> {
     ]
 }
 
-/// `a · b`.
+/// The largest exponent Symbolica's polynomials can hold (`u16` exponents).
+///
+/// An exponent that would pass it is never formed: [`mul`] and [`compose`]
+/// check the degree of every product before computing it and stop the design
+/// with [`LimitExceeded`] instead (Symbolica itself would wrap the exponent
+/// around silently, turning `x^(a+b)` into `x^(a+b−65536)`).
+pub const MAX_EXPONENT: u32 = u16::MAX as u32;
+
+/// A polynomial of the design would exceed [`MAX_EXPONENT`] in some variable.
+///
+/// Raised by [`mul`] and [`compose`] as an unwinding payload (with
+/// [`std::panic::resume_unwind`], which does not call the panic hook), and
+/// turned into [`crate::Error::Limit`] by [`crate::engine::try_run`]: the
+/// whole design stops, no partial result survives, and the user sees one line
+/// naming the limit.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct LimitExceeded {
+    /// What would have exceeded the limit, in one line.
+    pub message: String,
+}
+
+impl std::fmt::Display for LimitExceeded {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for LimitExceeded {}
+
+/// The largest exponent of each variable in `p` (its degree in each variable).
+pub fn degrees(p: &Poly) -> Vec<u32> {
+    let mut d = vec![0u32; p.nvars()];
+    for t in p.into_iter() {
+        for (m, &e) in d.iter_mut().zip(t.exponents) {
+            *m = (*m).max(u32::from(e));
+        }
+    }
+    d
+}
+
+/// Stops the design with [`LimitExceeded`] if some variable's degree in `a · b`
+/// (the sum of its degrees in `a` and `b`: exact over ℚ) passes [`MAX_EXPONENT`].
+fn check_product(a: &Poly, b: &Poly) {
+    let (da, db) = (degrees(a), degrees(b));
+    if let Some(v) = (0..da.len()).find(|&v| da[v] + db[v] > MAX_EXPONENT) {
+        exceeded(format!(
+            "a polynomial of the design would have degree {} in {} (the exact arithmetic holds exponents up to {MAX_EXPONENT}); lower the degrees of the spec's expressions",
+            da[v] + db[v],
+            a.variables()[v]
+        ));
+    }
+}
+
+/// Unwinds out of the symbolic job with [`LimitExceeded`] (see there).
+pub fn exceeded(message: String) -> ! {
+    std::panic::resume_unwind(Box::new(LimitExceeded { message }))
+}
+
+/// `a · b`, with every exponent of the product checked against
+/// [`MAX_EXPONENT`] before it is formed.
 pub fn mul(a: &Poly, b: &Poly) -> Poly {
     if a.is_zero() || b.is_zero() {
         return a.zero();
     }
+    check_product(a, b);
     a * b
 }
 
@@ -286,7 +346,7 @@ pub fn compose(p: &Poly, images: &[Poly]) -> Poly {
             }
             let e = usize::from(e);
             while powers[v].len() <= e {
-                let next = &powers[v][powers[v].len() - 1] * &images[v];
+                let next = mul(&powers[v][powers[v].len() - 1], &images[v]);
                 powers[v].push(next);
             }
             term = mul(&term, &powers[v][e]);
@@ -294,6 +354,29 @@ pub fn compose(p: &Poly, images: &[Poly]) -> Poly {
         out = add(&out, &term);
     }
     out
+}
+
+/// `r` as a `num-rational` big rational, exactly (the notation layer and the
+/// independent cross-check compute with those, not with Symbolica's numbers).
+pub fn to_big(r: &Rational) -> num_rational::BigRational {
+    use num_bigint::BigInt;
+    match (r.numerator().to_i64(), r.denominator().to_i64()) {
+        (Some(n), Some(d)) => num_rational::BigRational::new_raw(BigInt::from(n), BigInt::from(d)),
+        _ => r.to_string().parse().expect("a Symbolica rational prints as num/den"),
+    }
+}
+
+/// `r` as Symbolica's rational, exactly: numerator and denominator assembled
+/// from base-2³² digits with exact rational arithmetic.
+pub fn from_big(r: &num_rational::BigRational) -> Rational {
+    let integer = |n: &num_bigint::BigInt| {
+        let (sign, digits) = n.to_u32_digits();
+        let base = Rational::from(1i64 << 32);
+        let magnitude =
+            digits.iter().rev().fold(Rational::zero(), |acc, &d| &(&acc * &base) + &Rational::from(i64::from(d)));
+        if sign == num_bigint::Sign::Minus { -magnitude } else { magnitude }
+    };
+    &integer(r.numer()) / &integer(r.denom())
 }
 
 /// The value of `p` at an exact rational point (one value per ring variable).
