@@ -117,7 +117,7 @@ impl Printer<'_> {
     fn inline(&self, id: Id) -> (String, Prec) {
         match self.program.graph.node(id) {
             Node::Var(v) => (self.ident(v).to_string(), Prec::Atom),
-            Node::Const(c) => (self.float.literal(c.to_f64()), Prec::Atom),
+            Node::Const(c) => (self.float.literal(super::expr::to_f64(self.program.graph.value(c))), Prec::Atom),
             Node::Add(a, b) => {
                 (format!("{} + {}", self.operand(a, Prec::Sum, false), self.operand(b, Prec::Sum, true)), Prec::Sum)
             }
@@ -439,7 +439,7 @@ pub fn files(about: &About, checks: &[Check], program: &Program) -> Result<Vec<C
 
 #[cfg(test)]
 mod tests {
-    use super::super::expr::{Coef, Graph, Var};
+    use super::super::expr::{Graph, Rat, Var};
     use super::*;
 
     fn var(ident: &str, kind: VarKind) -> Var {
@@ -458,7 +458,7 @@ mod tests {
         let b = graph.neg(m);
         let c23 = graph.mul(x2, x3);
         let c = graph.mul(x1, c23);
-        let third = graph.constant(Coef { num: 1, den: 3 });
+        let third = graph.constant(Rat::new(1.into(), 3.into()));
         let sum = graph.add(x1, x2);
         let d = graph.mul(third, sum);
         let nx1 = graph.neg(x1);

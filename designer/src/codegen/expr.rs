@@ -9,25 +9,23 @@ use std::collections::HashMap;
 /// Index of a node in a [`Graph`].
 pub type Id = usize;
 
-/// An exact rational constant `num / den` (`den > 0`, reduced).
+/// An exact rational constant of any size.
+pub type Rat = num_rational::BigRational;
+
+/// The index of a constant in its [`Graph`]'s table (constants are interned,
+/// so equal values have equal ids and a [`Node`] stays `Copy`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct Coef {
-    /// Numerator.
-    pub num: i64,
-    /// Denominator, positive.
-    pub den: i64,
-}
+pub struct ConstId(usize);
 
-impl Coef {
-    /// The value as the nearest `f64` (exact for the small rationals of a design;
-    /// one IEEE division of two exactly representable integers otherwise).
-    pub fn to_f64(self) -> f64 {
-        self.num as f64 / self.den as f64
-    }
-
-    /// Whether the constant is 1.
-    pub fn is_one(self) -> bool {
-        self.num == 1 && self.den == 1
+/// `c` as the nearest `f64`. Numerator and denominator below 2⁵³ are exact
+/// doubles and one IEEE division rounds their quotient correctly; larger ones
+/// go through `num-rational`'s correctly rounded conversion.
+pub fn to_f64(c: &Rat) -> f64 {
+    use num_traits::{Signed, ToPrimitive};
+    const EXACT: i64 = 1 << 53;
+    match (c.numer().to_i64(), c.denom().to_i64()) {
+        (Some(n), Some(d)) if n.abs() < EXACT && d < EXACT => n as f64 / d as f64,
+        _ => c.to_f64().unwrap_or(if c.is_negative() { f64::NEG_INFINITY } else { f64::INFINITY }),
     }
 }
 
@@ -47,8 +45,8 @@ pub(crate) enum Prec {
 pub enum Node {
     /// A variable of the program (state, parameter, named quantity, input).
     Var(usize),
-    /// A positive rational constant.
-    Const(Coef),
+    /// A positive rational constant (its value: [`Graph::value`]).
+    Const(ConstId),
     /// `a + b`.
     Add(Id, Id),
     /// `a − b`.
@@ -117,6 +115,8 @@ impl std::ops::Add for OpCount {
 pub struct Graph {
     nodes: Vec<Node>,
     index: HashMap<Node, Id>,
+    constants: Vec<Rat>,
+    constant_index: HashMap<Rat, ConstId>,
 }
 
 impl Graph {
@@ -162,9 +162,23 @@ impl Graph {
         self.intern(Node::Var(v))
     }
 
-    /// The constant `c > 0`.
-    pub fn constant(&mut self, c: Coef) -> Id {
-        self.intern(Node::Const(c))
+    /// The constant `c ≥ 0`.
+    pub fn constant(&mut self, c: Rat) -> Id {
+        let k = match self.constant_index.get(&c) {
+            Some(&k) => k,
+            None => {
+                let k = ConstId(self.constants.len());
+                self.constants.push(c.clone());
+                self.constant_index.insert(c, k);
+                k
+            }
+        };
+        self.intern(Node::Const(k))
+    }
+
+    /// The value of constant `k`.
+    pub fn value(&self, k: ConstId) -> &Rat {
+        &self.constants[k.0]
     }
 
     /// `a · b`.

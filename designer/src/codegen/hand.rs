@@ -31,7 +31,7 @@
 //! multiplications for `u2`) is caught by the acceptance test
 //! `tests/operation_counts.rs`.
 
-use super::expr::{Coef, Graph, Id, OpCount};
+use super::expr::{Graph, Id, OpCount, Rat};
 
 /// The hand-factored law of order `n` in a graph: state `x_k` is program
 /// variable `k − 1`, `γ` is `n`, `β` is `n + 1`.
@@ -66,13 +66,13 @@ impl HandLaw {
         // Hs = ½·(x1² + x2² + x4² + … + xn²) − β.
         let squares: Vec<Id> = (0..n).filter(|&i| i != 2).map(|i| g.mul(x[i], x[i])).collect();
         let sum = squares[1..].iter().fold(squares[0], |acc, &s| g.add(acc, s));
-        let half = g.constant(Coef { num: 1, den: 2 });
+        let half = g.constant(Rat::new(1.into(), 2.into()));
         let half_sum = g.mul(half, sum);
         let hs = g.sub(half_sum, beta);
         let gamma_x2 = g.mul(gamma, x[1]);
         let damping = g.mul(gamma_x2, hs);
         let u2 = g.sub(shaping, damping);
-        let zero = g.constant(Coef { num: 0, den: 1 });
+        let zero = g.constant(Rat::from_integer(0.into()));
         let pumping = g.neg(damping);
         HandLaw { graph: g, control: [u1, u2], energy_shaping: [u1, shaping], pumping_damping: [zero, pumping] }
     }
@@ -100,7 +100,7 @@ mod tests {
     fn eval(g: &Graph, id: Id, vars: &[f64]) -> f64 {
         match g.node(id) {
             Node::Var(v) => vars[v],
-            Node::Const(c) => c.to_f64(),
+            Node::Const(c) => crate::codegen::expr::to_f64(g.value(c)),
             Node::Add(a, b) => eval(g, a, vars) + eval(g, b, vars),
             Node::Sub(a, b) => eval(g, a, vars) - eval(g, b, vars),
             Node::Mul(a, b) => eval(g, a, vars) * eval(g, b, vars),
@@ -142,7 +142,7 @@ mod tests {
                 for &(v, e) in powers {
                     exps[v] += e;
                 }
-                Term { num, den, exps }
+                Term::small(num, den, exps)
             };
             let (gamma, beta) = (n, n + 1);
             let mut terms = vec![term(1, 1, &[(0, 1), (2, 1)])]; // x1·x3

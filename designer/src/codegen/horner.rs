@@ -6,17 +6,25 @@
 //! the chained-form law this turns the expanded `u2` into
 //! `x3·(x1 + x4·(x3 + x5) + …) − γ·x2·Hs`: `O(n)` operations.
 
-use super::expr::{Coef, Graph, Id};
+use num_integer::Integer;
+use num_traits::{One, Signed as _, Zero};
 
-/// One term `(num/den) · Π x_v^{exps[v]}` of a polynomial.
+use super::expr::{Graph, Id, Rat};
+
+/// One term `coef · Π x_v^{exps[v]}` of a polynomial.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Term {
-    /// Signed numerator.
-    pub num: i64,
-    /// Positive denominator.
-    pub den: i64,
+    /// The exact coefficient (nonzero, any size).
+    pub coef: Rat,
     /// Exponent of each program variable.
     pub exps: Vec<u16>,
+}
+
+impl Term {
+    /// A term with a small coefficient `num/den` (tests and the hand law).
+    pub fn small(num: i64, den: i64, exps: Vec<u16>) -> Term {
+        Term { coef: Rat::new(num.into(), den.into()), exps }
+    }
 }
 
 /// A node together with a pending sign: the value is `−node` when `negative`.
@@ -35,14 +43,10 @@ impl Signed {
     }
 }
 
-fn gcd(a: i64, b: i64) -> i64 {
-    if b == 0 { a.abs() } else { gcd(b, a % b) }
-}
-
 /// Factors `terms` (their sum) into `g`.
 pub fn build(g: &mut Graph, terms: &[Term]) -> Signed {
     match terms {
-        [] => Signed { id: g.constant(Coef { num: 0, den: 1 }), negative: false },
+        [] => Signed { id: g.constant(Rat::zero()), negative: false },
         [t] => monomial(g, t),
         _ => build_sum(g, terms),
     }
@@ -62,25 +66,20 @@ fn build_sum(g: &mut Graph, terms: &[Term]) -> Signed {
         return Signed { id: g.mul(factor, inner.id), negative: inner.negative };
     }
     // 2. A common sign, and the rational content when it saves multiplications.
-    if terms.iter().all(|t| t.num < 0) {
-        let flipped: Vec<Term> = terms.iter().map(|t| Term { num: -t.num, ..t.clone() }).collect();
+    if terms.iter().all(|t| t.coef.is_negative()) {
+        let flipped: Vec<Term> = terms.iter().map(|t| Term { coef: -&t.coef, ..t.clone() }).collect();
         let inner = build(g, &flipped);
         return Signed { id: inner.id, negative: !inner.negative };
     }
-    let num_gcd = terms.iter().fold(0, |acc, t| gcd(acc, t.num));
-    let den_lcm = terms.iter().fold(1i64, |acc, t| acc / gcd(acc, t.den) * t.den);
-    if num_gcd != 1 || den_lcm != 1 {
-        let scaled: Vec<Term> = terms
-            .iter()
-            .map(|t| {
-                let num = t.num / num_gcd * (den_lcm / t.den);
-                Term { num, den: 1, exps: t.exps.clone() }
-            })
-            .collect();
-        let non_unit = |ts: &[Term]| ts.iter().filter(|t| t.num.abs() != 1 || t.den != 1).count();
+    let num_gcd = terms.iter().fold(num_bigint::BigInt::zero(), |acc, t| acc.gcd(t.coef.numer()));
+    let den_lcm = terms.iter().fold(num_bigint::BigInt::one(), |acc, t| acc.lcm(t.coef.denom()));
+    let content = Rat::new(num_gcd, den_lcm);
+    if !content.is_one() {
+        let scaled: Vec<Term> = terms.iter().map(|t| Term { coef: &t.coef / &content, exps: t.exps.clone() }).collect();
+        let non_unit = |ts: &[Term]| ts.iter().filter(|t| !t.coef.abs().is_one()).count();
         let grouped = shared_coefficient(terms).map_or(usize::MAX, |(_, _, rest)| 1 + non_unit(&rest));
         if non_unit(&scaled) + 1 < non_unit(terms) && non_unit(&scaled) < grouped {
-            let c = g.constant(Coef { num: num_gcd, den: den_lcm });
+            let c = g.constant(content);
             let inner = build(g, &scaled);
             return Signed { id: g.mul(c, inner.id), negative: inner.negative };
         }
@@ -123,25 +122,24 @@ fn build_sum(g: &mut Graph, terms: &[Term]) -> Signed {
 
 /// The most frequent coefficient magnitude other than 1, when at least two
 /// terms share it: those terms divided by it, and the others.
-fn shared_coefficient(terms: &[Term]) -> Option<(Coef, Vec<Term>, Vec<Term>)> {
-    let mut best: Option<(Coef, usize)> = None;
+fn shared_coefficient(terms: &[Term]) -> Option<(Rat, Vec<Term>, Vec<Term>)> {
+    let mut best: Option<(Rat, usize)> = None;
     for t in terms {
-        let c = Coef { num: t.num.abs(), den: t.den };
+        let c = t.coef.abs();
         if c.is_one() {
             continue;
         }
-        let k = terms.iter().filter(|u| u.num.abs() == c.num && u.den == c.den).count();
-        if k >= 2 && best.is_none_or(|(_, b)| k > b) {
+        let k = terms.iter().filter(|u| u.coef.abs() == c).count();
+        if k >= 2 && best.as_ref().is_none_or(|(_, b)| k > *b) {
             best = Some((c, k));
         }
     }
     let (c, _) = best?;
-    if terms.iter().all(|t| t.num.abs() == c.num && t.den == c.den) {
+    if terms.iter().all(|t| t.coef.abs() == c) {
         return None;
     }
-    let (group, rest): (Vec<Term>, Vec<Term>) =
-        terms.iter().cloned().partition(|t| t.num.abs() == c.num && t.den == c.den);
-    let group = group.into_iter().map(|t| Term { num: t.num.signum(), den: 1, ..t }).collect();
+    let (group, rest): (Vec<Term>, Vec<Term>) = terms.iter().cloned().partition(|t| t.coef.abs() == c);
+    let group = group.into_iter().map(|t| Term { coef: t.coef.signum(), ..t }).collect();
     Some((c, group, rest))
 }
 
@@ -172,7 +170,7 @@ fn plain_sum(g: &mut Graph, terms: &[Term]) -> Signed {
         (Some(p), Some(n)) => Signed { id: g.sub(p, n), negative: false },
         (Some(p), None) => Signed { id: p, negative: false },
         (None, Some(n)) => Signed { id: n, negative: true },
-        (None, None) => Signed { id: g.constant(Coef { num: 0, den: 1 }), negative: false },
+        (None, None) => Signed { id: g.constant(Rat::zero()), negative: false },
     }
 }
 
@@ -192,7 +190,7 @@ fn pairwise(g: &mut Graph, ids: &[Id]) -> Option<Id> {
 
 /// `c · Π x_v^{e_v}` for one term.
 pub fn monomial(g: &mut Graph, t: &Term) -> Signed {
-    let magnitude = Coef { num: t.num.abs(), den: t.den };
+    let magnitude = t.coef.abs();
     let product = power_product(g, &t.exps);
     let id = match (product, magnitude.is_one()) {
         (Some(p), true) => p,
@@ -202,7 +200,7 @@ pub fn monomial(g: &mut Graph, t: &Term) -> Signed {
         }
         (None, _) => g.constant(magnitude),
     };
-    Signed { id, negative: t.num < 0 }
+    Signed { id, negative: t.coef.is_negative() }
 }
 
 /// `Π x_v^{e_v}`, powers by repeated squaring, factors in variable order.
@@ -242,7 +240,7 @@ mod tests {
     use crate::codegen::expr::Node;
 
     fn term(num: i64, den: i64, exps: &[u16]) -> Term {
-        Term { num, den, exps: exps.to_vec() }
+        Term::small(num, den, exps.to_vec())
     }
 
     #[test]

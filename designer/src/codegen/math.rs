@@ -1,7 +1,7 @@
 //! The expression graph in the paper's notation, for doc comments and reports:
 //! `x3·(x1 + x3·x4) − γ·x2·Hs`.
 
-use super::expr::{Coef, Id, Node, Prec};
+use super::expr::{Id, Node, Prec, Rat};
 use super::program::Program;
 
 /// Renders node `id` of `program` in math notation (named intermediates by name).
@@ -15,12 +15,8 @@ pub fn render_definition(program: &Program, id: Id) -> String {
     expr(program, id, false).0
 }
 
-fn coef(c: Coef) -> String {
-    match (c.num, c.den) {
-        (1, 2) => "½".into(),
-        (n, 1) => n.to_string(),
-        (n, d) => format!("{n}/{d}"),
-    }
+fn coef(c: &Rat) -> String {
+    if *c == Rat::new(1.into(), 2.into()) { "½".into() } else { c.to_string() }
 }
 
 fn expr(p: &Program, id: Id, name_definitions: bool) -> (String, Prec) {
@@ -30,7 +26,7 @@ fn expr(p: &Program, id: Id, name_definitions: bool) -> (String, Prec) {
     let g = &p.graph;
     match g.node(id) {
         Node::Var(v) => (p.vars[v].math.clone(), Prec::Atom),
-        Node::Const(c) => (coef(c), Prec::Atom),
+        Node::Const(c) => (coef(g.value(c)), Prec::Atom),
         Node::Add(a, b) => (format!("{} + {}", op(p, a, Prec::Sum, false), op(p, b, Prec::Sum, false)), Prec::Sum),
         Node::Sub(a, b) => (format!("{} − {}", op(p, a, Prec::Sum, false), op(p, b, Prec::Sum, true)), Prec::Sum),
         Node::Mul(a, b) if a == b && matches!(g.node(a), Node::Var(_)) => {

@@ -30,8 +30,8 @@ use symbolica::domains::rational::{Q, Rational};
 use symbolica::poly::PolyVariable;
 use symbolica::symbol;
 
-use crate::algebra::{Poly, Ring};
-use expr::{Coef, Graph, OpCount, Var, VarKind};
+use crate::algebra::{Poly, Ring, add, mul, neg, sub};
+use expr::{Graph, OpCount, Var, VarKind};
 use horner::Term;
 use program::{Definition, Function, Program, Shape};
 
@@ -210,7 +210,7 @@ pub fn lower(law: &Law) -> Emitted {
         .map(|row| {
             row.iter()
                 .enumerate()
-                .fold(Poly::new(&Q, None, l.ext.clone()), |acc, (j, s)| &acc + &(&l.lift(s) * &l.input(j)))
+                .fold(Poly::new(&Q, None, l.ext.clone()), |acc, (j, s)| add(&acc, &mul(&l.lift(s), &l.input(j))))
         })
         .collect();
     let xdot: Vec<usize> = rows.iter().map(|r| l.place_exact(r)).collect();
@@ -296,7 +296,9 @@ pub fn lower(law: &Law) -> Emitted {
         vec![whole(l.lift(&law.dissipation))],
     ];
     let vars = l.ext.clone();
-    Emitted { program: l.program(functions), vars, meaning, expected }
+    let mut program = l.program(functions);
+    program.pass_parameters_where_read();
+    Emitted { program, vars, meaning, expected }
 }
 
 fn function(
@@ -331,11 +333,7 @@ fn extend(p: &Poly, ext: &Arc<Vec<PolyVariable>>) -> Poly {
 fn terms(p: &Poly) -> Vec<Term> {
     let mut terms: Vec<Term> = p
         .into_iter()
-        .map(|t| {
-            let num = t.coefficient.numerator().to_i64().expect("coefficient numerator fits in i64");
-            let den = t.coefficient.denominator().to_i64().expect("coefficient denominator fits in i64");
-            Term { num, den, exps: t.exponents.to_vec() }
-        })
+        .map(|t| Term { coef: crate::algebra::to_big(t.coefficient), exps: t.exponents.to_vec() })
         .collect();
     // Leading terms first, x1 before x2: the order a reader writes them in.
     terms.reverse();
@@ -360,11 +358,11 @@ impl Emitted {
                         zero.monomial(Rational::one(), e)
                     }
                 }),
-                expr::Node::Const(Coef { num, den }) => Some(zero.constant(Rational::from((num, den)))),
-                expr::Node::Add(a, b) => Some(get(a) + get(b)),
-                expr::Node::Sub(a, b) => Some(get(a) - get(b)),
-                expr::Node::Mul(a, b) => Some(get(a) * get(b)),
-                expr::Node::Neg(a) => Some(-get(a).clone()),
+                expr::Node::Const(c) => Some(zero.constant(crate::algebra::from_big(g.value(c)))),
+                expr::Node::Add(a, b) => Some(add(get(a), get(b))),
+                expr::Node::Sub(a, b) => Some(sub(get(a), get(b))),
+                expr::Node::Mul(a, b) => Some(mul(get(a), get(b))),
+                expr::Node::Neg(a) => Some(neg(get(a))),
                 expr::Node::Div(..) => None,
             };
             value.push(p);

@@ -114,6 +114,49 @@ impl Program {
         }
     }
 
+    /// Makes every function that reads a parameter (directly, through a
+    /// named intermediate, or through the function that binds its inputs)
+    /// take `Params`: a spec's parameter may occur anywhere (in `J`, `R_0`,
+    /// `H`), and a function that uses one must receive it. Functions that
+    /// take `Params` by convention keep it.
+    pub fn pass_parameters_where_read(&mut self) {
+        for k in 0..self.functions.len() {
+            let f = &self.functions[k];
+            let reads = !self.reads(f, |v| *v == VarKind::Param).is_empty();
+            let callee = f.inputs_from.and_then(|name| self.function(name)).is_some_and(|c| c.takes_params);
+            self.functions[k].takes_params |= reads || callee;
+        }
+    }
+
+    /// The variables each function reads that its arguments do not provide,
+    /// as `(function, variable identifier)`: a parameter in a function without
+    /// `Params`, a named intermediate without a definition, an input without a
+    /// function that binds it (or beyond that function's outputs). Empty for
+    /// a program whose every function compiles as a closed term.
+    pub fn unbound_variables(&self) -> Vec<(&'static str, String)> {
+        let mut unbound = Vec::new();
+        for f in &self.functions {
+            let callee = f.inputs_from.and_then(|name| self.function(name));
+            let read = self.reads(f, |_| true);
+            let mut inputs_before = 0;
+            for (v, var) in self.vars.iter().enumerate() {
+                let bound = match var.kind {
+                    VarKind::State(_) => true,
+                    VarKind::Param => f.takes_params,
+                    VarKind::Named => self.definition(v).is_some(),
+                    VarKind::Input => {
+                        inputs_before += 1;
+                        callee.is_some_and(|c| inputs_before <= c.outputs.len())
+                    }
+                };
+                if !bound && read.contains(&v) {
+                    unbound.push((f.name, var.ident.clone()));
+                }
+            }
+        }
+        unbound
+    }
+
     /// The variables of `kind` that a function reads.
     pub fn reads(&self, f: &Function, kind: impl Fn(&VarKind) -> bool) -> Vec<usize> {
         self.graph.variables(&self.roots(f)).into_iter().filter(|&v| kind(&self.vars[v].kind)).collect()

@@ -70,7 +70,7 @@ impl Emitter<'_> {
                 (quote!(#name), Prec::Atom)
             }
             Node::Const(c) => {
-                let lit = self.float.literal(c.to_f64());
+                let lit = self.float.literal(super::expr::to_f64(self.program.graph.value(c)));
                 (quote!(#lit), Prec::Atom)
             }
             Node::Add(a, b) => {
