@@ -90,13 +90,13 @@ impl Controller {
 /// Designs, certifies and emits the chained-form controller of order `n`,
 /// with the hand-factored operation counts beside the emitted ones.
 pub fn chained(n: usize) -> Result<Controller, crate::Error> {
-    let mut controller = engine::run(move || {
+    let mut controller = engine::try_run(move || {
         let plant = Plant::chained(n);
         let design = Design::proposition4(&plant);
         let law = ControlLaw::derive(&plant, &design);
         let certificate = Certificate::certify(&plant, &design, &law);
         finish(&format!("order{n}"), &plant, &design, &law, certificate, true)
-    })?;
+    })??;
     let hand = codegen::hand::HandLaw::chained(n);
     for cost in &mut controller.costs {
         cost.hand = hand.cost(cost.function);
@@ -106,12 +106,12 @@ pub fn chained(n: usize) -> Result<Controller, crate::Error> {
 
 /// Designs, certifies and emits the system of a spec file.
 pub fn from_spec(spec: crate::spec::Spec) -> Result<Controller, crate::Error> {
-    engine::run(move || {
+    engine::try_run(move || {
         let (plant, design) = spec.build()?;
         let law = ControlLaw::derive(&plant, &design);
         let certificate = Certificate::certify(&plant, &design, &law);
         Ok(finish(spec.name(), &plant, &design, &law, certificate, false)?)
-    })
+    })?
 }
 
 /// Completes a certified design: formulas, the comparison with the printed
@@ -200,6 +200,7 @@ pub fn finish(
     };
     let mut emitted = codegen::lower(&law_polys);
     checks.push(faithfulness(&emitted.verify()));
+    checks.push(arguments(&emitted.program));
     let costs: Vec<FunctionCost> =
         emitted.counts().into_iter().map(|(function, ops)| FunctionCost { function, ops, hand: None }).collect();
     let docs: Vec<Vec<String>> =
@@ -336,9 +337,14 @@ fn summary(plant: &Plant, design: &Design) -> Vec<(String, String)> {
         (
             "energies".into(),
             format!(
-                "H_ℓ = {}, H_0 = {}, Hs = H_ℓ − β",
+                "H_ℓ = {}, H_0 = {}, Hs = {}",
                 codegen::pretty_expanded(&plant.ring, &design.h_ell),
-                codegen::pretty_expanded(&plant.ring, &design.h_zero)
+                codegen::pretty_expanded(&plant.ring, &design.h_zero),
+                match &design.beta {
+                    b if b.is_zero() => "H_ℓ".to_string(),
+                    b if b.nterms() == 1 => format!("H_ℓ − {}", codegen::pretty_expanded(&plant.ring, b)),
+                    b => format!("H_ℓ − ({})", codegen::pretty_expanded(&plant.ring, b)),
+                }
             ),
         ),
         ("J_ℓ".into(), entries("J_ℓ", &design.j_ell, ell)),
@@ -390,4 +396,27 @@ fn faithfulness(results: &[codegen::Faithfulness]) -> Check {
         }
     };
     Check { id: "emit.faithful", condition, source: "code generation", verdict, detail, residual }
+}
+
+/// `emit.arguments`: every emitted function reads only what its arguments
+/// give it, so the code compiles (structurally; the tests also compile it).
+fn arguments(program: &codegen::program::Program) -> Check {
+    let condition = "every emitted function reads only its arguments".to_string();
+    let unbound = program.unbound_variables();
+    let (verdict, detail, residual) = match unbound.first() {
+        None => (
+            Verdict::Holds,
+            format!(
+                "the state, Params where a parameter is read, {} named intermediate(s) and the inputs returned by control",
+                program.definitions.len()
+            ),
+            None,
+        ),
+        Some((function, var)) => (
+            Verdict::Fails,
+            format!("{function} reads `{var}`, which none of its arguments provides"),
+            Some(unbound.iter().map(|(f, v)| format!("{f}: {v}")).collect::<Vec<_>>().join(", ")),
+        ),
+    };
+    Check { id: "emit.arguments", condition, source: "code generation", verdict, detail, residual }
 }

@@ -2,7 +2,7 @@
 //! `S(x) u(x) = (J − R) ∇H` of eq. (cloloo).
 
 use super::{Check, RESIDUAL_TERMS};
-use crate::algebra::{add, display, sub};
+use crate::algebra::{add, display, mul, sub};
 use crate::control_law::{ControlLaw, closed_loop_residual};
 use crate::design::Design;
 use crate::plant::Plant;
@@ -57,15 +57,31 @@ pub fn closed_loop(plant: &Plant, design: &Design, law: &ControlLaw) -> Check {
 }
 
 /// `u = u_ES + u_EPD`, and each part equals what the proposition states (S2).
+///
+/// For a rational law every part is a fraction `N / d`, and each identity is
+/// checked with the denominators cleared: `u = u_ES + u_EPD` as
+/// `N_u·d_ES·d_EPD − d_u·(N_ES·d_EPD + N_EPD·d_ES) = 0`, a stated polynomial
+/// `c` as `N − d·c = 0` — so a claim is never dropped because the law divides.
 pub fn claimed_split(plant: &Plant, design: &Design, law: &ControlLaw) -> Vec<Check> {
-    let (Some(u), Some(es), Some(epd)) =
-        (law.u.as_polynomial(), law.energy_shaping.as_polynomial(), law.pumping_damping.as_polynomial())
-    else {
-        return Vec::new();
+    let (u, es, epd) = (&law.u, &law.energy_shaping, &law.pumping_damping);
+    let sum: Vec<_> = (0..u.len())
+        .map(|i| {
+            let (dn_es, dn_epd) = (&es.denominator, &epd.denominator);
+            let parts = add(&mul(&es.numerators[i], dn_epd), &mul(&epd.numerators[i], dn_es));
+            sub(&mul(&u.numerators[i], &mul(dn_es, dn_epd)), &mul(&u.denominator, &parts))
+        })
+        .collect();
+    let rational = [u, es, epd].iter().any(|part| part.as_polynomial().is_none());
+    let label = |i: usize| {
+        let k = i + 1;
+        if rational {
+            format!("u{k} − u_ES{k} − u_EPD{k} with the denominators cleared")
+        } else {
+            format!("u{k} − u_ES{k} − u_EPD{k}")
+        }
     };
-    let sum: Vec<_> = u.iter().zip(es.iter().zip(epd)).map(|(u, (a, b))| sub(u, &add(a, b))).collect();
     let mut checks = vec![Check::new("law.split", "footnote to P2", "u = u_ES + u_EPD").zero_residuals(
-        sum.iter().enumerate().map(|(i, p)| (format!("u{} − u_ES{} − u_EPD{}", i + 1, i + 1, i + 1), p)),
+        sum.iter().enumerate().map(|(i, p)| (label(i), p)),
         "the energy-shaping and pumping-and-damping parts add up to u",
     )];
     for (id, name, derived, claimed) in [
@@ -73,13 +89,22 @@ pub fn claimed_split(plant: &Plant, design: &Design, law: &ControlLaw) -> Vec<Ch
         ("law.pumping_damping", "u_EPD", epd, &design.claims.pumping_damping),
     ] {
         let Some(claimed) = claimed else { continue };
-        let residuals: Vec<_> = derived.iter().zip(claimed).map(|(d, c)| sub(d, c)).collect();
+        let polynomial = derived.as_polynomial().is_some();
+        let residuals: Vec<_> =
+            derived.numerators.iter().zip(claimed).map(|(n, c)| sub(n, &mul(&derived.denominator, c))).collect();
         let hs = design.shifted_energy();
         let shown: Vec<String> = claimed.iter().map(|c| crate::codegen::pretty(&plant.ring, &hs, c)).collect();
+        let label = |i: usize| {
+            if polynomial {
+                format!("derived {name}{} − stated", i + 1)
+            } else {
+                format!("numerator of derived {name}{} − denominator · stated", i + 1)
+            }
+        };
         checks.push(
             Check::new(id, "S2 / P2", format!("{name} as stated by {}: ({})", design.source, shown.join(", ")))
                 .zero_residuals(
-                    residuals.iter().enumerate().map(|(i, p)| (format!("derived {name}{} − stated", i + 1), p)),
+                    residuals.iter().enumerate().map(|(i, p)| (label(i), p)),
                     format!("the derived {name} equals the stated one"),
                 ),
         );

@@ -1,4 +1,11 @@
-//! C3, the minimum condition (eq. (minconh)): `∇H(0) = 0` and `∇²H > 0`.
+//! C3, the minimum condition (eq. (minconh)): `∇H(0) = 0` and `∇²H(0) ≻ 0`.
+//!
+//! What is proven is exactly that: the origin is a strict, isolated local
+//! minimum of `H`. When `∇²H` is constant (`H` quadratic, every chained order
+//! and the shipped specs) this is positive definiteness everywhere, so `H` is
+//! a positive definite quadratic form: the minimum is global and `H` is
+//! proper (radially unbounded). For any other `H` nothing is claimed away
+//! from the origin, and the verdict says "local".
 
 use super::sign::constant_positive_definite;
 use super::{Check, RESIDUAL_TERMS};
@@ -8,11 +15,11 @@ use crate::design::Design;
 use crate::plant::Plant;
 
 /// `∇H(0) = 0` (every gradient entry vanishes at `x = 0`, for all parameters)
-/// and `∇²H(0) ≻ 0` (positive pivots in exact elimination). When `∇²H` is
-/// constant, this is positive definiteness everywhere, and the origin is an
-/// isolated, strict global minimum of the quadratic `H`.
+/// and `∇²H(0) ≻ 0` (positive pivots in exact elimination): a strict local
+/// minimum at 0. When `∇²H` is constant, this is positive definiteness
+/// everywhere, and the origin is the strict global minimum of the quadratic `H`.
 pub fn minimum(plant: &Plant, design: &Design) -> Check {
-    let builder = Check::new("C3.minimum", "C3, eq. (minconh)", "∇H(0) = 0 and ∇²H ≻ 0");
+    let builder = Check::new("C3.minimum", "C3, eq. (minconh)", "∇H(0) = 0 and ∇²H(0) ≻ 0");
     let h = design.total_energy();
     let n = plant.n();
     let state: Vec<usize> = (0..n).collect();
@@ -43,10 +50,10 @@ pub fn minimum(plant: &Plant, design: &Design) -> Check {
             format!("pivot {} of the exact elimination of ∇²H(0) is ≤ 0", k + 1),
         ),
         Some(Ok(())) if constant => builder.holds(format!(
-            "∇H(0) = 0; ∇²H is constant and its {n} pivots are positive, so H has a strict, isolated minimum at 0"
+            "∇H(0) = 0; ∇²H is constant and its {n} pivots are positive: H is a positive definite quadratic form, so 0 is its strict global minimum and H is proper"
         )),
         Some(Ok(())) => builder.holds(format!(
-            "∇H(0) = 0; the {n} pivots of ∇²H(0) are positive, so 0 is a strict, isolated local minimum"
+            "∇H(0) = 0; the {n} pivots of ∇²H(0) are positive, so 0 is a strict, isolated local minimum (∇²H is not constant: nothing is claimed away from 0)"
         )),
     }
 }

@@ -1,0 +1,108 @@
+//! Regression tests for the ways the certificate was once fooled (issue 10):
+//! each case said "holds" for a false design, dropped a claim, or promised
+//! more than it proved. Every case here failed before its fix.
+
+use std::path::PathBuf;
+
+use designer::certificate::Verdict;
+use designer::{Config, Controller, Error};
+
+/// Writes `text` as a spec file in a fresh directory and designs it in memory.
+fn design(text: &str) -> Result<Controller, Error> {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path: PathBuf = dir.path().join("spec.toml");
+    std::fs::write(&path, text).expect("write spec");
+    Config::from_spec(&path).design()
+}
+
+fn verdict(c: &Controller, id: &str) -> Verdict {
+    c.checks.iter().find(|k| k.id == id).unwrap_or_else(|| panic!("{id} was not checked")).verdict
+}
+
+fn spec(name: &str) -> String {
+    std::fs::read_to_string(acceptance::workspace().join("designer/specs").join(name)).expect("shipped spec")
+}
+
+/// Row 1: exponents above 65535 used to wrap around (`x^(a+b)` became
+/// `x^(a+b−65536)`), and this false design — its true C1 residual is
+/// `x2²x3⁵(k^80000 − k^14464)` — certified with all conditions holding. It is
+/// now stopped, before any wrapped polynomial exists, with one line naming the
+/// limit.
+#[test]
+fn exponents_never_wrap_around() {
+    let text = r#"
+name = "overflow"
+state = ["x1", "x2", "x3"]
+[[parameter]]
+name = "gamma"
+sign = "> 0"
+[[parameter]]
+name = "beta"
+sign = ">= 0"
+[[parameter]]
+name = "k"
+sign = "> 0"
+[plant]
+S = [["1", "0"], ["0", "1"], ["x2", "0"]]
+[partition]
+ell = ["x1", "x2"]
+zero = ["x3"]
+[design]
+H_ell = "(x1^2 + x2^2)/2"
+H_zero = "x3^2/2 + k^40000*x3^4/4 - k^14464*x3^6/6"
+J_ell = [["0", "-(x3 + 2*k^40000*x3^3 - k^54464*x3^7)"], ["x3 + 2*k^40000*x3^3 - k^54464*x3^7", "0"]]
+R_ell = [["0", "0"], ["0", "gamma*Hs"]]
+J_zero = [["0"]]
+R_zero = [["x2^2*(1 + k^40000*x3^2)"]]
+"#;
+    match design(text) {
+        Err(e @ Error::Limit(_)) => {
+            let line = e.to_string();
+            assert_eq!(line.lines().count(), 1, "{line}");
+            assert!(line.contains("65535") && line.contains(" in k"), "{line}");
+        }
+        Err(other) => panic!("expected the exponent limit, got: {other}"),
+        Ok(c) => panic!("a design beyond the exponent limit was certified (holds = {})", c.holds()),
+    }
+}
+
+/// Row 2: with `law = "rational"` the claims on `u_ES` and `u_EPD` were not
+/// checked at all. They are now checked with the denominators cleared.
+#[test]
+fn claims_of_a_rational_law_are_checked() {
+    let wrong = format!(
+        "{}\n[claims]\nenergy_shaping = [\"12345*z1\", \"z2^7\"]\npumping_damping = [\"0\", \"0\"]\n",
+        spec("scaled-integrator.toml")
+    );
+    let c = design(&wrong).expect("designs");
+    assert_eq!(verdict(&c, "law.energy_shaping"), Verdict::Fails);
+    assert_eq!(verdict(&c, "law.pumping_damping"), Verdict::Fails);
+    assert!(!c.holds());
+    assert!(c.code.is_none(), "no code for a certificate that does not hold");
+
+    // The true u_EPD = (0, −γ·Hs·z2) is a polynomial and is accepted; the law
+    // itself stays rational (u1 = −z2·z3/(1 + z1²)).
+    let right = format!("{}\n[claims]\npumping_damping = [\"0\", \"-gamma*Hs*z2\"]\n", spec("scaled-integrator.toml"));
+    let c = design(&right).expect("designs");
+    assert_eq!(verdict(&c, "law.pumping_damping"), Verdict::Holds);
+    assert_eq!(verdict(&c, "law.split"), Verdict::Holds, "u = u_ES + u_EPD is checked for rational laws too");
+    assert!(c.holds(), "{:?}", c.failures().map(|k| k.id).collect::<Vec<_>>());
+}
+
+/// Row 5: C3 said "∇²H ≻ 0 holds" though only ∇²H(0) was examined. It now
+/// says what it proves: a strict local minimum at 0, global only when ∇²H is
+/// constant (a quadratic H).
+#[test]
+fn the_minimum_condition_says_local_unless_h_is_quadratic() {
+    let quartic = spec("chained-3.toml").replace("H_ell = \"(x1^2 + x2^2)/2\"", "H_ell = \"x1^2/2 - x1^4/4 + x2^2/2\"");
+    assert!(quartic.contains("x1^4"), "the spec was changed");
+    let c = design(&quartic).expect("designs");
+    let c3 = c.checks.iter().find(|k| k.id == "C3.minimum").expect("C3");
+    assert_eq!(c3.condition, "∇H(0) = 0 and ∇²H(0) ≻ 0");
+    assert_eq!(c3.verdict, Verdict::Holds);
+    assert!(c3.detail.contains("local") && !c3.detail.contains("global"), "{}", c3.detail);
+
+    let quadratic = design(&spec("chained-3.toml")).expect("designs");
+    let c3 = quadratic.checks.iter().find(|k| k.id == "C3.minimum").expect("C3");
+    assert!(c3.detail.contains("global") && c3.detail.contains("proper"), "{}", c3.detail);
+}
