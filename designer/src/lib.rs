@@ -12,6 +12,7 @@ pub mod emit;
 pub mod engine;
 pub mod error;
 pub mod experiments;
+pub mod formula;
 pub mod fuzzing;
 pub mod output;
 pub mod paper;
