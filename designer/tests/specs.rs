@@ -98,11 +98,11 @@ fn broken(from: &str, to: &str) -> String {
 #[test]
 fn malformed_specs_are_pointed_at_by_field_line_and_column() {
     let cases: &[(&str, &str, &str)] = &[
-        // unknown symbols
+        // unknown symbols (the column is that of `q` inside the string)
         (
             "R_zero = [[\"z1^2 + z2^2\"]]",
             "R_zero = [[\"z1^2 + q^2\"]]",
-            "bad.toml:52:12: design.R_zero[1][1]: unknown symbol or function `q`",
+            "bad.toml:52:20: design.R_zero[1][1]: unknown symbol or function `q`",
         ),
         // non-polynomial expressions
         ("H_zero = \"z3^2/2\"", "H_zero = \"sin(z3)\"", "design.H_zero: unknown symbol or function `sin`"),
@@ -140,6 +140,101 @@ fn malformed_specs_are_pointed_at_by_field_line_and_column() {
         assert!(e.starts_with("bad.toml:"), "names the file and the place: {e}");
         assert_eq!(e.lines().count(), 1, "one line: {e}");
     }
+}
+
+/// The expression rows of issue 10 (rows 6 and 10): each was accepted, read
+/// wrongly, or crashed (exit 3 or a stack overflow) before; each is now a
+/// one-line error at the offending character, from `spec::load`.
+#[test]
+fn the_expression_rows_of_issue_10_are_one_line_errors_at_the_character() {
+    let deep = format!("{}z3{}", "(".repeat(15_000), ")".repeat(15_000));
+    let tower = format!("2{}", "^2".repeat(30_000));
+    // `H_zero = "` puts the expression's first character in column 11.
+    let cases: &[(&str, &str, &str)] = &[
+        ("z3^2/2 + 1E-1", "bad.toml:41:20: design.H_zero: ", "`1E-1` is a decimal (scientific notation)"),
+        ("0x1*z3^2", "bad.toml:41:11: design.H_zero: ", "`0x1*z3^2` does not parse: `0x1`: hexadecimal"),
+        ("2 z3^2", "bad.toml:41:13: design.H_zero: ", "`2 z3^2` does not parse: missing operator before `z3`"),
+        ("z3^-2*z3^4", "bad.toml:41:14: design.H_zero: ", "`z3^-2*z3^4` is not a polynomial: negative powers"),
+        ("z3^65534", "bad.toml:41:14: design.H_zero: ", "exponent 65534 is above the limit max_exponent = 1000"),
+        ("z3^100000", "bad.toml:41:14: design.H_zero: ", "exponent 100000 is above the limit max_exponent = 1000"),
+        (&deep, "bad.toml:41:111: design.H_zero: ", "nested deeper than the limit max_depth = 100"),
+        (&tower, "bad.toml:41:14: design.H_zero: `2^2^2^", "does not parse: `^` after a power is ambiguous"),
+    ];
+    for (expression, at, message) in cases {
+        let e = broken("H_zero = \"z3^2/2\"", &format!("H_zero = \"{expression}\""));
+        assert!(e.starts_with(at) && e.contains(message), "got {e}\n  expected {at}…{message}…");
+        assert_eq!(e.lines().count(), 1, "one line: {e}");
+    }
+    // Hs is known only after H_ell and target, and the message says so.
+    let e = broken("H_zero = \"z3^2/2\"", "H_zero = \"Hs^2\"");
+    assert!(e.contains("unknown symbol or function `Hs` (known: z1, z2, z3, gamma, beta)"), "{e}");
+    assert!(e.contains("may be used only in J_ell, R_ell, J_zero, R_zero and the claims"), "{e}");
+    // A string with an escape is pointed at as a whole.
+    let e = broken("H_zero = \"z3^2/2\"", "H_zero = \"z3^2/2 + \\u0071\"");
+    assert!(e.starts_with("bad.toml:41:10: design.H_zero: unknown symbol or function `q`"), "{e}");
+}
+
+/// Through the binary: bad expressions exit 2 with one line, never 3 or 134.
+#[test]
+fn bad_expressions_exit_2_through_the_binary() {
+    let text = std::fs::read_to_string(spec("brockett.toml")).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    for (i, expression) in [
+        format!("{}z3{}", "(".repeat(15_000), ")".repeat(15_000)),
+        format!("2{}", "^2".repeat(30_000)),
+        "z3^100000".into(),
+    ]
+    .iter()
+    .enumerate()
+    {
+        let path = dir.path().join(format!("bad{i}.toml"));
+        std::fs::write(&path, text.replacen("H_zero = \"z3^2/2\"", &format!("H_zero = \"{expression}\""), 1)).unwrap();
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_designer"))
+            .args(["--spec", path.to_str().unwrap(), "--check"])
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{stderr}");
+        assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
+        assert!(stderr.contains("design.H_zero"), "{stderr}");
+    }
+}
+
+/// The Brockett spec with `from` replaced by `to`, parsed and built (on the
+/// symbolic thread) without going on to the certificate.
+fn build(from: &str, to: &str) -> Result<(designer::plant::Plant, designer::design::Design), String> {
+    let text = std::fs::read_to_string(spec("brockett.toml")).unwrap();
+    assert!(text.contains(from), "the edit applies: {from}");
+    let spec =
+        designer::spec::parse(Path::new("edited.toml"), text.replacen(from, to, 1)).map_err(|e| e.to_string())?;
+    designer::engine::run(move || spec.build().map_err(|e| e.to_string()))
+}
+
+/// Issue 10, row 6: a 54-digit coefficient is read exactly (it used to be an
+/// internal error); the polynomial carries every digit.
+#[test]
+fn a_54_digit_coefficient_is_read_exactly() {
+    let digits = "123456789012345678901234567890123456789012345678901234";
+    let (_, design) = build("H_zero = \"z3^2/2\"", &format!("H_zero = \"{digits}*z3^2 - 1/{digits}\"")).unwrap();
+    let shown = designer::engine::run(move || design.h_zero.to_string());
+    assert!(shown.contains(&format!("{digits}*z3^2")) && shown.contains(&format!("1/{digits}")), "{shown}");
+}
+
+/// The limits of `formula::LIMITS` leave the shipped specs orders of
+/// magnitude of room (the README quotes these bounds).
+#[test]
+fn shipped_specs_are_far_below_the_expression_limits() {
+    let (mut degree, mut terms, mut count) = (0, 0, 0);
+    for entry in std::fs::read_dir(spec("")).unwrap() {
+        let spec = designer::spec::load(&entry.unwrap().path()).unwrap();
+        for (_, f) in spec.formulas().fields() {
+            degree = degree.max(f.degree());
+            terms = terms.max(f.terms());
+            count += 1;
+        }
+    }
+    assert!(count > 100, "every shipped expression: {count}");
+    assert!(degree < 10 && terms < 100, "max degree {degree}, max terms {terms}");
 }
 
 #[test]

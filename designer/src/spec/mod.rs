@@ -2,10 +2,13 @@
 //! a choice of `H, J, R` (Proposition 1 and Remark 1), written in TOML.
 //!
 //! [`load`] reads and checks everything that needs no algebra (names, sizes,
-//! the partition) and points at the offending field by line and column;
-//! [`Spec::build`] (on the symbolic thread) turns the expressions into exact
-//! polynomials — unknown symbols, non-polynomial expressions and a `J` that is
-//! not skew are reported there, at their field — and yields the
+//! the partition) and parses every expression with the strict
+//! [`formula`](crate::formula) parser — unknown symbols, non-polynomial
+//! expressions, decimals and expressions over the size limits are reported
+//! there, at their field, line and column, without Symbolica; the parsed
+//! expressions are [`Spec::formulas`]. [`Spec::build`] (on the symbolic
+//! thread) turns them into exact polynomials, checks that `J` is skew, and
+//! yields the
 //! [`Plant`](crate::plant::Plant) and [`Design`](crate::design::Design) that
 //! the chained form would give, so everything after (certificate, code) is the
 //! same machinery.
@@ -13,13 +16,17 @@
 mod annihilator;
 pub use annihilator::combinations;
 mod build;
+pub mod convert;
 mod error;
 pub mod file;
+mod formulas;
 
 use std::path::{Path, PathBuf};
 
 pub use error::SpecError;
 use file::SpecFile;
+use formulas::Source;
+pub use formulas::{ClaimFormulas, CoordinateFormulas, Formulas};
 
 /// A spec file that has passed the checks that need no algebra.
 #[derive(Debug)]
@@ -30,6 +37,8 @@ pub struct Spec {
     pub source: String,
     /// The parsed file.
     pub file: SpecFile,
+    /// Every expression, parsed.
+    formulas: Formulas,
 }
 
 /// Names the generated code uses for itself, or that Symbolica reads as a
@@ -69,9 +78,15 @@ impl Spec {
     pub fn name(&self) -> &str {
         self.file.name.get_ref()
     }
+
+    /// Every expression of the spec, parsed (variable layout in [`Formulas`]).
+    pub fn formulas(&self) -> &Formulas {
+        &self.formulas
+    }
 }
 
-/// Reads `path` and checks names, sizes and the partition.
+/// Reads `path`, checks names, sizes and the partition, and parses every
+/// expression.
 pub fn load(path: &Path) -> Result<Spec, SpecError> {
     let source = std::fs::read_to_string(path).map_err(|e| SpecError {
         path: path.to_path_buf(),
@@ -82,19 +97,19 @@ pub fn load(path: &Path) -> Result<Spec, SpecError> {
     parse(path, source)
 }
 
-/// Checks a spec given as text (`path` only names it in errors).
+/// Checks and parses a spec given as text (`path` only names it in errors).
 pub fn parse(path: &Path, source: String) -> Result<Spec, SpecError> {
     let file: SpecFile = match toml::from_str(&source) {
         Ok(f) => f,
         Err(e) => return Err(SpecError::at(path, &source, e.span(), "", e.message().to_string())),
     };
-    let spec = Spec { path: path.to_path_buf(), source, file };
-    check(&spec)?;
-    Ok(spec)
+    let src = Source { path, text: &source };
+    check(src, &file)?;
+    let formulas = formulas::read(src, &file)?;
+    Ok(Spec { path: path.to_path_buf(), source, file, formulas })
 }
 
-fn check(spec: &Spec) -> Result<(), SpecError> {
-    let f = &spec.file;
+fn check(spec: Source<'_>, f: &SpecFile) -> Result<(), SpecError> {
     let name = f.name.get_ref();
     if !is_identifier(name) || name != &name.to_ascii_lowercase() || name == "lib" || RESERVED.contains(&name.as_str())
     {
