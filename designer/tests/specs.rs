@@ -220,6 +220,36 @@ fn a_54_digit_coefficient_is_read_exactly() {
     assert!(shown.contains(&format!("{digits}*z3^2")) && shown.contains(&format!("1/{digits}")), "{shown}");
 }
 
+/// Issue 10, row 4: `target` must be a constant the sign certificates can
+/// rely on — parameters only, proven ≥ 0.
+#[test]
+fn the_target_must_be_a_nonnegative_constant() {
+    for good in ["0", "beta", "2*beta", "beta + gamma^2", "gamma*beta/3"] {
+        assert!(build("target = \"beta\"", &format!("target = \"{good}\"")).is_ok(), "{good}");
+    }
+    // `target = "` puts the string at column 10.
+    let refused: &[(&str, &str)] = &[
+        (
+            "-1",
+            "42:10: design.target: the target level `-1` must be ≥ 0 for every admissible parameter value (the sign certificates rely on it), but it is -1",
+        ),
+        ("beta - gamma", "42:10: design.target: the target level `beta - gamma` must be ≥ 0"),
+        (
+            "z1",
+            "42:10: design.target: the target level must be a constant: it may use the parameters only, not the state coordinate `z1`",
+        ),
+        (
+            "beta + z3^2",
+            "42:10: design.target: the target level must be a constant: it may use the parameters only, not the state coordinate `z3`",
+        ),
+        ("Hs", "42:11: design.target: unknown symbol or function `Hs`"),
+    ];
+    for (bad, expected) in refused {
+        let e = build("target = \"beta\"", &format!("target = \"{bad}\"")).unwrap_err();
+        assert!(e.starts_with(&format!("edited.toml:{expected}")), "{bad}: {e}");
+    }
+}
+
 /// The limits of `formula::LIMITS` leave the shipped specs orders of
 /// magnitude of room (the README quotes these bounds).
 #[test]

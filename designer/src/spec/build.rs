@@ -1,13 +1,14 @@
 //! Spec → [`Plant`] and [`Design`]: every parsed [`Formula`] becomes an exact
 //! polynomial over the spec's ring (on the symbolic thread), through the
-//! designer's own polynomial helpers; then the check that needs algebra: `J`
-//! skew.
+//! designer's own polynomial helpers; then the checks that need algebra: `J`
+//! skew, and `target` proven `≥ 0`.
 
 use super::Spec;
 use super::SpecError;
 use super::convert::Polynomials;
 use super::file::Matrix;
 use crate::algebra::{Assumption, Parameter, Poly, PolyMatrix, Ring, greek, sub};
+use crate::certificate::sign::{Sign, nonnegative};
 use crate::design::{Claims, Design};
 use crate::formula::Formula;
 use crate::plant::{Coordinates, Partition, Plant};
@@ -46,6 +47,25 @@ impl Spec {
                 format!("{field} is not skew: entry [{0}][{1}] + entry [{1}][{0}] = {residual}, not 0", a + 1, b + 1),
             )),
         }
+    }
+
+    /// The target level must be proven `≥ 0` for every admissible parameter
+    /// value: the sign certificates (C2, `Q ≥ 0`) rely on it.
+    fn target_nonnegative(&self, beta: &Poly, ring: &Ring) -> Result<(), SpecError> {
+        let Some(t) = &self.file.design.target else { return Ok(()) };
+        let problem = match nonnegative(beta, ring, &[]) {
+            Sign::Nonnegative(_) => return Ok(()),
+            Sign::Negative(w) => format!("but it is {w}"),
+            Sign::Unknown(why) => format!("which is not proven ({why})"),
+        };
+        Err(self.error(
+            Some(t.span()),
+            "design.target",
+            format!(
+                "the target level `{}` must be ≥ 0 for every admissible parameter value (the sign certificates rely on it), {problem}",
+                crate::formula::quote(t.get_ref())
+            ),
+        ))
     }
 
     /// The plant and design the spec describes. Must run on the symbolic thread.
@@ -112,6 +132,7 @@ impl Spec {
         let h_ell = reader.poly(&formulas.h_ell);
         let h_zero = reader.poly(&formulas.h_zero);
         let beta = reader.poly(&formulas.target_level());
+        self.target_nonnegative(&beta, &ring)?;
         reader.hs = Some(sub(&h_ell, &beta));
         let j_ell = reader.matrix(&formulas.j_ell);
         self.skew(&j_ell, &d.j_ell, "design.J_ell")?;

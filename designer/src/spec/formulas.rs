@@ -268,6 +268,16 @@ pub(super) fn read(src: Source<'_>, file: &SpecFile) -> Result<Formulas, SpecErr
     let target = match &d.target {
         Some(e) => {
             let t = src.formula(&design, e, "design.target")?;
+            if let Some(&v) = t.vars().iter().find(|&&v| v < n) {
+                return Err(src.error(
+                    Some(e.span()),
+                    "design.target",
+                    format!(
+                        "the target level must be a constant: it may use the parameters only, not the state coordinate `{}`",
+                        states[v]
+                    ),
+                ));
+            }
             Some(t)
         }
         None => None,

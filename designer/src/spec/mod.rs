@@ -7,8 +7,8 @@
 //! expressions, decimals and expressions over the size limits are reported
 //! there, at their field, line and column, without Symbolica; the parsed
 //! expressions are [`Spec::formulas`]. [`Spec::build`] (on the symbolic
-//! thread) turns them into exact polynomials, checks that `J` is skew, and
-//! yields the
+//! thread) turns them into exact polynomials, checks that `J` is skew and
+//! that `target` is proven `≥ 0`, and yields the
 //! [`Plant`](crate::plant::Plant) and [`Design`](crate::design::Design) that
 //! the chained form would give, so everything after (certificate, code) is the
 //! same machinery.
