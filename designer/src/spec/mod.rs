@@ -41,22 +41,94 @@ pub struct Spec {
     formulas: Formulas,
 }
 
-/// Names the generated code uses for itself, or that Symbolica reads as a
-/// built-in constant or function.
-const RESERVED: &[&str] = &[
-    // Rust keywords
+/// Rust's keywords (strict, reserved and weak), `Self`, the prelude's enum
+/// variants — as a pattern (`let [None, b, c] = *x;`,
+/// `let Params { Some, .. } = *p;`) they match instead of binding — and the
+/// primitive types (a module or binding of that name shadows them).
+const RUST: &[&str] = &[
     "as", "async", "await", "break", "const", "continue", "crate", "dyn", "else", "enum", "extern", "false", "fn",
     "for", "gen", "if", "impl", "in", "let", "loop", "match", "mod", "move", "mut", "pub", "ref", "return", "self",
     "static", "struct", "super", "trait", "true", "try", "type", "unsafe", "use", "where", "while", "abstract",
     "become", "box", "do", "final", "macro", "override", "priv", "typeof", "unsized", "virtual", "yield", "union",
-    // names of the generated code
-    "x", "p", "hs", "Hs", "Params", "ORDER", "single", "core", "std",
-    // names of the generated C, and C99 keywords
-    "u", "xdot", "u_of_x", "auto", "case", "char", "default", "double", "float", "goto", "inline", "int", "long",
-    "register", "restrict", "short", "signed", "sizeof", "switch", "typedef", "unsigned", "void", "volatile",
-    // Symbolica built-ins
-    "e", "i", "pi", "exp", "log", "sin", "cos", "sqrt", "der", "coeff", "conj",
+    "Self", "None", "Some", "Ok", "Err", "bool", "char", "str", "f32", "f64", "i8", "i16", "i32", "i64", "i128",
+    "isize", "u8", "u16", "u32", "u64", "u128", "usize",
 ];
+
+/// Names of the generated code: its arguments, locals, types and functions
+/// (a state `control` shadows the function `closed_loop` calls).
+const GENERATED: &[&str] = &[
+    "x",
+    "p",
+    "u",
+    "xdot",
+    "u_of_x",
+    "hs",
+    "Hs",
+    "Params",
+    "ORDER",
+    "single",
+    "core",
+    "std",
+    "control",
+    "energy_shaping",
+    "pumping_damping",
+    "closed_loop",
+    "partial_energy",
+    "total_energy",
+    "lyapunov",
+    "dissipation",
+];
+
+/// C keywords up to C23 (those Rust does not already reserve), with GNU's `asm`.
+const C: &[&str] = &[
+    "auto",
+    "case",
+    "default",
+    "double",
+    "float",
+    "goto",
+    "inline",
+    "int",
+    "long",
+    "register",
+    "restrict",
+    "short",
+    "signed",
+    "sizeof",
+    "switch",
+    "typedef",
+    "unsigned",
+    "void",
+    "volatile",
+    "alignas",
+    "alignof",
+    "asm",
+    "constexpr",
+    "nullptr",
+    "static_assert",
+    "thread_local",
+    "typeof_unqual",
+];
+
+/// Macros GCC and Clang predefine in GNU mode (`gcc -std=gnu99 -dM -E`):
+/// `linux` and `unix` on Linux, `i386` on 32-bit x86, the others on their
+/// targets.
+const GNU_MACROS: &[&str] = &["linux", "unix", "i386", "sun", "sparc", "mips", "vax", "m68k", "mc68000", "hppa"];
+
+/// Names Symbolica reads as built-in constants or functions.
+const SYMBOLICA: &[&str] = &["e", "i", "pi", "exp", "log", "sin", "cos", "sqrt", "der", "coeff", "conj"];
+
+/// Whether `name` would break the emitted Rust or C (checked with rustc 1.95
+/// and GCC 12 on the emitted files) or is a Symbolica built-in.
+fn is_reserved(name: &str) -> bool {
+    [RUST, GENERATED, C, GNU_MACROS, SYMBOLICA].iter().any(|list| list.contains(&name))
+}
+
+/// Whether `name` begins with the prefix of the emitted C's functions and
+/// macros (`epd_…`, `EPD_…`, in any case).
+fn has_c_prefix(name: &str) -> bool {
+    name.get(..4).is_some_and(|p| p.eq_ignore_ascii_case("epd_"))
+}
 
 fn is_identifier(s: &str) -> bool {
     let mut chars = s.chars();
@@ -111,8 +183,7 @@ pub fn parse(path: &Path, source: String) -> Result<Spec, SpecError> {
 
 fn check(spec: Source<'_>, f: &SpecFile) -> Result<(), SpecError> {
     let name = f.name.get_ref();
-    if !is_identifier(name) || name != &name.to_ascii_lowercase() || name == "lib" || RESERVED.contains(&name.as_str())
-    {
+    if !is_identifier(name) || name != &name.to_ascii_lowercase() || name == "lib" || is_reserved(name) {
         return Err(spec.error(
             Some(f.name.span()),
             "name",
@@ -144,7 +215,7 @@ fn check(spec: Source<'_>, f: &SpecFile) -> Result<(), SpecError> {
     }
     for (s, field) in names {
         let n = s.get_ref().as_str();
-        if !is_identifier(n) || RESERVED.contains(&n) || is_generated_name(n) {
+        if !is_identifier(n) || is_reserved(n) || is_generated_name(n) || has_c_prefix(n) {
             return Err(spec.error(
                 Some(s.span()),
                 field,
@@ -296,5 +367,33 @@ R_zero = [["b^2"]]
         let e = err(&format!("{GOOD}\nbogus = 1\n"));
         assert!(e.contains("unknown field `bogus`"), "{e}");
         assert_eq!(e.lines().count(), 1);
+    }
+
+    /// [`GOOD`] with its third state coordinate `c` renamed.
+    fn third_state(name: &str) -> String {
+        GOOD.replace("\"c\"", &format!("\"{name}\""))
+            .replace("\"-c\"", &format!("\"-{name}\""))
+            .replace("\"c^2/2\"", &format!("\"{name}^2/2\""))
+    }
+
+    /// Names that break the emitted Rust (`let [None, b, c] = *x;`), the
+    /// emitted C (`linux` is a macro in GNU mode) or collide with the C
+    /// prefix, refused as a state and as a parameter (issue 10, row 3).
+    #[test]
+    fn names_that_break_the_emitted_code_are_refused() {
+        let names = "None Some Ok Err Self f32 f64 bool char str i8 i16 i32 i64 i128 isize u8 u16 u32 u64 u128 usize \
+                     control closed_loop lyapunov true false nullptr static_assert thread_local alignas alignof typeof \
+                     typeof_unqual constexpr asm linux unix i386 epd_x EPD_ORDER3_H Epd_y";
+        for name in names.split_whitespace() {
+            let e = err(&third_state(name));
+            assert!(e.starts_with("t.toml:3:") && e.contains(&format!("state: `{name}` is not usable")), "{e}");
+            let e = err(&GOOD.replace("name = \"gamma\"", &format!("name = \"{name}\"")));
+            assert!(e.contains(&format!("parameter.name: `{name}` is not usable")), "{e}");
+        }
+        // Near misses stay usable.
+        assert!(parse(Path::new("t.toml"), third_state("c")).is_ok(), "the renaming keeps GOOD good");
+        for name in ["none", "NONE", "linux2", "epd", "x_epd_", "controls", "f65"] {
+            assert!(parse(Path::new("t.toml"), third_state(name)).is_ok(), "{name}");
+        }
     }
 }
