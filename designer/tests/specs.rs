@@ -267,6 +267,104 @@ fn shipped_specs_are_far_below_the_expression_limits() {
     assert!(degree < 10 && terms < 100, "max degree {degree}, max terms {terms}");
 }
 
+/// The chained form of order `n` as a spec, following `chained-6.toml`.
+fn chained_spec(n: usize) -> String {
+    let x = |k: usize| format!("x{k}");
+    let quoted = |items: Vec<String>| items.iter().map(|i| format!("\"{i}\"")).collect::<Vec<_>>().join(", ");
+    let matrix =
+        |rows: Vec<Vec<String>>| rows.into_iter().map(|r| format!("[{}]", quoted(r))).collect::<Vec<_>>().join(", ");
+    let ell: Vec<usize> = [1, 2].into_iter().chain(4..=n).collect();
+    let s = matrix(
+        (1..=n)
+            .map(|k| match k {
+                1 => vec!["1".into(), "0".into()],
+                2 => vec!["0".into(), "1".into()],
+                _ => vec![x(k - 1), "0".into()],
+            })
+            .collect(),
+    );
+    let a = matrix(
+        (1..=n)
+            .map(|row| {
+                (3..=n)
+                    .map(|col| match row {
+                        1 => x(col - 1),
+                        _ if row == col => "-1".into(),
+                        _ => "0".into(),
+                    })
+                    .collect()
+            })
+            .collect(),
+    );
+    let j = matrix(
+        ell.iter()
+            .map(|&r| {
+                ell.iter()
+                    .map(|&c| match (r, c) {
+                        (1, 2) => "-x3".into(),
+                        (2, 1) => "x3".into(),
+                        (2, k) if k >= 4 => format!("x3*x{}", k - 1),
+                        (k, 2) if k >= 4 => format!("-x3*x{}", k - 1),
+                        _ => "0".into(),
+                    })
+                    .collect()
+            })
+            .collect(),
+    );
+    let r = matrix(
+        ell.iter()
+            .map(|&r| ell.iter().map(|&c| if (r, c) == (2, 2) { "gamma*Hs".into() } else { "0".into() }).collect())
+            .collect(),
+    );
+    let h_ell = ell.iter().map(|&k| format!("x{k}^2")).collect::<Vec<_>>().join(" + ");
+    let chain = std::iter::once("x1".to_string())
+        .chain((3..n).map(|k| format!("x{k}*x{}", k + 1)))
+        .collect::<Vec<_>>()
+        .join(" + ");
+    format!(
+        "name = \"order{n}\"\nsource = \"Proposition 4\"\nstate = [{states}]\n\
+         [[parameter]]\nname = \"gamma\"\nsign = \"> 0\"\n[[parameter]]\nname = \"beta\"\nsign = \">= 0\"\n\
+         [plant]\nS = [{s}]\nA = [{a}]\n[partition]\nell = [{ell}]\nzero = [\"x3\"]\n\
+         [design]\nH_ell = \"({h_ell})/2\"\nH_zero = \"x3^2/2\"\ntarget = \"beta\"\n\
+         J_ell = [{j}]\nR_ell = [{r}]\nJ_zero = [[\"0\"]]\nR_zero = [[\"x2^2\"]]\n\
+         [claims]\nenergy_shaping = [\"-x2*x3\", \"x3*({chain})\"]\npumping_damping = [\"0\", \"-gamma*Hs*x2\"]\n\
+         shifted_energy_rate = \"-gamma*x2^2*Hs\"\nzero_dynamics = [\"-x2^2*x3\"]\ndissipation = \"x2^2*(x3^2 + gamma*Hs^2)\"\n",
+        states = quoted((1..=n).map(x).collect()),
+        ell = quoted(ell.iter().map(|&k| x(k)).collect()),
+    )
+}
+
+/// The chained form of order 200, written as a spec, loads with every
+/// expression far below the limits (and the generator writes `chained-6.toml`'s
+/// expressions for n = 6).
+#[test]
+fn a_chained_spec_of_order_200_is_far_below_the_expression_limits() {
+    let six = designer::spec::parse(Path::new("six.toml"), chained_spec(6)).unwrap();
+    let shipped = designer::spec::load(&spec("chained-6.toml")).unwrap();
+    let same = |s: &designer::spec::Spec| {
+        s.formulas()
+            .fields()
+            .into_iter()
+            .map(|(k, f)| {
+                (
+                    k,
+                    f.eval(
+                        &[1, 2, 3, 4, 5, 6, 7, 8, 9].map(|v| designer::formula::BigRational::from_integer(v.into())),
+                    ),
+                )
+            })
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(same(&six), same(&shipped));
+    let big = designer::spec::parse(Path::new("order200.toml"), chained_spec(200)).unwrap();
+    let fields = big.formulas().fields();
+    assert!(fields.len() > 199 * 199);
+    let degree = fields.iter().map(|(_, f)| f.degree()).max().unwrap();
+    let terms = fields.iter().map(|(_, f)| f.terms()).max().unwrap();
+    // x2^2*(x3^2 + gamma*Hs^2) as written; H_ell and x3*(x1 + x3*x4 + … + x199*x200).
+    assert_eq!((degree, terms), (5, 199));
+}
+
 #[test]
 fn a_missing_spec_file_is_a_clear_error() {
     let e = Config::from_spec(Path::new("/nonexistent/spec.toml")).design().unwrap_err().to_string();
