@@ -36,6 +36,8 @@
 //! needs. [`Formula::derivative`] differentiates symbolically, sharing the
 //! subexpressions of the original.
 
+#![warn(missing_docs)]
+
 mod arena;
 mod derivative;
 mod error;

@@ -4,6 +4,8 @@
 //! polynomials through [`Polynomials`], which uses only the helpers of
 //! [`crate::algebra`] (so their checks apply to every product).
 
+#![warn(missing_docs)]
+
 use num_bigint::{BigInt, Sign};
 
 use crate::algebra::{Poly, Rational, Ring, add, mul, neg, sub};

@@ -18,6 +18,8 @@
 //! `coordinates.original` (parameters as above, no `Hs`). Everything else is
 //! in the design coordinates `state`.
 
+#![warn(missing_docs)]
+
 use std::path::Path;
 
 use toml::Spanned;
