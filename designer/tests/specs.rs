@@ -98,11 +98,11 @@ fn broken(from: &str, to: &str) -> String {
 #[test]
 fn malformed_specs_are_pointed_at_by_field_line_and_column() {
     let cases: &[(&str, &str, &str)] = &[
-        // unknown symbols
+        // unknown symbols (the column is that of `q` inside the string)
         (
             "R_zero = [[\"z1^2 + z2^2\"]]",
             "R_zero = [[\"z1^2 + q^2\"]]",
-            "bad.toml:52:12: design.R_zero[1][1]: unknown symbol or function `q`",
+            "bad.toml:52:20: design.R_zero[1][1]: unknown symbol or function `q`",
         ),
         // non-polynomial expressions
         ("H_zero = \"z3^2/2\"", "H_zero = \"sin(z3)\"", "design.H_zero: unknown symbol or function `sin`"),
@@ -140,6 +140,229 @@ fn malformed_specs_are_pointed_at_by_field_line_and_column() {
         assert!(e.starts_with("bad.toml:"), "names the file and the place: {e}");
         assert_eq!(e.lines().count(), 1, "one line: {e}");
     }
+}
+
+/// The expression rows of issue 10 (rows 6 and 10): each was accepted, read
+/// wrongly, or crashed (exit 3 or a stack overflow) before; each is now a
+/// one-line error at the offending character, from `spec::load`.
+#[test]
+fn the_expression_rows_of_issue_10_are_one_line_errors_at_the_character() {
+    let deep = format!("{}z3{}", "(".repeat(15_000), ")".repeat(15_000));
+    let tower = format!("2{}", "^2".repeat(30_000));
+    // `H_zero = "` puts the expression's first character in column 11.
+    let cases: &[(&str, &str, &str)] = &[
+        ("z3^2/2 + 1E-1", "bad.toml:41:20: design.H_zero: ", "`1E-1` is a decimal (scientific notation)"),
+        ("0x1*z3^2", "bad.toml:41:11: design.H_zero: ", "`0x1*z3^2` does not parse: `0x1`: hexadecimal"),
+        ("2 z3^2", "bad.toml:41:13: design.H_zero: ", "`2 z3^2` does not parse: missing operator before `z3`"),
+        ("z3^-2*z3^4", "bad.toml:41:14: design.H_zero: ", "`z3^-2*z3^4` is not a polynomial: negative powers"),
+        ("z3^65534", "bad.toml:41:14: design.H_zero: ", "exponent 65534 is above the limit max_exponent = 1000"),
+        ("z3^100000", "bad.toml:41:14: design.H_zero: ", "exponent 100000 is above the limit max_exponent = 1000"),
+        (&deep, "bad.toml:41:111: design.H_zero: ", "nested deeper than the limit max_depth = 100"),
+        (&tower, "bad.toml:41:14: design.H_zero: `2^2^2^", "does not parse: `^` after a power is ambiguous"),
+    ];
+    for (expression, at, message) in cases {
+        let e = broken("H_zero = \"z3^2/2\"", &format!("H_zero = \"{expression}\""));
+        assert!(e.starts_with(at) && e.contains(message), "got {e}\n  expected {at}…{message}…");
+        assert_eq!(e.lines().count(), 1, "one line: {e}");
+    }
+    // Hs is known only after H_ell and target, and the message says so.
+    let e = broken("H_zero = \"z3^2/2\"", "H_zero = \"Hs^2\"");
+    assert!(e.contains("unknown symbol or function `Hs` (known: z1, z2, z3, gamma, beta)"), "{e}");
+    assert!(e.contains("may be used only in J_ell, R_ell, J_zero, R_zero and the claims"), "{e}");
+    // A string with an escape is pointed at as a whole.
+    let e = broken("H_zero = \"z3^2/2\"", "H_zero = \"z3^2/2 + \\u0071\"");
+    assert!(e.starts_with("bad.toml:41:10: design.H_zero: unknown symbol or function `q`"), "{e}");
+}
+
+/// Through the binary: bad expressions exit 2 with one line, never 3 or 134.
+#[test]
+fn bad_expressions_exit_2_through_the_binary() {
+    let text = std::fs::read_to_string(spec("brockett.toml")).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    for (i, expression) in [
+        format!("{}z3{}", "(".repeat(15_000), ")".repeat(15_000)),
+        format!("2{}", "^2".repeat(30_000)),
+        "z3^100000".into(),
+    ]
+    .iter()
+    .enumerate()
+    {
+        let path = dir.path().join(format!("bad{i}.toml"));
+        std::fs::write(&path, text.replacen("H_zero = \"z3^2/2\"", &format!("H_zero = \"{expression}\""), 1)).unwrap();
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_designer"))
+            .args(["--spec", path.to_str().unwrap(), "--check"])
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{stderr}");
+        assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
+        assert!(stderr.contains("design.H_zero"), "{stderr}");
+    }
+}
+
+/// The Brockett spec with `from` replaced by `to`, parsed and built (on the
+/// symbolic thread) without going on to the certificate.
+fn build(from: &str, to: &str) -> Result<(designer::plant::Plant, designer::design::Design), String> {
+    let text = std::fs::read_to_string(spec("brockett.toml")).unwrap();
+    assert!(text.contains(from), "the edit applies: {from}");
+    let spec =
+        designer::spec::parse(Path::new("edited.toml"), text.replacen(from, to, 1)).map_err(|e| e.to_string())?;
+    designer::engine::run(move || spec.build().map_err(|e| e.to_string()))
+}
+
+/// Issue 10, row 6: a 54-digit coefficient is read exactly (it used to be an
+/// internal error); the polynomial carries every digit.
+#[test]
+fn a_54_digit_coefficient_is_read_exactly() {
+    let digits = "123456789012345678901234567890123456789012345678901234";
+    let (_, design) = build("H_zero = \"z3^2/2\"", &format!("H_zero = \"{digits}*z3^2 - 1/{digits}\"")).unwrap();
+    let shown = designer::engine::run(move || design.h_zero.to_string());
+    assert!(shown.contains(&format!("{digits}*z3^2")) && shown.contains(&format!("1/{digits}")), "{shown}");
+}
+
+/// Issue 10, row 4: `target` must be a constant the sign certificates can
+/// rely on — parameters only, proven ≥ 0.
+#[test]
+fn the_target_must_be_a_nonnegative_constant() {
+    for good in ["0", "beta", "2*beta", "beta + gamma^2", "gamma*beta/3"] {
+        assert!(build("target = \"beta\"", &format!("target = \"{good}\"")).is_ok(), "{good}");
+    }
+    // `target = "` puts the string at column 10.
+    let refused: &[(&str, &str)] = &[
+        (
+            "-1",
+            "42:10: design.target: the target level `-1` must be ≥ 0 for every admissible parameter value (the sign certificates rely on it), but it is -1",
+        ),
+        ("beta - gamma", "42:10: design.target: the target level `beta - gamma` must be ≥ 0"),
+        (
+            "z1",
+            "42:10: design.target: the target level must be a constant: it may use the parameters only, not the state coordinate `z1`",
+        ),
+        (
+            "beta + z3^2",
+            "42:10: design.target: the target level must be a constant: it may use the parameters only, not the state coordinate `z3`",
+        ),
+        ("Hs", "42:11: design.target: unknown symbol or function `Hs`"),
+    ];
+    for (bad, expected) in refused {
+        let e = build("target = \"beta\"", &format!("target = \"{bad}\"")).unwrap_err();
+        assert!(e.starts_with(&format!("edited.toml:{expected}")), "{bad}: {e}");
+    }
+}
+
+/// The limits of `formula::LIMITS` leave the shipped specs orders of
+/// magnitude of room (the README quotes these bounds).
+#[test]
+fn shipped_specs_are_far_below_the_expression_limits() {
+    let (mut degree, mut terms, mut count) = (0, 0, 0);
+    for entry in std::fs::read_dir(spec("")).unwrap() {
+        let spec = designer::spec::load(&entry.unwrap().path()).unwrap();
+        for (_, f) in spec.formulas().fields() {
+            degree = degree.max(f.degree());
+            terms = terms.max(f.terms());
+            count += 1;
+        }
+    }
+    assert!(count > 100, "every shipped expression: {count}");
+    assert!(degree < 10 && terms < 100, "max degree {degree}, max terms {terms}");
+}
+
+/// The chained form of order `n` as a spec, following `chained-6.toml`.
+fn chained_spec(n: usize) -> String {
+    let x = |k: usize| format!("x{k}");
+    let quoted = |items: Vec<String>| items.iter().map(|i| format!("\"{i}\"")).collect::<Vec<_>>().join(", ");
+    let matrix =
+        |rows: Vec<Vec<String>>| rows.into_iter().map(|r| format!("[{}]", quoted(r))).collect::<Vec<_>>().join(", ");
+    let ell: Vec<usize> = [1, 2].into_iter().chain(4..=n).collect();
+    let s = matrix(
+        (1..=n)
+            .map(|k| match k {
+                1 => vec!["1".into(), "0".into()],
+                2 => vec!["0".into(), "1".into()],
+                _ => vec![x(k - 1), "0".into()],
+            })
+            .collect(),
+    );
+    let a = matrix(
+        (1..=n)
+            .map(|row| {
+                (3..=n)
+                    .map(|col| match row {
+                        1 => x(col - 1),
+                        _ if row == col => "-1".into(),
+                        _ => "0".into(),
+                    })
+                    .collect()
+            })
+            .collect(),
+    );
+    let j = matrix(
+        ell.iter()
+            .map(|&r| {
+                ell.iter()
+                    .map(|&c| match (r, c) {
+                        (1, 2) => "-x3".into(),
+                        (2, 1) => "x3".into(),
+                        (2, k) if k >= 4 => format!("x3*x{}", k - 1),
+                        (k, 2) if k >= 4 => format!("-x3*x{}", k - 1),
+                        _ => "0".into(),
+                    })
+                    .collect()
+            })
+            .collect(),
+    );
+    let r = matrix(
+        ell.iter()
+            .map(|&r| ell.iter().map(|&c| if (r, c) == (2, 2) { "gamma*Hs".into() } else { "0".into() }).collect())
+            .collect(),
+    );
+    let h_ell = ell.iter().map(|&k| format!("x{k}^2")).collect::<Vec<_>>().join(" + ");
+    let chain = std::iter::once("x1".to_string())
+        .chain((3..n).map(|k| format!("x{k}*x{}", k + 1)))
+        .collect::<Vec<_>>()
+        .join(" + ");
+    format!(
+        "name = \"order{n}\"\nsource = \"Proposition 4\"\nstate = [{states}]\n\
+         [[parameter]]\nname = \"gamma\"\nsign = \"> 0\"\n[[parameter]]\nname = \"beta\"\nsign = \">= 0\"\n\
+         [plant]\nS = [{s}]\nA = [{a}]\n[partition]\nell = [{ell}]\nzero = [\"x3\"]\n\
+         [design]\nH_ell = \"({h_ell})/2\"\nH_zero = \"x3^2/2\"\ntarget = \"beta\"\n\
+         J_ell = [{j}]\nR_ell = [{r}]\nJ_zero = [[\"0\"]]\nR_zero = [[\"x2^2\"]]\n\
+         [claims]\nenergy_shaping = [\"-x2*x3\", \"x3*({chain})\"]\npumping_damping = [\"0\", \"-gamma*Hs*x2\"]\n\
+         shifted_energy_rate = \"-gamma*x2^2*Hs\"\nzero_dynamics = [\"-x2^2*x3\"]\ndissipation = \"x2^2*(x3^2 + gamma*Hs^2)\"\n",
+        states = quoted((1..=n).map(x).collect()),
+        ell = quoted(ell.iter().map(|&k| x(k)).collect()),
+    )
+}
+
+/// The chained form of order 200, written as a spec, loads with every
+/// expression far below the limits (and the generator writes `chained-6.toml`'s
+/// expressions for n = 6).
+#[test]
+fn a_chained_spec_of_order_200_is_far_below_the_expression_limits() {
+    let six = designer::spec::parse(Path::new("six.toml"), chained_spec(6)).unwrap();
+    let shipped = designer::spec::load(&spec("chained-6.toml")).unwrap();
+    let same = |s: &designer::spec::Spec| {
+        s.formulas()
+            .fields()
+            .into_iter()
+            .map(|(k, f)| {
+                (
+                    k,
+                    f.eval(
+                        &[1, 2, 3, 4, 5, 6, 7, 8, 9].map(|v| designer::formula::BigRational::from_integer(v.into())),
+                    ),
+                )
+            })
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(same(&six), same(&shipped));
+    let big = designer::spec::parse(Path::new("order200.toml"), chained_spec(200)).unwrap();
+    let fields = big.formulas().fields();
+    assert!(fields.len() > 199 * 199);
+    let degree = fields.iter().map(|(_, f)| f.degree()).max().unwrap();
+    let terms = fields.iter().map(|(_, f)| f.terms()).max().unwrap();
+    // x2^2*(x3^2 + gamma*Hs^2) as written; H_ell and x3*(x1 + x3*x4 + … + x199*x200).
+    assert_eq!((degree, terms), (5, 199));
 }
 
 #[test]
