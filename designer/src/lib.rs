@@ -7,6 +7,7 @@ pub mod cli;
 pub mod codegen;
 pub mod config;
 pub mod control_law;
+pub mod crosscheck;
 pub mod design;
 pub mod emit;
 pub mod engine;

@@ -3,12 +3,14 @@
 
 use serde::Serialize;
 
-use crate::certificate::{Certificate, Check, Verdict};
+use crate::algebra::{Poly, PolyMatrix};
+use crate::certificate::{Certificate, Check, Derived, Verdict};
 use crate::codegen::expr::OpCount;
 use crate::codegen::template::{self, ControllerContext, ParameterDoc, TemplateError};
 use crate::codegen::tokens::{self, Float};
 use crate::codegen::{self, Law, math};
 use crate::control_law::ControlLaw;
+use crate::crosscheck;
 use crate::design::Design;
 use crate::engine;
 use crate::paper::{self, Erratum};
@@ -90,12 +92,13 @@ impl Controller {
 /// Designs, certifies and emits the chained-form controller of order `n`,
 /// with the hand-factored operation counts beside the emitted ones.
 pub fn chained(n: usize) -> Result<Controller, crate::Error> {
+    let inputs = chained_inputs(n)?;
     let mut controller = engine::try_run(move || {
         let plant = Plant::chained(n);
         let design = Design::proposition4(&plant);
         let law = ControlLaw::derive(&plant, &design);
         let certificate = Certificate::certify(&plant, &design, &law);
-        finish(&format!("order{n}"), &plant, &design, &law, certificate, true)
+        finish(&format!("order{n}"), &plant, &design, &law, certificate, true, &inputs)
     })??;
     let hand = codegen::hand::HandLaw::chained(n);
     for cost in &mut controller.costs {
@@ -110,8 +113,77 @@ pub fn from_spec(spec: crate::spec::Spec) -> Result<Controller, crate::Error> {
         let (plant, design) = spec.build()?;
         let law = ControlLaw::derive(&plant, &design);
         let certificate = Certificate::certify(&plant, &design, &law);
-        Ok(finish(spec.name(), &plant, &design, &law, certificate, false)?)
+        let inputs = spec_inputs(spec.formulas(), &plant);
+        Ok(finish(spec.name(), &plant, &design, &law, certificate, false, &inputs)?)
     })?
+}
+
+/// The cross-check's inputs of a spec: its own parsed expressions.
+fn spec_inputs(formulas: &crate::spec::Formulas, plant: &Plant) -> crosscheck::Inputs {
+    let positive =
+        plant.ring.parameters().iter().map(|p| p.assumption == crate::algebra::Assumption::Positive).collect();
+    crosscheck::Inputs::from_formulas(formulas, plant.partition.ell.clone(), plant.partition.zero.clone(), positive)
+}
+
+/// The cross-check's inputs of the chained form: Proposition 4 written out as
+/// a spec ([`crosscheck::chained::spec_text`]) and read by the spec parser,
+/// independently of [`Design::proposition4`].
+fn chained_inputs(n: usize) -> Result<crosscheck::Inputs, crate::Error> {
+    let path = std::path::Path::new("proposition-4.toml");
+    let spec = crate::spec::parse(path, crosscheck::chained::spec_text(n))?;
+    let f = spec.formulas();
+    let ell = (0..n).filter(|&i| i != 2).collect();
+    Ok(crosscheck::Inputs::from_formulas(f, ell, vec![2], vec![true, false]))
+}
+
+/// The prover's results as plain data for the cross-check.
+fn claimed(
+    plant: &Plant,
+    design: &Design,
+    law: &ControlLaw,
+    derived: Option<&Derived>,
+    checks: &[Check],
+) -> crosscheck::Claimed {
+    let sparse = |p: &Poly| crosscheck::Sparse {
+        terms: p
+            .into_iter()
+            .map(|t| {
+                let exps =
+                    t.exponents.iter().enumerate().filter(|(_, e)| **e > 0).map(|(v, &e)| (v, u32::from(e))).collect();
+                (crate::algebra::to_big(t.coefficient), exps)
+            })
+            .collect(),
+    };
+    let matrix = |m: &PolyMatrix| (0..m.rows()).map(|i| (0..m.cols()).map(|j| sparse(m.get(i, j))).collect()).collect();
+    let list = |v: &Option<Vec<Poly>>| v.as_ref().map(|v| v.iter().map(sparse).collect());
+    let fraction = |r: &crate::control_law::RationalVector| crosscheck::Fraction {
+        numerators: r.numerators.iter().map(sparse).collect(),
+        denominator: sparse(&r.denominator),
+    };
+    let c = &design.claims;
+    crosscheck::Claimed {
+        s: matrix(&plant.s),
+        a: matrix(&plant.a),
+        h_ell: sparse(&design.h_ell),
+        h_zero: sparse(&design.h_zero),
+        target: sparse(&design.beta),
+        j_ell: matrix(&design.j_ell),
+        r_ell: matrix(&design.r_ell),
+        j_zero: matrix(&design.j_zero),
+        r_zero: matrix(&design.r_zero),
+        claims: crosscheck::Claims {
+            energy_shaping: list(&c.energy_shaping),
+            pumping_damping: list(&c.pumping_damping),
+            shifted_energy_rate: c.shifted_energy_rate.as_ref().map(sparse),
+            zero_dynamics: list(&c.zero_dynamics),
+            dissipation: c.dissipation.as_ref().map(sparse),
+        },
+        u: fraction(&law.u),
+        energy_shaping: fraction(&law.energy_shaping),
+        pumping_damping: fraction(&law.pumping_damping),
+        dissipation: derived.map(|d| sparse(&d.dissipation)),
+        verdicts: checks.iter().map(|k| (k.id, k.verdict)).collect(),
+    }
 }
 
 /// Completes a certified design: formulas, the comparison with the printed
@@ -124,12 +196,18 @@ pub fn finish(
     law: &ControlLaw,
     certificate: Certificate,
     compare_with_paper: bool,
+    inputs: &crosscheck::Inputs,
 ) -> Result<Controller, TemplateError> {
     let name = name.to_string();
     let mut checks = certificate.checks;
     let order = plant.n();
     let source = design.source.clone();
-    let Some(derived) = certificate.derived else {
+    let cross_check = |checks: &[Check], program: Option<&codegen::program::Program>| {
+        let claimed = claimed(plant, design, law, certificate.derived.as_ref(), checks);
+        crosscheck::cross_check(inputs, &claimed, program, crosscheck::Options::default())
+    };
+    let Some(derived) = certificate.derived.as_ref() else {
+        checks.push(cross_check(&checks, None));
         let summary = summary(plant, design);
         let parameters = plant.ring.parameters().to_vec();
         return Ok(Controller {
@@ -201,6 +279,7 @@ pub fn finish(
     let mut emitted = codegen::lower(&law_polys);
     checks.push(faithfulness(&emitted.verify()));
     checks.push(arguments(&emitted.program));
+    checks.push(cross_check(&checks, Some(&emitted.program)));
     let costs: Vec<FunctionCost> =
         emitted.counts().into_iter().map(|(function, ops)| FunctionCost { function, ops, hand: None }).collect();
     let docs: Vec<Vec<String>> =

@@ -6,29 +6,13 @@
 
 #![warn(missing_docs)]
 
-use num_bigint::{BigInt, Sign};
-
 use crate::algebra::{Poly, Rational, Ring, add, mul, neg, sub};
 use crate::formula::{Algebra, BigRational};
 
-/// `c` as a Symbolica rational, exactly (any number of digits).
+/// `c` as a Symbolica rational, exactly (any number of digits): see
+/// [`crate::algebra::from_big`].
 pub fn to_rational(c: &BigRational) -> Rational {
-    &integer(c.numer()) / &integer(c.denom())
-}
-
-/// `v` as a Symbolica rational: its base-2³² digits, most significant first,
-/// accumulated by Horner's rule in exact rational arithmetic.
-fn integer(v: &BigInt) -> Rational {
-    let (sign, digits) = v.to_u32_digits();
-    let base = Rational::from(1i64 << 32);
-    let mut magnitude = Rational::zero();
-    for &d in digits.iter().rev() {
-        magnitude = &(&magnitude * &base) + &Rational::from(i64::from(d));
-    }
-    match sign {
-        Sign::Minus => &Rational::zero() - &magnitude,
-        Sign::NoSign | Sign::Plus => magnitude,
-    }
+    crate::algebra::from_big(c)
 }
 
 /// The polynomials over a ring as an [`Algebra`]: variable `i < nvars` is the

@@ -1,0 +1,163 @@
+//! Exact linear algebra over ℚ at one point: the numbers are `num-rational`
+//! big rationals, the algorithms a few lines of Gaussian elimination each, so
+//! nothing here shares code with the prover's polynomial arithmetic.
+
+use num_traits::{Signed, Zero};
+
+/// An exact rational number.
+pub type Q = num_rational::BigRational;
+
+/// A dense matrix of exact rationals, row by row.
+pub type Matrix = Vec<Vec<Q>>;
+
+/// `M · v`.
+pub fn mul_vec(m: &Matrix, v: &[Q]) -> Vec<Q> {
+    m.iter().map(|row| dot(row, v)).collect()
+}
+
+/// `Mᵀ`, for an `rows × cols` matrix (`cols` given, so an empty matrix works).
+pub fn transpose(m: &Matrix, cols: usize) -> Matrix {
+    (0..cols).map(|j| m.iter().map(|row| row[j].clone()).collect()).collect()
+}
+
+/// `aᵀ b`.
+pub fn dot(a: &[Q], b: &[Q]) -> Q {
+    a.iter().zip(b).filter(|(x, y)| !x.is_zero() && !y.is_zero()).fold(Q::zero(), |acc, (x, y)| acc + x * y)
+}
+
+/// `M + Mᵀ` of a square matrix.
+pub fn symmetric_part_twice(m: &Matrix) -> Matrix {
+    let k = m.len();
+    (0..k).map(|i| (0..k).map(|j| &m[i][j] + &m[j][i]).collect()).collect()
+}
+
+/// The rank, by elimination with the first nonzero pivot of each column.
+pub fn rank(m: &Matrix) -> usize {
+    let mut a = m.clone();
+    let cols = a.first().map_or(0, Vec::len);
+    let mut r = 0;
+    for col in 0..cols {
+        let Some(p) = (r..a.len()).find(|&i| !a[i][col].is_zero()) else { continue };
+        a.swap(r, p);
+        for i in r + 1..a.len() {
+            eliminate(&mut a, r, i, col);
+        }
+        r += 1;
+    }
+    r
+}
+
+/// Row `i` −= (a[i][col] / a[p][col]) · row `p`.
+fn eliminate(a: &mut [Vec<Q>], p: usize, i: usize, col: usize) {
+    if a[i][col].is_zero() {
+        return;
+    }
+    let factor = &a[i][col] / &a[p][col];
+    let pivot_row = a[p].clone();
+    for (target, source) in a[i].iter_mut().zip(&pivot_row).skip(col) {
+        if !source.is_zero() {
+            *target -= &factor * source;
+        }
+    }
+}
+
+/// The solution of the square system `A·u = b`, or `None` when `A` is singular.
+pub fn solve(a: &Matrix, b: &[Q]) -> Option<Vec<Q>> {
+    let k = a.len();
+    let mut aug: Matrix = a.iter().zip(b).map(|(row, bi)| row.iter().cloned().chain([bi.clone()]).collect()).collect();
+    for col in 0..k {
+        let p = (col..k).find(|&i| !aug[i][col].is_zero())?;
+        aug.swap(col, p);
+        for i in 0..k {
+            if i != col {
+                eliminate(&mut aug, col, i, col);
+            }
+        }
+    }
+    Some((0..k).map(|i| &aug[i][k] / &aug[i][i]).collect())
+}
+
+/// Whether a symmetric matrix is positive semidefinite, decided exactly:
+/// eliminate on a positive diagonal pivot (a Schur complement of a PSD matrix
+/// on a positive pivot is PSD, and conversely); a negative diagonal entry
+/// refutes; when every remaining diagonal entry is zero, the rest is PSD only
+/// if it is zero.
+pub fn positive_semidefinite(m: &Matrix) -> bool {
+    let mut a = m.clone();
+    let mut active: Vec<usize> = (0..a.len()).collect();
+    loop {
+        if active.iter().any(|&i| a[i][i].is_negative()) {
+            return false;
+        }
+        let Some(pos) = active.iter().position(|&i| a[i][i].is_positive()) else {
+            return active.iter().all(|&i| active.iter().all(|&j| a[i][j].is_zero()));
+        };
+        let p = active.remove(pos);
+        schur(&mut a, p, &active);
+    }
+}
+
+/// Whether a symmetric matrix is positive definite: every pivot of the
+/// elimination in order is positive (Sylvester's criterion).
+pub fn positive_definite(m: &Matrix) -> bool {
+    let mut a = m.clone();
+    let mut active: Vec<usize> = (0..a.len()).collect();
+    while !active.is_empty() {
+        let p = active.remove(0);
+        if !a[p][p].is_positive() {
+            return false;
+        }
+        schur(&mut a, p, &active);
+    }
+    true
+}
+
+/// The Schur complement of the pivot `p` on the indices `rest`, in place.
+fn schur(a: &mut [Vec<Q>], p: usize, rest: &[usize]) {
+    let pivot = a[p][p].clone();
+    for &i in rest {
+        if a[i][p].is_zero() {
+            continue;
+        }
+        let factor = &a[i][p] / &pivot;
+        for &j in rest {
+            if !a[p][j].is_zero() {
+                let delta = &factor * &a[p][j];
+                a[i][j] -= delta;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q(n: i64) -> Q {
+        Q::from_integer(n.into())
+    }
+
+    fn m(rows: &[&[i64]]) -> Matrix {
+        rows.iter().map(|r| r.iter().map(|&v| q(v)).collect()).collect()
+    }
+
+    #[test]
+    fn definiteness_is_decided_exactly() {
+        assert!(positive_semidefinite(&m(&[&[1, 1], &[1, 1]])));
+        assert!(!positive_definite(&m(&[&[1, 1], &[1, 1]])));
+        assert!(positive_definite(&m(&[&[2, 1], &[1, 2]])));
+        assert!(!positive_semidefinite(&m(&[&[1, 2], &[2, 1]])));
+        assert!(!positive_semidefinite(&m(&[&[0, 1], &[1, 0]])), "zero diagonal, nonzero off-diagonal");
+        assert!(positive_semidefinite(&m(&[&[0, 0], &[0, 3]])));
+        assert!(!positive_semidefinite(&m(&[&[0, 0], &[0, -3]])));
+    }
+
+    #[test]
+    fn rank_and_solve() {
+        assert_eq!(rank(&m(&[&[1, 2], &[2, 4], &[0, 0]])), 1);
+        assert_eq!(rank(&m(&[&[0, 1], &[1, 0]])), 2);
+        let u = solve(&m(&[&[0, 2], &[1, 1]]), &[q(4), q(3)]).unwrap();
+        assert_eq!(u, vec![q(1), q(2)]);
+        assert!(solve(&m(&[&[1, 2], &[2, 4]]), &[q(1), q(2)]).is_none());
+    }
+}
