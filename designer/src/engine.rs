@@ -13,16 +13,17 @@
 //! the caller as plain data; Symbolica values never leave the job.
 //!
 //! Across processes, a job also holds an advisory file lock per user
-//! ([`lock_path`]) from before its thread starts until after it has exited: a
-//! second `designer` (or a build script, or a test binary) started meanwhile
-//! waits, saying so once on stderr, instead of aborting.
+//! ([`lock_path`]: `/tmp/designer-symbolica-uid{uid}.lock` on Unix, whatever
+//! `TMPDIR` or `XDG_RUNTIME_DIR` say) from before its thread starts until after
+//! it has exited: a second `designer` (or a build script, or a test binary)
+//! started meanwhile waits, saying so once on stderr, instead of aborting.
 //!
 //! This respects the restriction — it only ever uses one thread — it does not
 //! work around it.
 
 use std::fs::{File, OpenOptions};
 use std::panic::{self, AssertUnwindSafe};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 static JOBS: Mutex<()> = Mutex::new(());
@@ -53,41 +54,130 @@ pub fn run<R: Send + 'static>(job: impl FnOnce() -> R + Send + 'static) -> R {
     }
 }
 
-/// The per-user lock file: `$XDG_RUNTIME_DIR` if set, else the temporary
-/// directory, named after the user.
+/// The per-user lock file. On Unix it is `/tmp/designer-symbolica-uid{uid}.lock`
+/// (`uid`: the real user id), whatever the environment says: Symbolica's own
+/// per-user limit does not follow `TMPDIR` or `XDG_RUNTIME_DIR`, so neither
+/// may the lock (two designers with different `TMPDIR` must still exclude
+/// each other). Elsewhere it is in the temporary directory, named after
+/// `USERNAME`. If this file cannot be used, [`fallback_lock_path`] is.
 pub fn lock_path() -> PathBuf {
     #[cfg(unix)]
-    let user = {
-        use std::os::unix::fs::MetadataExt;
-        std::fs::metadata("/proc/self").map(|m| format!("uid{}", m.uid())).ok()
-    };
+    {
+        PathBuf::from(format!("/tmp/designer-symbolica-uid{}.lock", unix::uid()))
+    }
     #[cfg(not(unix))]
-    let user: Option<String> = None;
-    let user = user
-        .or_else(|| std::env::var("USER").ok())
-        .or_else(|| std::env::var("USERNAME").ok())
-        .unwrap_or_else(|| "user".into());
-    let user: String = user.chars().filter(|c| c.is_ascii_alphanumeric() || *c == '-' || *c == '_').collect();
-    let dir = std::env::var_os("XDG_RUNTIME_DIR").map(PathBuf::from).unwrap_or_else(std::env::temp_dir);
-    dir.join(format!("designer-symbolica-{user}.lock"))
+    {
+        let user = std::env::var("USERNAME").unwrap_or_else(|_| "user".into());
+        let user: String = user.chars().filter(|c| c.is_ascii_alphanumeric() || *c == '-' || *c == '_').collect();
+        std::env::temp_dir().join(format!("designer-symbolica-{user}.lock"))
+    }
 }
 
-/// An exclusive advisory lock on [`lock_path`], released on drop. If the lock
-/// file cannot be opened at all, the job runs unlocked (as before the lock
-/// existed) rather than failing.
+/// Where the lock goes when [`lock_path`] cannot be used (on Unix: it is a
+/// symbolic link, not a regular file, belongs to another user, or cannot be
+/// created): `.designer-symbolica.lock` in the user's home directory, taken
+/// from the password database (not from `HOME`), so it too does not depend on
+/// the environment. `None` when there is no home directory to use.
+pub fn fallback_lock_path() -> Option<PathBuf> {
+    #[cfg(unix)]
+    {
+        unix::home().map(|home| home.join(".designer-symbolica.lock"))
+    }
+    #[cfg(not(unix))]
+    {
+        None
+    }
+}
+
+/// Opens a lock file for locking: created if absent (mode 0600), never through
+/// a symbolic link, and only if it is a regular file of this user.
+fn open_lock(path: &Path) -> std::io::Result<File> {
+    let mut options = OpenOptions::new();
+    options.read(true).write(true).create(true).truncate(false);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::{MetadataExt, OpenOptionsExt};
+        options.mode(0o600).custom_flags(libc::O_NOFOLLOW | libc::O_CLOEXEC);
+        let file = options.open(path)?;
+        let meta = file.metadata()?;
+        if !meta.is_file() {
+            return Err(std::io::Error::other("not a regular file"));
+        }
+        if meta.uid() != unix::uid() {
+            return Err(std::io::Error::other(format!("belongs to user {}", meta.uid())));
+        }
+        Ok(file)
+    }
+    #[cfg(not(unix))]
+    {
+        options.open(path)
+    }
+}
+
+#[cfg(unix)]
+mod unix {
+    use std::path::PathBuf;
+
+    /// The real user id.
+    pub fn uid() -> u32 {
+        // SAFETY: getuid has no preconditions and cannot fail (POSIX).
+        unsafe { libc::getuid() }
+    }
+
+    /// The home directory of [`uid`] in the password database.
+    pub fn home() -> Option<PathBuf> {
+        use std::os::unix::ffi::OsStrExt;
+        let mut buf = vec![0u8; 1024];
+        loop {
+            // SAFETY: all-zero bytes are a valid `passwd` (null pointers, zero ids).
+            let mut entry: libc::passwd = unsafe { std::mem::zeroed() };
+            let mut found: *mut libc::passwd = std::ptr::null_mut();
+            // SAFETY: every pointer is valid for the call: `entry` and `found`
+            // are live locals, `buf` is writable for `buf.len()` bytes.
+            let rc = unsafe { libc::getpwuid_r(uid(), &mut entry, buf.as_mut_ptr().cast(), buf.len(), &mut found) };
+            if rc == libc::ERANGE && buf.len() < 1 << 20 {
+                buf.resize(buf.len() * 2, 0);
+                continue;
+            }
+            if rc != 0 || found.is_null() || entry.pw_dir.is_null() {
+                return None;
+            }
+            // SAFETY: on success `pw_dir` points to a NUL-terminated string in
+            // `buf`, which outlives this borrow.
+            let dir = unsafe { std::ffi::CStr::from_ptr(entry.pw_dir) };
+            let dir = PathBuf::from(std::ffi::OsStr::from_bytes(dir.to_bytes()));
+            return dir.is_absolute().then_some(dir);
+        }
+    }
+}
+
+/// An exclusive advisory lock on [`lock_path`] (or [`fallback_lock_path`]),
+/// released on drop. If neither file can be used, the job runs unlocked (as
+/// before the lock existed), saying so once on stderr, rather than failing.
 struct ProcessLock(Option<File>);
 
 impl ProcessLock {
     fn acquire() -> ProcessLock {
-        let path = lock_path();
-        let file = OpenOptions::new()
-            .read(true)
-            .write(true)
-            .create(true)
-            .truncate(false)
-            .open(&path)
-            .or_else(|_| File::open(&path));
-        let Ok(file) = file else { return ProcessLock(None) };
+        let primary = lock_path();
+        let opened =
+            open_lock(&primary).map(|file| (primary.clone(), file)).or_else(|first| match fallback_lock_path() {
+                Some(fallback) => open_lock(&fallback).map(|file| (fallback, file)).map_err(|second| (first, second)),
+                None => Err((first, std::io::Error::other("no home directory"))),
+            });
+        let (path, file) = match opened {
+            Ok(opened) => opened,
+            Err((first, second)) => {
+                static SAID: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+                if !SAID.swap(true, std::sync::atomic::Ordering::Relaxed) {
+                    eprintln!(
+                        "designer: warning: no lock file can be used ({}: {first}; home directory: {second}); \
+                         designing without waiting for other designs",
+                        primary.display()
+                    );
+                }
+                return ProcessLock(None);
+            }
+        };
         match file.try_lock() {
             Ok(()) => {}
             Err(std::fs::TryLockError::WouldBlock) => {

@@ -37,3 +37,34 @@ fn simultaneous_designers_all_succeed() {
         assert!(fresh == expected, "order {n}: the file equals the checked-in one");
     }
 }
+
+/// Issue 10, row 9: the lock does not follow the environment. Symbolica's
+/// per-user limit ignores `TMPDIR` and `XDG_RUNTIME_DIR`, so designers whose
+/// environments differ must still wait for each other rather than abort.
+#[test]
+fn designers_with_different_temporary_directories_all_succeed() {
+    let scratch = tempfile::tempdir().unwrap();
+    let children: Vec<_> = (0..4)
+        .map(|k| {
+            let tmp = scratch.path().join(format!("tmp{k}"));
+            let out = scratch.path().join(format!("out{k}"));
+            std::fs::create_dir(&tmp).unwrap();
+            std::fs::create_dir(&out).unwrap();
+            let mut command = Command::new(env!("CARGO_BIN_EXE_designer"));
+            command.args(["--order", "12", "--out-dir", out.to_str().unwrap()]).env("TMPDIR", &tmp);
+            if k % 2 == 1 {
+                command.env("XDG_RUNTIME_DIR", &tmp);
+            } else {
+                command.env_remove("XDG_RUNTIME_DIR");
+            }
+            let child = command.stdout(Stdio::null()).stderr(Stdio::piped()).spawn().expect("spawn designer");
+            (k, out, child)
+        })
+        .collect();
+    for (k, out, child) in children {
+        let output = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(0), "designer {k} (TMPDIR of its own): {err}");
+        assert!(out.join("order12.rs").is_file(), "designer {k} wrote its controller");
+    }
+}
