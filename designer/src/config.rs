@@ -46,6 +46,30 @@ pub(crate) enum Loaded {
     Spec(Box<crate::spec::Spec>),
 }
 
+impl Loaded {
+    /// The generated module's name: `orderN`, or the spec's `name`.
+    fn name(&self) -> String {
+        match self {
+            Loaded::Chained(n) => format!("order{n}"),
+            Loaded::Spec(spec) => spec.name().to_string(),
+        }
+    }
+}
+
+/// Which code files a run writes (or, for `--check`, reads), so that
+/// [`Config::validate`] can check every output path before the design.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Run<'a> {
+    /// [`Config::emit`]: `<module>.rs` and `lib.rs` in the output directory.
+    Emit,
+    /// [`Config::emit_to`]: the one file given.
+    EmitTo(&'a Path),
+    /// [`Config::emit_c`]: the four C files in the output directory.
+    EmitC,
+    /// [`Config::check`] (Rust) or [`Config::check_c`] (C): the files compared.
+    Check(crate::emit::Lang),
+}
+
 /// The result of [`Config::emit`].
 #[derive(Clone, Debug)]
 pub struct Emission {
@@ -135,14 +159,58 @@ impl Config {
         }
     }
 
-    /// Everything that can be checked before the design: [`Config::load`] and
-    /// the report path. The source it read goes on to [`Config::design_loaded`],
-    /// so a spec file is read once per run.
-    pub(crate) fn validate(&self) -> Result<Loaded, Error> {
+    /// Everything that can be checked before the design: [`Config::load`],
+    /// and every path the run writes (`run` says which code files): each is
+    /// absent or a regular file in a writable directory, and no two of them
+    /// — nor one of them and the spec file — are the same file. The source it
+    /// read goes on to [`Config::design_loaded`], so a spec file is read once
+    /// per run.
+    pub(crate) fn validate(&self, run: Run) -> Result<Loaded, Error> {
+        use crate::emit::Lang;
         let loaded = self.load()?;
+        let name = loaded.name();
+        let in_dir = |file: String| self.out_dir.join(file);
+        let rust = || {
+            vec![
+                ("--out-dir", "the controller", in_dir(format!("{name}.rs"))),
+                ("--out-dir", "lib.rs", in_dir("lib.rs".into())),
+            ]
+        };
+        let c = || {
+            crate::codegen::c::file_names(&name)
+                .into_iter()
+                .map(|f| ("--out-dir", "the C file", in_dir(f)))
+                .collect::<Vec<_>>()
+        };
+        let (code, writes) = match run {
+            Run::Emit => (rust(), true),
+            Run::EmitTo(path) => (vec![("emit_to", "the controller", path.to_path_buf())], true),
+            Run::EmitC => (c(), true),
+            Run::Check(Lang::Rust) => (rust(), false),
+            Run::Check(Lang::C) => (c(), false),
+        };
+        if writes && !matches!(run, Run::EmitTo(_)) {
+            output::writable_dir("--out-dir", &self.out_dir)?;
+        }
+        for (what, _, path) in &code {
+            if writes {
+                output::writable_file(what, path)?;
+            } else {
+                output::regular_or_absent(what, path)?;
+            }
+        }
         if let Some(report) = &self.report {
             output::writable_file("--report", report)?;
         }
+        let mut targets: Vec<(&'static str, &str, &Path)> = Vec::new();
+        if let Source::Spec(spec) = &self.source {
+            targets.push(("--spec", "the spec file", spec));
+        }
+        targets.extend(code.iter().map(|(what, role, path)| (*what, *role, path.as_path())));
+        if let Some(report) = &self.report {
+            targets.push(("--report", "the JSON report", report));
+        }
+        output::distinct(&targets)?;
         Ok(loaded)
     }
 
@@ -159,36 +227,32 @@ impl Config {
         }
     }
 
-    pub(crate) fn write_report(&self, controller: &Controller, written: &mut Vec<PathBuf>) -> Result<(), Error> {
+    /// A batch holding the JSON report, if one was asked for: every run
+    /// writes it, with its code files (if any) in the same batch.
+    pub(crate) fn report_batch(&self, controller: &Controller) -> output::Batch<'static> {
+        let mut batch = output::Batch::new();
         if let Some(path) = &self.report {
-            output::write_atomic(path, Report::new(controller).to_json().as_bytes())?;
-            written.push(path.clone());
+            batch.add("--report", path, Report::new(controller).to_json());
         }
-        Ok(())
+        batch
     }
 
     /// Designs, certifies and — only if every condition holds — writes the
     /// controller and refreshes `lib.rs`. The JSON report is written either way.
+    /// The files of the run are written all or none (see [`crate::output`]).
     pub fn emit(&self) -> Result<Emission, Error> {
-        let loaded = self.validate()?;
-        output::writable_dir("--out-dir", &self.out_dir)?;
+        let loaded = self.validate(Run::Emit)?;
         let controller = Self::design_loaded(loaded)?;
-        let mut written = Vec::new();
-        self.write_report(&controller, &mut written)?;
+        let mut batch = self.report_batch(&controller);
         let mut library_skipped = None;
         if let (true, Some(code)) = (controller.holds(), &controller.code) {
-            let path = self.out_dir.join(format!("{}.rs", controller.name));
-            output::write_atomic(&path, code.as_bytes())?;
-            written.push(path);
+            batch.add("--out-dir", self.out_dir.join(format!("{}.rs", controller.name)), code.as_bytes());
             match self.library(&controller.name)? {
-                Some(lib) => {
-                    let path = self.out_dir.join("lib.rs");
-                    output::write_atomic(&path, lib.as_bytes())?;
-                    written.push(path);
-                }
+                Some(lib) => batch.add("--out-dir", self.out_dir.join("lib.rs"), lib),
                 None => library_skipped = Some("lib.rs exists and was not generated by designer".into()),
             }
         }
+        let written = batch.commit()?;
         Ok(Emission { controller, written, library_skipped })
     }
 
@@ -219,10 +283,10 @@ impl Config {
     /// the files on disk. Writes no code (the JSON report, if asked for, is
     /// written).
     pub fn check(&self) -> Result<Drift, Error> {
-        let loaded = self.validate()?;
+        let loaded = self.validate(Run::Check(crate::emit::Lang::Rust))?;
         let dir = self.existing_out_dir()?;
         let controller = Self::design_loaded(loaded)?;
-        self.write_report(&controller, &mut Vec::new())?;
+        self.report_batch(&controller).commit()?;
         let mut differences = Vec::new();
         if let Some(code) = &controller.code {
             differences.extend(output::compare(&dir.join(format!("{}.rs", controller.name)), code));

@@ -77,7 +77,7 @@
 use std::path::{Path, PathBuf};
 
 use crate::codegen::{self, c};
-use crate::config::{Config, Drift, Emission};
+use crate::config::{Config, Drift, Emission, Run};
 use crate::error::Error;
 use crate::output;
 use crate::pipeline::Controller;
@@ -125,39 +125,45 @@ impl Config {
     /// returns [`Error::NotCertified`] then.
     pub fn emit_to(&self, path: impl AsRef<Path>) -> Result<Certified, Error> {
         let path = path.as_ref();
-        let loaded = self.validate()?;
-        output::writable_file("emit_to", path)?;
+        let loaded = self.validate(Run::EmitTo(path))?;
         let controller = Self::design_loaded(loaded)?;
-        let mut files = Vec::new();
-        let mut report_written = Vec::new();
-        self.write_report(&controller, &mut report_written)?;
-        let certificate = certified(&controller)?;
-        let code =
-            controller.code.as_deref().ok_or_else(|| Error::NotCertified { report: Box::new(certificate.clone()) })?;
+        let mut batch = self.report_batch(&controller);
+        // Not certified: the report (if asked for) is written, the code is not.
+        let certificate = match certified(&controller) {
+            Ok(certificate) => certificate,
+            Err(e) => {
+                batch.commit()?;
+                return Err(e);
+            }
+        };
+        let Some(code) = controller.code.as_deref() else {
+            batch.commit()?;
+            return Err(Error::NotCertified { report: Box::new(certificate) });
+        };
         let module = codegen::module::wrap(code, &controller.name)?;
-        output::write_atomic(path, module.as_bytes())?;
-        files.push(path.to_path_buf());
-        files.extend(report_written);
+        let report: Vec<PathBuf> = batch.paths().map(Path::to_path_buf).collect();
+        batch.add("emit_to", path, module);
+        batch.commit()?;
+        let mut files = vec![path.to_path_buf()];
+        files.extend(report);
         Ok(Certified { files, certificate })
     }
 
     /// Designs, certifies and — only if every condition holds — writes the C
     /// files of [`crate::codegen::c`] into the output directory (set it with
     /// [`Config::out_dir`]; `designer --lang c` defaults to `generated/c`).
-    /// The JSON report is written either way.
+    /// The JSON report is written either way. The files of the run are
+    /// written all or none (see [`crate::output`]).
     pub fn emit_c(&self) -> Result<Emission, Error> {
-        let loaded = self.validate()?;
-        output::writable_dir("--out-dir", self.output_dir())?;
+        let loaded = self.validate(Run::EmitC)?;
         let controller = Self::design_loaded(loaded)?;
-        let mut written = Vec::new();
-        self.write_report(&controller, &mut written)?;
+        let mut batch = self.report_batch(&controller);
         if controller.holds() {
             for file in self.c_files(&controller)? {
-                let path = self.output_dir().join(&file.name);
-                output::write_atomic(&path, file.text.as_bytes())?;
-                written.push(path);
+                batch.add("--out-dir", self.output_dir().join(&file.name), file.text);
             }
         }
+        let written = batch.commit()?;
         Ok(Emission { controller, written, library_skipped: None })
     }
 
@@ -175,10 +181,10 @@ impl Config {
     /// Designs and certifies, then compares the C files with those in the
     /// output directory. Writes no code.
     pub fn check_c(&self) -> Result<Drift, Error> {
-        let loaded = self.validate()?;
+        let loaded = self.validate(Run::Check(Lang::C))?;
         let dir = self.existing_out_dir()?;
         let controller = Self::design_loaded(loaded)?;
-        self.write_report(&controller, &mut Vec::new())?;
+        self.report_batch(&controller).commit()?;
         let mut differences = Vec::new();
         if controller.holds() {
             for file in self.c_files(&controller)? {

@@ -1,6 +1,26 @@
-//! Files on disk: atomic writes (temporary file in the same directory, then
-//! rename, so no file is ever half-written), the generated crate's `lib.rs`,
-//! and the comparison behind `--check`.
+//! Files on disk: the checks on output paths, all-or-nothing writes of the
+//! files of one run ([`Batch`]), the generated crate's `lib.rs`, and the
+//! comparison behind `--check`.
+//!
+//! The rules every write of this crate follows (the design step and the
+//! numeric subcommands alike):
+//!
+//! - an output path that exists must be a regular file (or a symbolic link to
+//!   one, which is written through: the link stays and its target gets the
+//!   new contents); a directory, device, FIFO or socket is refused, never
+//!   replaced;
+//! - no two outputs of one run, nor an output and the spec file read, may be
+//!   the same file (compared after resolving directories and symbolic links);
+//! - the files of one run are written all or none: each is staged as a
+//!   temporary file in its target directory (written and flushed), and only
+//!   when every one is staged are they renamed over their targets. If staging
+//!   fails, the temporaries are removed and nothing is written. (Renaming
+//!   within one directory does not fail in practice; if it did, the files
+//!   renamed before would stay and the error names the file that failed.)
+//!   Each file is therefore either the old one or the new one, never half of
+//!   it;
+//! - permissions are those of an ordinary write: a new file is created with
+//!   mode `0666` less the umask, an existing file keeps its mode.
 
 use std::path::{Path, PathBuf};
 
@@ -23,13 +43,11 @@ pub fn writable_dir(what: &'static str, dir: &Path) -> Result<(), Error> {
         .map_err(|e| fail(format!("is not writable ({e})")))
 }
 
-/// Checks that a file can be written at `path`: its directory is writable and
-/// the path is not an existing directory.
+/// Checks that a file can be written at `path`: if it exists it is a regular
+/// file (or a symbolic link to one), and the directory it is in is writable.
 pub fn writable_file(what: &'static str, path: &Path) -> Result<(), Error> {
-    if path.is_dir() {
-        return Err(Error::Output { what, path: path.to_path_buf(), reason: "is a directory".into() });
-    }
-    let parent = parent_of(path);
+    regular_or_absent(what, path)?;
+    let parent = parent_of(&destination(path));
     writable_dir(what, &parent).map_err(|e| match e {
         Error::Output { reason, .. } => Error::Output {
             what,
@@ -40,6 +58,92 @@ pub fn writable_file(what: &'static str, path: &Path) -> Result<(), Error> {
     })
 }
 
+/// Checks that each of `names` can be written in `dir` ([`writable_dir`], and
+/// [`regular_or_absent`] for each file).
+pub fn writable_files<'a>(
+    what: &'static str,
+    dir: &Path,
+    names: impl IntoIterator<Item = &'a str>,
+) -> Result<(), Error> {
+    writable_dir(what, dir)?;
+    names.into_iter().try_for_each(|name| regular_or_absent(what, &dir.join(name)))
+}
+
+/// Checks that `path` is absent or a regular file (following symbolic links):
+/// a directory, device, FIFO, socket or dangling link is refused.
+pub fn regular_or_absent(what: &'static str, path: &Path) -> Result<(), Error> {
+    let fail = |reason: String| Err(Error::Output { what, path: path.to_path_buf(), reason });
+    match std::fs::metadata(path) {
+        Ok(meta) if meta.is_file() => Ok(()),
+        Ok(meta) if meta.is_dir() => fail("is a directory".into()),
+        Ok(meta) => fail(format!("is not a regular file ({}); it is never replaced", kind(&meta))),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => match std::fs::symlink_metadata(path) {
+            Ok(_) => fail("is a symbolic link to nothing".into()),
+            Err(_) => Ok(()),
+        },
+        Err(e) => fail(format!("cannot be inspected ({e})")),
+    }
+}
+
+fn kind(meta: &std::fs::Metadata) -> &'static str {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        let t = meta.file_type();
+        if t.is_char_device() {
+            return "a character device";
+        } else if t.is_block_device() {
+            return "a block device";
+        } else if t.is_fifo() {
+            return "a FIFO";
+        } else if t.is_socket() {
+            return "a socket";
+        }
+    }
+    let _ = meta;
+    "not a file"
+}
+
+/// Checks that no two of `targets` — `(flag, role, path)`, e.g.
+/// `("--report", "the JSON report", path)` — are the same file, comparing
+/// [`identity`]. The error names the later one and the role of the earlier.
+pub fn distinct(targets: &[(&'static str, &str, &Path)]) -> Result<(), Error> {
+    let mut seen: Vec<(&str, &Path, PathBuf)> = Vec::new();
+    for &(what, role, path) in targets {
+        let id = identity(path);
+        if let Some((other_role, other, _)) = seen.iter().find(|(_, _, i)| *i == id) {
+            return Err(Error::Output {
+                what,
+                path: path.to_path_buf(),
+                reason: format!("is the same file as {other_role} {} of this run", other.display()),
+            });
+        }
+        seen.push((role, path, id));
+    }
+    Ok(())
+}
+
+/// The file `path` names: for an existing path its canonical form (symbolic
+/// links followed), else the canonical form of its directory joined with its
+/// name (or `path` itself when even the directory cannot be resolved).
+pub fn identity(path: &Path) -> PathBuf {
+    if let Ok(p) = std::fs::canonicalize(path) {
+        return p;
+    }
+    match (std::fs::canonicalize(parent_of(path)), path.file_name()) {
+        (Ok(dir), Some(name)) => dir.join(name),
+        _ => path.to_path_buf(),
+    }
+}
+
+/// Where a write to `path` lands: the target of a symbolic link, else `path`.
+fn destination(path: &Path) -> PathBuf {
+    match std::fs::symlink_metadata(path) {
+        Ok(meta) if meta.file_type().is_symlink() => std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf()),
+        _ => path.to_path_buf(),
+    }
+}
+
 fn parent_of(path: &Path) -> PathBuf {
     match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
@@ -47,17 +151,123 @@ fn parent_of(path: &Path) -> PathBuf {
     }
 }
 
-/// Writes `contents` to `path` atomically: a temporary file in the same
-/// directory, flushed, then renamed over `path`.
-pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), Error> {
+/// The files of one run, written all or none (see the module documentation).
+///
+/// ```no_run
+/// let mut batch = designer::output::Batch::new();
+/// batch.add("--out", "out/a.csv", "t,x\n0,1\n");
+/// batch.add_stream("--out", "out/b.csv", |w| writeln!(w, "t,x"));
+/// let written = batch.commit()?; // both files, or neither
+/// # Ok::<(), designer::Error>(())
+/// ```
+#[derive(Default)]
+pub struct Batch<'a> {
+    files: Vec<(&'static str, PathBuf, Contents<'a>)>,
+}
+
+/// What a file of a [`Batch`] holds.
+enum Contents<'a> {
+    /// These bytes.
+    Bytes(Vec<u8>),
+    /// What this writes (a large file, never held in memory whole).
+    Stream(Box<Writer<'a>>),
+}
+
+type Writer<'a> = dyn FnOnce(&mut dyn std::io::Write) -> std::io::Result<()> + 'a;
+
+impl std::fmt::Debug for Batch<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_list().entries(self.paths()).finish()
+    }
+}
+
+impl<'a> Batch<'a> {
+    /// An empty batch.
+    pub fn new() -> Batch<'a> {
+        Batch::default()
+    }
+
+    /// Adds a file: `what` is the flag that chose its path (for errors).
+    pub fn add(&mut self, what: &'static str, path: impl Into<PathBuf>, contents: impl Into<Vec<u8>>) {
+        self.files.push((what, path.into(), Contents::Bytes(contents.into())));
+    }
+
+    /// Adds a file whose contents `write` produces when it is staged
+    /// (buffered), so a large file is never held in memory whole.
+    pub fn add_stream(
+        &mut self,
+        what: &'static str,
+        path: impl Into<PathBuf>,
+        write: impl FnOnce(&mut dyn std::io::Write) -> std::io::Result<()> + 'a,
+    ) {
+        self.files.push((what, path.into(), Contents::Stream(Box::new(write))));
+    }
+
+    /// The paths added, in order.
+    pub fn paths(&self) -> impl Iterator<Item = &Path> {
+        self.files.iter().map(|(_, p, _)| p.as_path())
+    }
+
+    /// Stages every file, then renames them all over their targets; returns
+    /// the paths, in the order they were added. If any file cannot be staged
+    /// (its path names a directory, device or FIFO by now, two paths are the
+    /// same file, its directory refuses the temporary file, the disk is
+    /// full, …), every temporary file is removed and nothing is written.
+    pub fn commit(self) -> Result<Vec<PathBuf>, Error> {
+        let targets: Vec<(&'static str, &str, &Path)> =
+            self.files.iter().map(|(what, path, _)| (*what, "another output", path.as_path())).collect();
+        distinct(&targets)?;
+        let mut staged = Vec::with_capacity(self.files.len());
+        for (what, path, contents) in self.files {
+            // On an error, `staged` is dropped here, which removes its temporary files.
+            let (tmp, destination) = stage(what, &path, contents)?;
+            staged.push((tmp, destination, path));
+        }
+        let mut written = Vec::with_capacity(staged.len());
+        for (tmp, destination, path) in staged {
+            tmp.persist(&destination).map_err(|e| Error::Write { path: path.clone(), source: e.error })?;
+            written.push(path);
+        }
+        Ok(written)
+    }
+}
+
+/// A temporary file in the directory of `path`'s destination, holding
+/// `contents`, flushed, with the permissions the destination will have.
+fn stage(what: &'static str, path: &Path, contents: Contents) -> Result<(tempfile::NamedTempFile, PathBuf), Error> {
     use std::io::Write;
+    regular_or_absent(what, path)?;
+    let destination = destination(path);
     let fail = |source| Error::Write { path: path.to_path_buf(), source };
-    let mut tmp =
-        tempfile::Builder::new().prefix(".designer-").suffix(".tmp").tempfile_in(parent_of(path)).map_err(fail)?;
-    tmp.write_all(contents).map_err(fail)?;
+    let existing = std::fs::metadata(&destination).ok().map(|m| m.permissions());
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(".designer-").suffix(".tmp");
+    #[cfg(unix)]
+    if existing.is_none() {
+        // Passed to open(2), so the umask applies: what a plain write creates.
+        use std::os::unix::fs::PermissionsExt;
+        builder.permissions(std::fs::Permissions::from_mode(0o666));
+    }
+    let mut tmp = builder.tempfile_in(parent_of(&destination)).map_err(fail)?;
+    if let Some(permissions) = existing {
+        tmp.as_file().set_permissions(permissions).map_err(fail)?;
+    }
+    match contents {
+        Contents::Bytes(bytes) => tmp.write_all(&bytes).map_err(fail)?,
+        Contents::Stream(write) => {
+            let mut buffered = std::io::BufWriter::with_capacity(1 << 16, tmp.as_file_mut());
+            write(&mut buffered).and_then(|()| buffered.flush()).map_err(fail)?;
+        }
+    }
     tmp.as_file().sync_all().map_err(fail)?;
-    tmp.persist(path).map_err(|e| fail(e.error))?;
-    Ok(())
+    Ok((tmp, destination))
+}
+
+/// Writes `contents` to `path` atomically: a [`Batch`] of one file.
+pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), Error> {
+    let mut batch = Batch::new();
+    batch.add("output", path, contents);
+    batch.commit().map(drop)
 }
 
 /// The generated modules in `dir` plus `extra`: the orders `N` of the
@@ -149,6 +359,108 @@ mod tests {
         write_atomic(&path, b"two").unwrap();
         assert_eq!(std::fs::read_to_string(&path).unwrap(), "two");
         assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+    }
+
+    fn names(dir: &Path) -> Vec<String> {
+        let mut v: Vec<String> =
+            std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+        v.sort();
+        v
+    }
+
+    #[test]
+    fn a_batch_that_cannot_stage_every_file_writes_none() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("c"), "old c").unwrap();
+        std::fs::create_dir(dir.path().join("sub")).unwrap();
+        // The third target is a directory by the time the batch is committed.
+        let mut batch = Batch::new();
+        batch.add("--out", dir.path().join("a"), "a");
+        batch.add("--out", dir.path().join("c"), "new c");
+        batch.add("--out", dir.path().join("sub"), "a directory");
+        let e = batch.commit().unwrap_err();
+        assert!(e.to_string().contains("is a directory"), "{e}");
+        assert_eq!(names(dir.path()), ["c", "sub"], "no file written and no temporary left");
+        assert_eq!(std::fs::read_to_string(dir.path().join("c")).unwrap(), "old c");
+        // A directory that refuses the temporary file: same.
+        let mut batch = Batch::new();
+        batch.add("--out", dir.path().join("a"), "a");
+        batch.add_stream("--out", dir.path().join("missing").join("b"), |w| w.write_all(b"b"));
+        assert!(matches!(batch.commit(), Err(Error::Write { .. })));
+        assert_eq!(names(dir.path()), ["c", "sub"]);
+        // A writer that fails: same.
+        let mut batch = Batch::new();
+        batch.add("--out", dir.path().join("a"), "a");
+        batch.add_stream("--out", dir.path().join("b"), |_| Err(std::io::Error::other("disk full")));
+        assert!(batch.commit().unwrap_err().to_string().contains("disk full"));
+        assert_eq!(names(dir.path()), ["c", "sub"]);
+        // Every file staged: all are written, in order.
+        let mut batch = Batch::new();
+        batch.add("--out", dir.path().join("a"), "a");
+        batch.add_stream("--out", dir.path().join("c"), |w| w.write_all(b"streamed c"));
+        assert_eq!(batch.commit().unwrap(), [dir.path().join("a"), dir.path().join("c")]);
+        assert_eq!(names(dir.path()), ["a", "c", "sub"]);
+        assert_eq!(std::fs::read_to_string(dir.path().join("c")).unwrap(), "streamed c");
+    }
+
+    #[test]
+    fn two_outputs_naming_one_file_are_refused() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::create_dir(dir.path().join("sub")).unwrap();
+        let a = dir.path().join("a.rs");
+        for other in [dir.path().join(".").join("a.rs"), dir.path().join("sub").join("..").join("a.rs")] {
+            let e = distinct(&[("--out-dir", "the controller", &a), ("--report", "the JSON report", &other)])
+                .unwrap_err()
+                .to_string();
+            assert!(e.starts_with("--report ") && e.contains("is the same file as the controller"), "{e}");
+            let mut batch = Batch::new();
+            batch.add("--out", &a, "one");
+            batch.add("--out", &other, "two");
+            assert!(batch.commit().is_err());
+            assert!(names(dir.path()) == ["sub"], "nothing written");
+        }
+        assert!(distinct(&[("a", "a", &a), ("b", "b", &dir.path().join("b.rs"))]).is_ok());
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn existing_files_keep_their_mode_and_links_are_written_through() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("a.rs");
+        std::fs::write(&path, "old").unwrap();
+        std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o640)).unwrap();
+        write_atomic(&path, b"new").unwrap();
+        assert_eq!(std::fs::metadata(&path).unwrap().permissions().mode() & 0o7777, 0o640);
+        let link = dir.path().join("link.rs");
+        std::os::unix::fs::symlink(&path, &link).unwrap();
+        write_atomic(&link, b"through the link").unwrap();
+        assert!(std::fs::symlink_metadata(&link).unwrap().file_type().is_symlink(), "the link stays");
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), "through the link");
+        assert_eq!(std::fs::metadata(&path).unwrap().permissions().mode() & 0o7777, 0o640);
+        let dangling = dir.path().join("dangling.rs");
+        std::os::unix::fs::symlink(dir.path().join("nowhere"), &dangling).unwrap();
+        assert!(writable_file("--report", &dangling).unwrap_err().to_string().contains("symbolic link to nothing"));
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_fifo_is_refused_and_stays_a_fifo() {
+        use std::os::unix::fs::FileTypeExt;
+        let dir = tempfile::tempdir().unwrap();
+        let fifo = dir.path().join("r.json");
+        let made = std::process::Command::new("mkfifo").arg(&fifo).status().expect("mkfifo");
+        assert!(made.success());
+        let e = writable_file("--report", &fifo).unwrap_err().to_string();
+        assert!(e.contains("is not a regular file (a FIFO)"), "{e}");
+        let mut batch = Batch::new();
+        batch.add("--out", dir.path().join("a"), "a");
+        batch.add("--report", &fifo, "{}");
+        assert!(batch.commit().is_err());
+        assert!(std::fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo(), "still a FIFO");
+        assert_eq!(names(dir.path()), ["r.json"]);
+        let e = writable_file("--report", Path::new("/dev/null")).unwrap_err().to_string();
+        assert!(e.contains("a character device"), "{e}");
     }
 
     #[test]

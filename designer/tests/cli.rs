@@ -235,3 +235,105 @@ fn the_order_of_flags_does_not_change_any_output() {
     let strip = |o: &Output, d: &Path| stdout(o).replace(d.to_str().unwrap(), "DIR");
     assert_eq!(strip(&first, a.path()), strip(&second, b.path()));
 }
+
+/// `designer ARGS` under `umask MASK` (set in a shell that then execs it).
+fn designer_with_umask(mask: &str, args: &[&str]) -> Output {
+    let _one_at_a_time = SERIAL.lock().unwrap_or_else(|p| p.into_inner());
+    Command::new("sh")
+        .arg("-c")
+        .arg(format!("umask {mask}; exec \"$0\" \"$@\""))
+        .arg(env!("CARGO_BIN_EXE_designer"))
+        .args(args)
+        .output()
+        .expect("run designer under sh")
+}
+
+fn mode(path: &Path) -> u32 {
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::metadata(path).unwrap().permissions().mode() & 0o7777
+}
+
+fn mkfifo(path: &Path) {
+    let made = Command::new("mkfifo").arg(path).status().expect("mkfifo");
+    assert!(made.success(), "mkfifo {}", path.display());
+}
+
+/// Issue 10, row 8: `--report` onto a FIFO is refused before any work, and
+/// the FIFO is still a FIFO (it used to be replaced by a regular file).
+#[test]
+fn report_onto_a_fifo_is_refused_and_the_fifo_stays() {
+    use std::os::unix::fs::FileTypeExt;
+    let dir = tempfile::tempdir().unwrap();
+    let fifo = dir.path().join("r.json");
+    mkfifo(&fifo);
+    let o = designer(&["--order", "4", "--out-dir", dir.path().to_str().unwrap(), "--report", fifo.to_str().unwrap()]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err:?}");
+    assert!(err.contains("--report") && err.contains("is not a regular file (a FIFO)"), "{err}");
+    assert!(!stdout(&o).contains("Symbolica"), "refused before the design");
+    assert!(std::fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo(), "still a FIFO");
+    assert_eq!(files(dir.path()), ["r.json"], "nothing written");
+}
+
+/// Issue 10, row 8: `--report` naming the controller, `lib.rs` or the spec
+/// file — however the directory is spelled — is refused, and nothing is
+/// written or overwritten.
+#[test]
+fn report_naming_another_file_of_the_run_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("sub")).unwrap();
+    let out = dir.path().to_str().unwrap();
+    let spec = dir.path().join("brockett.toml");
+    std::fs::copy(Path::new(env!("CARGO_MANIFEST_DIR")).join("specs").join("brockett.toml"), &spec).unwrap();
+    let spec_text = std::fs::read_to_string(&spec).unwrap();
+    let at =
+        |parts: &[&str]| parts.iter().fold(dir.path().to_path_buf(), |p, s| p.join(s)).to_str().unwrap().to_string();
+    for (what, report, needle) in [
+        (vec!["--order", "4"], at(&["order4.rs"]), "is the same file as the controller"),
+        (vec!["--order", "4"], at(&[".", "lib.rs"]), "is the same file as lib.rs"),
+        (vec!["--order", "4"], at(&["sub", "..", "order4.rs"]), "is the same file as the controller"),
+        (vec!["--order", "4", "--check"], at(&["order4.rs"]), "is the same file as the controller"),
+        (vec!["--order", "4", "--lang", "c"], at(&["epd_order4f.h"]), "is the same file as the C file"),
+        (vec!["--spec", spec.to_str().unwrap()], at(&["brockett.toml"]), "is the same file as the spec file"),
+        (
+            vec!["--spec", spec.to_str().unwrap()],
+            at(&["sub", "..", "brockett.rs"]),
+            "is the same file as the controller",
+        ),
+    ] {
+        let mut args = what.clone();
+        args.extend(["--out-dir", out, "--report", &report]);
+        let o = designer(&args);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{err:?}");
+        assert!(err.starts_with("error: --report ") && err.contains(needle), "{args:?}: {err}");
+        assert_eq!(files(dir.path()), ["brockett.toml", "sub"], "{args:?}: nothing written");
+    }
+    assert_eq!(std::fs::read_to_string(&spec).unwrap(), spec_text, "the spec is untouched");
+}
+
+/// Issue 10, row 8: files are created with the permissions of an ordinary
+/// write — a new file 0666 less the umask, an existing file keeps its mode —
+/// not 0600.
+#[test]
+fn new_files_follow_the_umask_and_existing_files_keep_their_mode() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = tempfile::tempdir().unwrap();
+    let report = dir.path().join("r.json");
+    std::fs::write(&report, "{}").unwrap();
+    std::fs::set_permissions(&report, std::fs::Permissions::from_mode(0o604)).unwrap();
+    let out = dir.path().to_str().unwrap();
+    let o = designer_with_umask("027", &["--order", "4", "--out-dir", out, "--report", report.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(mode(&dir.path().join("order4.rs")), 0o666 & !0o027, "a new file: 0666 & !umask");
+    assert_eq!(mode(&dir.path().join("lib.rs")), 0o640);
+    assert_eq!(mode(&report), 0o604, "an existing file keeps its mode");
+    assert!(std::fs::read_to_string(&report).unwrap().contains("\"holds\": true"), "and gets the new contents");
+    assert_eq!(files(dir.path()), ["lib.rs", "order4.rs", "r.json"], "no temporary left");
+    let o = designer_with_umask("002", &["--order", "5", "--out-dir", out]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(mode(&dir.path().join("order5.rs")), 0o664);
+    assert_eq!(mode(&dir.path().join("lib.rs")), 0o640, "lib.rs existed: its mode is kept");
+}

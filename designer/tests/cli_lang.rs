@@ -129,3 +129,29 @@ fn spec_designs_emit_c_named_for_the_module_that_agrees_with_rust() {
         assert_eq!(row[..], [u[0], u[1], w[0], w[1]], "at {x:?}: C against Rust, bit for bit");
     }
 }
+
+/// Issue 10, row 8: the four C files (and the report) are written all or
+/// none. With one of them an existing directory, the run is refused before
+/// the design and none of the other three is written (it used to write three
+/// of four and exit 2).
+#[test]
+fn a_c_emission_that_cannot_write_one_file_writes_none() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("epd_order4f.c")).unwrap();
+    let report = dir.path().join("r.json");
+    let o = designer(&[
+        "--order",
+        "4",
+        "--lang",
+        "c",
+        "--out-dir",
+        dir.path().to_str().unwrap(),
+        "--report",
+        report.to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(files(dir.path()), ["epd_order4f.c"], "none of the other files was written: {err}");
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err:?}");
+    assert!(err.contains("epd_order4f.c") && err.contains("is a directory"), "{err}");
+}

@@ -69,3 +69,23 @@ fn emit_c_to_writes_the_four_c_files() {
     let header = std::fs::read_to_string(dir.path().join("epd_order3.h")).unwrap();
     assert!(header.contains("void epd_order3_control(const double x[3], double gamma, double beta, double u[2]);"));
 }
+
+/// Issue 10, row 8: the build-script API refuses a report that is the
+/// controller file, and a target that is not a regular file, before the
+/// design and without writing.
+#[cfg(unix)]
+#[test]
+fn emit_to_refuses_a_report_on_the_controller_and_a_fifo() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("order3.rs");
+    let e = Config::new(3).report(dir.path().join(".").join("order3.rs")).emit_to(&path).unwrap_err();
+    assert!(matches!(e, Error::Output { what: "--report", .. }), "{e}");
+    assert!(e.to_string().contains("is the same file as the controller"), "{e}");
+    let fifo = dir.path().join("fifo.rs");
+    assert!(std::process::Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+    let e = Config::new(3).emit_to(&fifo).unwrap_err();
+    assert!(e.to_string().contains("emit_to") && e.to_string().contains("a FIFO"), "{e}");
+    let e = Config::new(3).report(&fifo).emit_c_to(dir.path()).unwrap_err();
+    assert!(e.to_string().contains("--report") && e.to_string().contains("a FIFO"), "{e}");
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1, "nothing written but the FIFO");
+}
