@@ -195,6 +195,24 @@ pub fn e2_comparison(epd: &Outcome, pomet: &Outcome) -> Vec<(String, String, Str
     ]
 }
 
+fn e1_csv(beta: f64) -> String {
+    format!("e1-beta{beta}.csv")
+}
+
+fn e4_csv(gamma: f64, x4: f64) -> String {
+    format!("e4-gamma{gamma}-x4_{x4}.csv")
+}
+
+/// The files [`run_all`] writes, in its order.
+pub fn file_names() -> Vec<String> {
+    let mut names: Vec<String> = E1_BETAS.iter().map(|&b| e1_csv(b)).collect();
+    names.extend(["e1.svg", "e1.png", "e2-epd.csv", "e2-pomet.csv", "e2.svg", "e2.png"].map(String::from));
+    names.extend(["e3-epd.csv", "e3-astolfi.csv", "e3.svg", "e3.png"].map(String::from));
+    names.extend(E4_RUNS.iter().map(|&(g, x4)| e4_csv(g, x4)));
+    names.extend(["e4.svg", "e4.png", "e4-grid.csv", "e4-grid.svg", "e4-grid.png", "report.md"].map(String::from));
+    names
+}
+
 /// Runs E1–E4 and writes the figures, one CSV per run, and `report.md` into
 /// `dir`. Everything is computed and rendered before the first file is written.
 pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
@@ -217,7 +235,7 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
     let e1 = e1().map_err(input)?;
     for o in &e1 {
         let b = o.setup.beta;
-        files.push((format!("e1-beta{b}.csv"), csv::render(&o.trajectory, b).into_bytes()));
+        files.push((e1_csv(b), csv::render(&o.trajectory, b).into_bytes()));
         let ok = o.summary.energy_error < 1e-6 && o.summary.x3 < 1e-6;
         let _ = writeln!(
             table,
@@ -363,7 +381,7 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
     for ((o, v), want) in e4.iter().zip(expected) {
         let x4 = o.setup.x0[3];
         let g = o.setup.gamma;
-        files.push((format!("e4-gamma{g}-x4_{x4}.csv"), csv::render(&o.trajectory, E4_BETA).into_bytes()));
+        files.push((e4_csv(g, x4), csv::render(&o.trajectory, E4_BETA).into_bytes()));
         let _ = writeln!(
             table,
             "| E4 | γ = {g}, β = 0.5, x(0) = (0.5, 1, 0.1, {x4}) | {} | {} | {} |",
@@ -467,6 +485,7 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
     }
     files.push(("report.md".into(), report.into_bytes()));
 
+    debug_assert_eq!(files.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>(), file_names());
     let refs: Vec<(&str, &[u8])> = files.iter().map(|(n, b)| (n.as_str(), b.as_slice())).collect();
     crate::simulate::write_all(dir, &refs)
 }
@@ -491,5 +510,19 @@ fn astolfi_outcome(o: &Outcome) -> String {
             fmt(o.summary.peak_state)
         ),
         None => format!("ran to T, peak \\|x\\| {}", fmt(o.summary.peak_state)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_file_names_checked_before_the_run_are_distinct() {
+        let names = super::file_names();
+        let mut unique = names.clone();
+        unique.sort();
+        unique.dedup();
+        assert_eq!(unique.len(), names.len(), "{names:?}");
+        assert!(names.contains(&"e1-beta0.5.csv".to_string()) && names.contains(&"e4-gamma50-x4_1.csv".to_string()));
+        assert_eq!(names.last().map(String::as_str), Some("report.md"));
     }
 }

@@ -185,9 +185,14 @@ fn input(message: String) -> Error {
     Error::Input(message)
 }
 
-fn out_dir(dir: &Path) -> Result<(), Error> {
-    crate::output::writable_dir("--out", dir)
+/// `--out DIR`: a writable directory in which each of `names` is absent or a
+/// regular file.
+fn out_dir<'a>(dir: &Path, names: impl IntoIterator<Item = &'a str>) -> Result<(), Error> {
+    crate::output::writable_files("--out", dir, names)
 }
+
+/// The files of a grid sweep.
+const GRID_FILES: [&str; 3] = ["sweep.csv", "sweep.svg", "sweep.png"];
 
 impl LoopArgs {
     fn setup(&self, t_end: f64) -> Result<Setup, Error> {
@@ -225,7 +230,7 @@ pub fn simulate(args: SimulateArgs) -> Result<ExitCode, Error> {
     setup.noise = args.noise.map(|amplitude| Noise { amplitude, dt: args.noise_dt, seed: args.seed });
     setup.validate().map_err(input)?;
     setup.law().map_err(input)?;
-    out_dir(&args.out)?;
+    out_dir(&args.out, crate::simulate::Outcome::FILES)?;
     let outcome = setup.run().map_err(input)?;
     let written = outcome.write(&args.out)?;
     println!("{}", outcome.title());
@@ -274,7 +279,7 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode, Error> {
                 return Err(input(format!("--resolution must be > 0, got {}", args.resolution)));
             }
             if let Some(dir) = &args.out {
-                out_dir(dir)?;
+                out_dir(dir, [GRID_FILES[0]])?;
             }
             let line =
                 crate::sweep::line::sweep(&setup, axis, args.from, args.to, args.scan, args.resolution, &horizon)
@@ -287,9 +292,9 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode, Error> {
                 for p in &points {
                     csv.push_str(&format!("{},{}\n", p.value, p.verdict.csv_fields()));
                 }
-                let path = dir.join("sweep.csv");
-                crate::output::write_atomic(&path, csv.as_bytes())?;
-                println!("wrote {}", path.display());
+                for path in crate::simulate::write_all(dir, &[(GRID_FILES[0], csv.as_bytes())])? {
+                    println!("wrote {}", path.display());
+                }
             }
             for p in &points {
                 println!("{name} = {}: {}", p.value, p.verdict.line());
@@ -340,7 +345,7 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode, Error> {
             let Some(dir) = &args.out else {
                 return Err(input("--out DIR is required with --grid (sweep.csv and the heat map go there)".into()));
             };
-            out_dir(dir)?;
+            out_dir(dir, GRID_FILES)?;
             let a = Range { axis, from: args.from, to: args.to, steps: args.steps };
             let b = Range { axis: b_axis, from: gf, to: gt, steps: args.grid_steps };
             let grid = crate::sweep::grid::sweep(&setup, a, b, &horizon, true).map_err(input)?;
@@ -352,13 +357,10 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode, Error> {
             );
             let figure =
                 grid.heat_map(&title).map_err(|reason| Error::Output { what: "--out", path: dir.clone(), reason })?;
+            let [csv, svg, png] = GRID_FILES;
             let written = crate::simulate::write_all(
                 dir,
-                &[
-                    ("sweep.csv", grid.csv().as_bytes()),
-                    ("sweep.svg", figure.svg.as_bytes()),
-                    ("sweep.png", &figure.png),
-                ],
+                &[(csv, grid.csv().as_bytes()), (svg, figure.svg.as_bytes()), (png, &figure.png)],
             )?;
             for (class, count) in grid.counts() {
                 println!("{}: {count} cell(s)", class.word());
@@ -373,7 +375,8 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode, Error> {
 
 /// `designer experiments --out DIR`.
 pub fn experiments(args: ExperimentsArgs) -> Result<ExitCode, Error> {
-    out_dir(&args.out)?;
+    let names = crate::experiments::file_names();
+    out_dir(&args.out, names.iter().map(String::as_str))?;
     let written = crate::experiments::run_all(&args.out, true)?;
     for path in written {
         println!("wrote {}", path.display());

@@ -383,3 +383,87 @@ fn seeded_simulation_is_bit_identical_across_runs() {
     assert_eq!(a, b, "the same seed gives the same bytes");
     assert_ne!(a, c, "another seed gives another trajectory: the noise is in the run");
 }
+
+fn mode(path: &Path) -> u32 {
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::metadata(path).unwrap().permissions().mode() & 0o7777
+}
+
+/// Issue 10, row 8, for the numeric subcommands: an output that exists and
+/// is not a regular file (a directory, a FIFO) is refused before the run and
+/// nothing is written (a FIFO stays a FIFO); a new file follows the umask.
+#[test]
+fn numeric_outputs_are_all_or_nothing_and_follow_the_umask() {
+    use std::os::unix::fs::FileTypeExt;
+    let simulate = |out: &str| -> Vec<String> {
+        ["simulate", "--order", "3", "--gamma", "5", "--beta", "0.5", "--x0", "3,2,2", "--t-end", "1", "--out", out]
+            .iter()
+            .map(|s| s.to_string())
+            .collect()
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    std::fs::create_dir(dir.path().join("trajectory.svg")).unwrap();
+    let fifo = dir.path().join("trajectory.png");
+    assert!(Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+    let grid = [
+        "sweep",
+        "--order",
+        "4",
+        "--x0",
+        "0.5,1,0.1,0.5",
+        "--vary",
+        "x4",
+        "--from",
+        "0.5",
+        "--to",
+        "2",
+        "--grid",
+        "gamma",
+        "--grid-from",
+        "1",
+        "--grid-to",
+        "2",
+        "--out",
+        out,
+    ];
+    std::fs::create_dir(dir.path().join("sweep.png")).unwrap();
+    let report = dir.path().join("report.md");
+    assert!(Command::new("mkfifo").arg(&report).status().unwrap().success());
+    let cases: Vec<(Vec<String>, &str)> = vec![
+        (simulate(out), "trajectory.svg: is a directory"),
+        (grid.iter().map(|s| s.to_string()).collect(), "sweep.png: is a directory"),
+        (vec!["experiments".into(), "--out".into(), out.into()], "report.md: is not a regular file (a FIFO)"),
+    ];
+    for (args, needle) in &cases {
+        let a: Vec<&str> = args.iter().map(String::as_str).collect();
+        let o = designer(&a);
+        let err = stderr(&o);
+        let before = ["report.md", "sweep.png", "trajectory.png", "trajectory.svg"];
+        assert_eq!(files(dir.path()), before, "{a:?}: nothing written: {err}");
+        assert_eq!(o.status.code(), Some(2), "{a:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{a:?}: {err:?}");
+        assert!(err.contains(needle), "{a:?}: expected {needle:?} in {err}");
+        assert!(stdout(&o).is_empty(), "{a:?}: refused before running");
+    }
+    std::fs::remove_dir(dir.path().join("trajectory.svg")).unwrap();
+    let o = designer(&simulate(out).iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(o.status.code(), Some(2), "the FIFO is refused too: {}", stderr(&o));
+    assert!(stderr(&o).contains("trajectory.png: is not a regular file (a FIFO)"), "{}", stderr(&o));
+    assert!(std::fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo(), "still a FIFO");
+    assert!(std::fs::symlink_metadata(&report).unwrap().file_type().is_fifo(), "still a FIFO");
+    assert_eq!(files(dir.path()), ["report.md", "sweep.png", "trajectory.png"], "nothing written");
+
+    let fresh = tempfile::tempdir().unwrap();
+    let o = Command::new("sh")
+        .arg("-c")
+        .arg("umask 027; exec \"$0\" \"$@\"")
+        .arg(env!("CARGO_BIN_EXE_designer"))
+        .args(simulate(fresh.path().to_str().unwrap()))
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    for name in ["trajectory.csv", "trajectory.svg", "trajectory.png"] {
+        assert_eq!(mode(&fresh.path().join(name)), 0o640, "{name}: 0666 & !umask");
+    }
+}

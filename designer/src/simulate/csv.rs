@@ -15,19 +15,24 @@ pub fn header(n: usize) -> String {
 
 /// The whole file.
 pub fn render(run: &Trajectory, beta: f64) -> String {
+    let mut out = Vec::new();
+    write(run, beta, &mut out).expect("writing to memory does not fail");
+    String::from_utf8(out).expect("the CSV is ASCII")
+}
+
+/// The whole file, row by row into `w` (so a long run is never held in
+/// memory as text).
+pub fn write(run: &Trajectory, beta: f64, w: &mut dyn std::io::Write) -> std::io::Result<()> {
     let n = run.samples.first().map_or(3, |s| s.x.len());
-    let mut out = header(n);
-    out.push('\n');
+    writeln!(w, "{}", header(n))?;
     for s in &run.samples {
-        let mut fields = vec![s.t.to_string()];
-        fields.extend(s.x.iter().map(f64::to_string));
-        fields.extend(s.u.iter().map(f64::to_string));
-        fields.push(partial_energy(&s.x).to_string());
-        fields.push(lyapunov(&s.x, beta).to_string());
-        out.push_str(&fields.join(","));
-        out.push('\n');
+        write!(w, "{}", s.t)?;
+        for v in s.x.iter().chain(&s.u).copied().chain([partial_energy(&s.x), lyapunov(&s.x, beta)]) {
+            write!(w, ",{v}")?;
+        }
+        writeln!(w)?;
     }
-    out
+    Ok(())
 }
 
 #[cfg(test)]

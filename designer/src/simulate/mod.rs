@@ -201,30 +201,29 @@ impl Outcome {
         format!("{} — n = {}, {params}x(0) = {}{noise}", self.law, s.order(), summary::vector_short(&s.x0))
     }
 
+    /// The files [`Outcome::write`] writes.
+    pub const FILES: [&'static str; 3] = ["trajectory.csv", "trajectory.svg", "trajectory.png"];
+
     /// Writes `trajectory.csv`, `trajectory.svg` and `trajectory.png` into `dir`
-    /// (each atomically; everything is rendered before the first write).
+    /// (all or none; the figure is rendered before the first write, the CSV
+    /// streamed into its temporary file).
     pub fn write(&self, dir: &Path) -> Result<Vec<PathBuf>, Error> {
-        let csv = csv::render(&self.trajectory, self.setup.beta);
         let figure = plot::render(&self.title(), &plot::standard_panels(&self.trajectory, self.setup.beta))
             .map_err(|reason| Error::Output { what: "--out", path: dir.to_path_buf(), reason })?;
-        write_all(
-            dir,
-            &[
-                ("trajectory.csv", csv.as_bytes()),
-                ("trajectory.svg", figure.svg.as_bytes()),
-                ("trajectory.png", &figure.png),
-            ],
-        )
+        let [csv_name, svg_name, png_name] = Self::FILES;
+        let mut batch = crate::output::Batch::new();
+        batch.add_stream("--out", dir.join(csv_name), |w| csv::write(&self.trajectory, self.setup.beta, w));
+        batch.add("--out", dir.join(svg_name), figure.svg);
+        batch.add("--out", dir.join(png_name), figure.png);
+        batch.commit()
     }
 }
 
-/// Writes each `(name, bytes)` into `dir` atomically, in order.
+/// Writes each `(name, bytes)` into `dir`, all or none ([`crate::output::Batch`]).
 pub fn write_all(dir: &Path, files: &[(&str, &[u8])]) -> Result<Vec<PathBuf>, Error> {
-    let mut written = Vec::new();
+    let mut batch = crate::output::Batch::new();
     for (name, bytes) in files {
-        let path = dir.join(name);
-        crate::output::write_atomic(&path, bytes)?;
-        written.push(path);
+        batch.add("--out", dir.join(name), *bytes);
     }
-    Ok(written)
+    batch.commit()
 }
