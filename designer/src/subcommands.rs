@@ -228,7 +228,7 @@ pub fn simulate(args: SimulateArgs) -> Result<ExitCode, Error> {
     setup.band = args.band;
     setup.step = args.step;
     setup.noise = args.noise.map(|amplitude| Noise { amplitude, dt: args.noise_dt, seed: args.seed });
-    setup.validate().map_err(input)?;
+    setup.validate_run().map_err(input)?;
     setup.law().map_err(input)?;
     out_dir(&args.out, crate::simulate::Outcome::FILES)?;
     let outcome = setup.run().map_err(input)?;
@@ -336,12 +336,7 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode, Error> {
                     return Err(input(format!("{flag} must be a finite number, got {v}")));
                 }
             }
-            if args.steps < 2 || args.grid_steps < 2 || args.steps * args.grid_steps > 1_000_000 {
-                return Err(input(format!(
-                    "--steps and --grid-steps must each be >= 2 with at most 1000000 cells, got {} x {}",
-                    args.steps, args.grid_steps
-                )));
-            }
+            crate::sweep::grid::check_size(args.steps, args.grid_steps).map_err(input)?;
             let Some(dir) = &args.out else {
                 return Err(input("--out DIR is required with --grid (sweep.csv and the heat map go there)".into()));
             };

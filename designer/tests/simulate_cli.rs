@@ -384,6 +384,97 @@ fn seeded_simulation_is_bit_identical_across_runs() {
     assert_ne!(a, c, "another seed gives another trajectory: the noise is in the run");
 }
 
+/// Issue 10, row 7: a count derived from the flags (rows, RK4 steps, scan
+/// points, bisection steps, grid cells, class checks) beyond its limit is
+/// refused in one line naming the flag and the limit, exit 2, before any
+/// integration — never an abort, a panic or a run without end.
+#[test]
+fn extreme_numbers_are_refused_with_the_limit_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    let simulate = |extra: &[&str]| -> Vec<String> {
+        let mut v: Vec<String> =
+            ["simulate", "--order", "3", "--x0", "3,2,2", "--out", out].iter().map(|s| s.to_string()).collect();
+        if !extra.contains(&"--t-end") {
+            v.extend(["--t-end".to_string(), "1".to_string()]);
+        }
+        v.extend(extra.iter().map(|s| s.to_string()));
+        v
+    };
+    let sweep = |extra: &[&str]| -> Vec<String> {
+        let mut v: Vec<String> =
+            ["sweep", "--order", "4", "--x0", "0.5,1,0.1,0.5", "--vary", "x4"].iter().map(|s| s.to_string()).collect();
+        for flag in ["--from", "--to"] {
+            if !extra.contains(&flag) {
+                v.extend([flag.to_string(), if flag == "--from" { "0.5" } else { "2" }.to_string()]);
+            }
+        }
+        v.extend(extra.iter().map(|s| s.to_string()));
+        v
+    };
+    let x0_200 = vec!["0.1"; 200].join(",");
+    let cases: Vec<(Vec<String>, &str)> = vec![
+        (
+            simulate(&["--t-end", "1e9"]),
+            "--t-end 1000000000 with --dt-out 0.01 gives 100000000001 rows of trajectory.csv; at most 10000000",
+        ),
+        (simulate(&["--dt-out", "1e-9"]), "--dt-out 1e-9 gives 1000000001 rows of trajectory.csv; at most 10000000"),
+        (simulate(&["--t-end", "1e300"]), "--t-end 1e300 with --dt-out 0.01 gives 1.00e302 rows of trajectory.csv"),
+        (
+            vec!["simulate", "--order", "200", "--x0", &x0_200, "--t-end", "1e4", "--out", out]
+                .into_iter()
+                .map(String::from)
+                .collect(),
+            "gives 1000001 rows of 205 numbers in trajectory.csv; at most 100000000 numbers",
+        ),
+        (simulate(&["--noise", "0.1", "--step", "1e-300"]), "RK4 steps per hold interval; at most 100000"),
+        (simulate(&["--noise", "0.1", "--t-end", "1e9"]), "--t-end 1000000000 with --step 0.001 is"),
+        (simulate(&["--noise", "0.1", "--t-end", "1e9"]), "RK4 steps; at most 100000000"),
+        (simulate(&["--noise", "1e308"]), "--noise must be at most"),
+        (sweep(&["--scan", "100000000000"]), "--scan must be in 2..=100000, got 100000000000"),
+        (sweep(&["--scan", "1"]), "--scan must be in 2..=100000, got 1"),
+        (
+            // Ran without end before: the bracket stops shrinking at one unit in the last place.
+            sweep(&["--gamma", "0.5", "--beta", "0.5", "--resolution", "1e-20", "--t-end", "5"]),
+            "--resolution must be at least 1.7763568394002505e-15 on [0.5, 2]",
+        ),
+        (sweep(&["--t-end", "1e9"]), "--t-end 1000000000 (× 16, the longest escalated horizon) with --check-every"),
+        (sweep(&["--check-every", "1e-9"]), "class checks per run; at most 10000000"),
+        (sweep(&["--from", "-1e308", "--to", "1e308"]), "the interval must be finite"),
+        (
+            sweep(&[
+                "--grid",
+                "gamma",
+                "--grid-from",
+                "1",
+                "--grid-to",
+                "2",
+                "--steps",
+                "4294967296",
+                "--grid-steps",
+                "4294967296",
+                "--out",
+                out,
+            ]),
+            "at most 1000000 cells, got 4294967296 x 4294967296",
+        ),
+        (
+            sweep(&["--grid", "gamma", "--grid-from", "1", "--grid-to", "2", "--t-end", "1e9", "--out", out]),
+            "--t-end 1000000000 with --check-every 0.5 is 2000000000 class checks per run",
+        ),
+    ];
+    for (args, needle) in &cases {
+        let a: Vec<&str> = args.iter().map(String::as_str).collect();
+        let o = designer(&a);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{a:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{a:?}: one line, got {err:?}");
+        assert!(err.starts_with("error: ") && err.contains(needle), "{a:?}: expected {needle:?} in {err}");
+        assert!(stdout(&o).is_empty(), "{a:?}: refused before running: {}", stdout(&o));
+    }
+    assert!(files(dir.path()).is_empty(), "nothing was written");
+}
+
 fn mode(path: &Path) -> u32 {
     use std::os::unix::fs::PermissionsExt;
     std::fs::metadata(path).unwrap().permissions().mode() & 0o7777

@@ -161,40 +161,112 @@ pub fn integrate_until(
     bound: f64,
     done: &dyn Fn(f64, &[f64]) -> bool,
 ) -> Trajectory {
+    run(law, x0, t_end, method, bound, done, Rows::All)
+}
+
+/// As [`integrate_until`], but only the first and the last row are kept
+/// ([`Trajectory::samples`] has at most two), so memory does not grow with
+/// the number of output rows (the sweeps, which classify the final state).
+pub fn integrate_until_final(
+    law: &Law,
+    x0: &[f64],
+    t_end: f64,
+    method: &Method,
+    bound: f64,
+    done: &dyn Fn(f64, &[f64]) -> bool,
+) -> Trajectory {
+    run(law, x0, t_end, method, bound, done, Rows::FirstAndLast)
+}
+
+/// Which output rows a run keeps.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Rows {
+    All,
+    FirstAndLast,
+}
+
+impl Rows {
+    fn push(self, samples: &mut Vec<Sample>, sample: Sample) {
+        if self == Rows::FirstAndLast && samples.len() == 2 {
+            samples[1] = sample;
+        } else {
+            samples.push(sample);
+        }
+    }
+}
+
+/// The segments of a run, computed one at a time (no list proportional to
+/// their number is ever allocated), and the measurement offset of each.
+struct Segments {
+    count: usize,
+    t_end: f64,
+    /// With noise: the hold intervals, one sample each, drawn in order.
+    /// Without: `[t_end·i/count, t_end·(i+1)/count]`, no offset.
+    noise: Option<(Noise, super::noise::Samples)>,
+}
+
+impl Segments {
+    fn new(method: &Method, n: usize, t_end: f64) -> Segments {
+        match method {
+            Method::Adaptive { dt_out, .. } => {
+                Segments { count: super::limits::intervals(t_end, *dt_out) as usize, t_end, noise: None }
+            }
+            Method::Held { noise, .. } => {
+                Segments { count: noise.count(t_end), t_end, noise: Some((*noise, noise.stream(n))) }
+            }
+        }
+    }
+
+    fn get(&self, i: usize) -> (f64, f64) {
+        match &self.noise {
+            None => {
+                let time = |i: usize| self.t_end * (i as f64 / self.count as f64);
+                (time(i), time(i + 1))
+            }
+            Some((noise, _)) => noise.interval(i, self.count, self.t_end),
+        }
+    }
+
+    /// The offset of the next segment (zeros without noise).
+    fn next_offset(&mut self, n: usize) -> Vec<f64> {
+        match &mut self.noise {
+            None => vec![0.0; n],
+            Some((_, samples)) => samples.next_sample(),
+        }
+    }
+}
+
+fn run(
+    law: &Law,
+    x0: &[f64],
+    t_end: f64,
+    method: &Method,
+    bound: f64,
+    done: &dyn Fn(f64, &[f64]) -> bool,
+    rows: Rows,
+) -> Trajectory {
     let n = x0.len();
-    let (segments, offsets, every) = match method {
-        Method::Adaptive { dt_out, .. } => {
-            let count = ((t_end / dt_out) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
-            let times: Vec<f64> = (0..=count).map(|i| t_end * (i as f64 / count as f64)).collect();
-            let segments: Vec<(f64, f64)> = times.windows(2).map(|w| (w[0], w[1])).collect();
-            let zeros = vec![vec![0.0; n]; segments.len()];
-            (segments, zeros, 1)
-        }
-        Method::Held { noise, every, .. } => {
-            let segments = noise.intervals(t_end);
-            let samples = noise.samples(n, segments.len());
-            (segments, samples, (*every).max(1))
-        }
+    let mut segments = Segments::new(method, n, t_end);
+    let count = segments.count;
+    let every = match method {
+        Method::Adaptive { .. } => 1,
+        Method::Held { every, .. } => (*every).max(1),
     };
-    let applied = |i: usize, t: f64, x: &[f64]| {
-        let offset = &offsets[i.min(offsets.len() - 1)];
+    let applied = |offset: &[f64], t: f64, x: &[f64]| {
         let measured: Vec<f64> = x.iter().zip(offset).map(|(a, b)| a + b).collect();
         law.control(t, &measured)
     };
+    // The offset of the segment being integrated; at its end, the next one's.
+    let mut offset = segments.next_offset(n);
     let mut y = DVector::from_iterator(n + 1, x0.iter().copied().chain(std::iter::once(0.0)));
-    let mut samples = vec![Sample { t: 0.0, x: x0.to_vec(), u: applied(0, 0.0, x0) }];
+    let mut samples = vec![Sample { t: 0.0, x: x0.to_vec(), u: applied(&offset, 0.0, x0) }];
     let mut steps = 0;
     let mut h: f64 = 0.0;
-    for (i, &(a, b)) in segments.iter().enumerate() {
+    for i in 0..count {
+        let (a, b) = segments.get(i);
         let broke = RefCell::new(None);
-        let system = Segment {
-            law,
-            n,
-            offset: &offsets[i],
-            bound,
-            measured: RefCell::new(Vec::with_capacity(n)),
-            broke: &broke,
-        };
+        let system =
+            Segment { law, n, offset: &offset, bound, measured: RefCell::new(Vec::with_capacity(n)), broke: &broke };
         let (outcome, times, states) = match method {
             Method::Adaptive { tolerances, .. } => {
                 let h_max = b - a;
@@ -260,17 +332,20 @@ pub fn integrate_until(
                 .unwrap_or((y.clone(), a));
             let x: Vec<f64> = good.0.as_slice()[..n].to_vec();
             if good.1 > samples.last().map_or(-1.0, |s| s.t) {
-                samples.push(Sample { t: good.1, x: x.clone(), u: applied(i, good.1, &x) });
+                rows.push(&mut samples, Sample { t: good.1, x: x.clone(), u: applied(&offset, good.1, &x) });
             }
             return Trajectory { samples, effort: good.0[n], steps, stop: Some(Stop { t: good.1, x, reason }) };
         }
         y = last;
-        let at_end = i + 1 == segments.len();
+        let at_end = i + 1 == count;
+        if !at_end {
+            offset = segments.next_offset(n);
+        }
         if at_end || (i + 1) % every == 0 {
             let x: Vec<f64> = y.as_slice()[..n].to_vec();
             let t = if at_end { t_end } else { b };
             let finished = done(t, &x);
-            samples.push(Sample { t, u: applied(i + 1, t, &x), x });
+            rows.push(&mut samples, Sample { t, u: applied(&offset, t, &x), x });
             if finished {
                 break;
             }
@@ -330,6 +405,18 @@ mod tests {
         let t: Vec<f64> = a.samples.iter().map(|s| s.t).collect();
         assert_eq!(t.len(), 12);
         assert!((t[1] - 0.1).abs() < 1e-12 && *t.last().unwrap() == 1.005);
+    }
+
+    #[test]
+    fn keeping_only_the_final_row_integrates_the_same_run() {
+        let law = Law::new(Kind::Epd, 4, 0.5, 0.5, Implementation::Auto).unwrap();
+        let method = Method::Adaptive { tolerances: Tolerances::default(), dt_out: 0.5 };
+        let done = |_: f64, x: &[f64]| x[1].abs() < 1e-3;
+        let all = integrate_until(&law, &[0.5, 1.0, 0.1, 2.0], 50.0, &method, 1e6, &done);
+        let last = integrate_until_final(&law, &[0.5, 1.0, 0.1, 2.0], 50.0, &method, 1e6, &done);
+        assert!(all.samples.len() > 2);
+        assert_eq!(last.samples, [all.samples[0].clone(), all.samples.last().unwrap().clone()]);
+        assert_eq!((last.effort, last.steps), (all.effort, all.steps));
     }
 
     #[test]

@@ -8,6 +8,7 @@
 pub mod controller;
 pub mod csv;
 pub mod integrate;
+pub mod limits;
 pub mod noise;
 pub mod plot;
 pub mod summary;
@@ -130,6 +131,35 @@ impl Setup {
             if self.step <= 0.0 || self.step > noise.dt {
                 return Err(format!("--step must be in (0, --noise-dt = {}], got {}", noise.dt, self.step));
             }
+            if !(2.0 * noise.amplitude).is_finite() {
+                return Err(format!(
+                    "--noise must be at most {:e} (half the largest f64), got {}",
+                    f64::MAX / 2.0,
+                    noise.amplitude
+                ));
+            }
+            let per_hold = limits::intervals(noise.dt, self.step);
+            if per_hold > limits::MAX_RK4_STEPS_PER_HOLD {
+                return Err(format!(
+                    "--noise-dt {} with --step {} is {} RK4 steps per hold interval; at most {} are allowed \
+                     (raise --step)",
+                    limits::value(noise.dt),
+                    limits::value(self.step),
+                    limits::show(per_hold),
+                    limits::show(limits::MAX_RK4_STEPS_PER_HOLD)
+                ));
+            }
+            let total = limits::intervals(self.t_end, noise.dt) * per_hold;
+            if total > limits::MAX_RK4_STEPS {
+                return Err(format!(
+                    "--t-end {} with --step {} is {} RK4 steps; at most {} are allowed (shorten --t-end or raise \
+                     --step)",
+                    limits::value(self.t_end),
+                    limits::value(self.step),
+                    limits::show(total),
+                    limits::show(limits::MAX_RK4_STEPS)
+                ));
+            }
         }
         if !self.kind.supports(n) {
             return Err(format!(
@@ -144,6 +174,48 @@ impl Setup {
             return Err(format!("--band must be in (0, 1), got {}", self.band));
         }
         Ok(())
+    }
+
+    /// [`Setup::validate`], and the bounds on the stored trajectory: at most
+    /// [`limits::MAX_ROWS`] rows and [`limits::MAX_VALUES`] numbers in
+    /// `trajectory.csv`. [`Setup::run`] checks this before integrating.
+    pub fn validate_run(&self) -> Result<(), String> {
+        self.validate()?;
+        let rows = self.rows();
+        if rows > limits::MAX_ROWS {
+            return Err(format!(
+                "--t-end {} with --dt-out {} gives {} rows of trajectory.csv; at most {} are allowed (raise --dt-out \
+                 or shorten --t-end)",
+                limits::value(self.t_end),
+                limits::value(self.dt_out),
+                limits::show(rows),
+                limits::show(limits::MAX_ROWS)
+            ));
+        }
+        let columns = (self.order() + 5) as f64;
+        if rows * columns > limits::MAX_VALUES {
+            return Err(format!(
+                "--t-end {} with --dt-out {} gives {} rows of {columns} numbers in trajectory.csv; at most {} numbers \
+                 are allowed (raise --dt-out or shorten --t-end)",
+                limits::value(self.t_end),
+                limits::value(self.dt_out),
+                limits::show(rows),
+                limits::show(limits::MAX_VALUES)
+            ));
+        }
+        Ok(())
+    }
+
+    /// An upper bound on the number of output rows of [`Setup::run`] (`f64`, so
+    /// it cannot overflow).
+    pub fn rows(&self) -> f64 {
+        match self.noise {
+            None => limits::intervals(self.t_end, self.dt_out) + 1.0,
+            Some(noise) => {
+                let every = (self.dt_out / noise.dt).round().max(1.0);
+                (limits::intervals(self.t_end, noise.dt) / every).floor() + 2.0
+            }
+        }
     }
 
     /// The law of this setup.
@@ -169,7 +241,7 @@ impl Setup {
 
     /// Validates, integrates and measures.
     pub fn run(&self) -> Result<Outcome, String> {
-        self.validate()?;
+        self.validate_run()?;
         let law = self.law()?;
         let trajectory = integrate::integrate(&law, &self.x0, self.t_end, &self.method(), self.blow_up);
         // The baselines regulate to the origin; so does EPD with β = 0.

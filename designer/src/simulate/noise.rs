@@ -18,20 +18,49 @@ pub struct Noise {
 }
 
 impl Noise {
+    /// The number of hold intervals covering `[0, t_end]`: `ceil(t_end/dt)`, at least 1.
+    pub fn count(&self, t_end: f64) -> usize {
+        super::limits::intervals(t_end, self.dt) as usize
+    }
+
+    /// Hold interval `k` of the `count` covering `[0, t_end]`:
+    /// `[k·dt, min((k+1)·dt, t_end)]`.
+    pub fn interval(&self, k: usize, count: usize, t_end: f64) -> (f64, f64) {
+        (k as f64 * self.dt, if k + 1 == count { t_end } else { (k + 1) as f64 * self.dt })
+    }
+
     /// The hold intervals covering `[0, t_end]`: `[k·dt, min((k+1)·dt, t_end)]`.
     /// The last one is shorter when `t_end` is not a multiple of `dt`.
     pub fn intervals(&self, t_end: f64) -> Vec<(f64, f64)> {
-        let count = ((t_end / self.dt) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
-        (0..count)
-            .map(|k| (k as f64 * self.dt, if k + 1 == count { t_end } else { (k + 1) as f64 * self.dt }))
-            .collect()
+        let count = self.count(t_end);
+        (0..count).map(|k| self.interval(k, count, t_end)).collect()
     }
 
     /// One sample of dimension `n` per interval, in order.
     pub fn samples(&self, n: usize, intervals: usize) -> Vec<Vec<f64>> {
-        let mut rng = StdRng::seed_from_u64(self.seed);
+        let mut stream = self.stream(n);
+        (0..intervals).map(|_| stream.next_sample()).collect()
+    }
+
+    /// The samples of [`Noise::samples`] one at a time, without storing them.
+    pub fn stream(&self, n: usize) -> Samples {
+        Samples { rng: StdRng::seed_from_u64(self.seed), n, amplitude: self.amplitude }
+    }
+}
+
+/// The noise samples of one run, drawn in order ([`Noise::stream`]).
+#[derive(Clone, Debug)]
+pub struct Samples {
+    rng: StdRng,
+    n: usize,
+    amplitude: f64,
+}
+
+impl Samples {
+    /// The next sample: `n` values uniform in `[−A, A]`.
+    pub fn next_sample(&mut self) -> Vec<f64> {
         let a = self.amplitude;
-        (0..intervals).map(|_| (0..n).map(|_| rng.random_range(-a..=a)).collect()).collect()
+        (0..self.n).map(|_| self.rng.random_range(-a..=a)).collect()
     }
 }
 
@@ -61,5 +90,7 @@ mod tests {
         let max = a.iter().flatten().cloned().fold(f64::MIN, f64::max);
         let min = a.iter().flatten().cloned().fold(f64::MAX, f64::min);
         assert!(max > 0.09 && min < -0.09, "spread over the interval: [{min}, {max}]");
+        let mut stream = noise.stream(3);
+        assert_eq!((0..500).map(|_| stream.next_sample()).collect::<Vec<_>>(), a, "the stream draws the same samples");
     }
 }

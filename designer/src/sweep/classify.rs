@@ -23,7 +23,7 @@
 //!   (`∫x2² < ∞`) and `Hs ≠ 0`: not at the target (see [`not_reaching_target`]).
 //! - **undecided**: neither by the horizon.
 
-use crate::simulate::integrate::{Method, integrate_until};
+use crate::simulate::integrate::{Method, integrate_until_final};
 use crate::simulate::summary::{lyapunov, partial_energy};
 use crate::simulate::{Kind, Setup};
 
@@ -163,9 +163,10 @@ pub fn classify(setup: &Setup, criteria: &Criteria, check_every: f64) -> Result<
     }
     setup.validate()?;
     let law = setup.law()?;
+    crate::sweep::Horizon { criteria: *criteria, check_every }.check_count(setup.t_end, 1.0)?;
     let method = Method::Adaptive { tolerances: setup.tolerances, dt_out: check_every.min(setup.t_end) };
     let (gamma, beta) = (setup.gamma, setup.beta);
-    let run = integrate_until(&law, &setup.x0, setup.t_end, &method, setup.blow_up, &|_, x| {
+    let run = integrate_until_final(&law, &setup.x0, setup.t_end, &method, setup.blow_up, &|_, x| {
         decide(x, gamma, beta, criteria).is_some()
     });
     let last = run.samples.last().expect("a run has its initial row");

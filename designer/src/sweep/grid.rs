@@ -8,8 +8,8 @@ use rayon::prelude::*;
 
 use super::classify::{Class, Verdict, classify};
 use super::{Axis, Horizon};
-use crate::simulate::Setup;
 use crate::simulate::plot::{DrawResult, Drawing};
+use crate::simulate::{Setup, limits};
 
 /// One grid axis.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -43,8 +43,33 @@ pub struct Grid {
     pub cells: Vec<Vec<Verdict>>,
 }
 
-/// Classifies every cell of `a × b` around `setup`, in parallel.
+/// Checks the size of a grid: each axis at least 2 values, at most
+/// [`limits::MAX_CELLS`] cells (computed without overflow).
+pub fn check_size(steps: usize, grid_steps: usize) -> Result<(), String> {
+    let cells = steps.saturating_mul(grid_steps);
+    if steps < 2 || grid_steps < 2 || cells > limits::MAX_CELLS {
+        return Err(format!(
+            "--steps and --grid-steps must each be >= 2 with at most {} cells, got {steps} x {grid_steps}",
+            limits::MAX_CELLS
+        ));
+    }
+    Ok(())
+}
+
+/// Classifies every cell of `a × b` around `setup`, in parallel. The size
+/// ([`check_size`]), the intervals (finite) and the horizon
+/// ([`Horizon::check_count`]) are checked first.
 pub fn sweep(setup: &Setup, a: Range, b: Range, horizon: &Horizon, progress: bool) -> Result<Grid, String> {
+    check_size(a.steps, b.steps)?;
+    for (from_flag, to_flag, r) in [("--from", "--to", &a), ("--grid-from", "--grid-to", &b)] {
+        if !(r.from.is_finite() && r.to.is_finite() && (r.to - r.from).is_finite()) {
+            return Err(format!(
+                "{from_flag} {} and {to_flag} {}: the interval must be finite (its width at most the largest f64)",
+                r.from, r.to
+            ));
+        }
+    }
+    horizon.check_count(setup.t_end, 1.0)?;
     let (av, bv) = (a.values(), b.values());
     for (&x, &y) in [(av[0], bv[0]), (av[av.len() - 1], bv[bv.len() - 1])].iter().map(|(x, y)| (x, y)) {
         b.axis.apply(&a.axis.apply(setup, x), y).validate()?;
@@ -147,5 +172,17 @@ impl Drawing for Grid {
             .position(SeriesLabelPosition::UpperRight)
             .draw()?;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_grid_size_is_checked_without_overflow() {
+        assert!(super::check_size(12, 12).is_ok());
+        assert!(super::check_size(1000, 1000).is_ok());
+        assert!(super::check_size(1000, 1001).is_err());
+        assert!(super::check_size(1 << 33, 1 << 33).unwrap_err().contains("at most 1000000 cells"));
+        assert!(super::check_size(1, 12).is_err());
     }
 }

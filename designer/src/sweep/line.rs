@@ -10,7 +10,7 @@ use rayon::prelude::*;
 
 use super::classify::{Class, Verdict, classify};
 use super::{Axis, Horizon};
-use crate::simulate::Setup;
+use crate::simulate::{Setup, limits};
 
 /// One classified point.
 #[derive(Clone, Debug, PartialEq)]
@@ -56,8 +56,33 @@ fn run(setup: &Setup, axis: Axis, v: f64, horizon: &Horizon) -> Result<Point, St
     Ok(Point { value: v, verdict })
 }
 
+/// Checks the counts a line sweep derives from its arguments (see
+/// [`crate::simulate::limits`]): `2 ≤ scan ≤ MAX_SCAN`, a finite interval, a
+/// resolution no finer than [`limits::finest_resolution`], and at most
+/// [`limits::MAX_ROWS`] class checks per run at the longest escalated horizon.
+pub fn check(setup: &Setup, from: f64, to: f64, scan: usize, resolution: f64, horizon: &Horizon) -> Result<(), String> {
+    if !(2..=limits::MAX_SCAN).contains(&scan) {
+        return Err(format!("--scan must be in 2..={}, got {scan}", limits::MAX_SCAN));
+    }
+    if !(from.is_finite() && to.is_finite() && (to - from).is_finite()) {
+        return Err(format!(
+            "--from {from} and --to {to}: the interval must be finite (its width at most the largest f64)"
+        ));
+    }
+    let finest = limits::finest_resolution(from, to);
+    if !(resolution >= finest && resolution.is_finite()) {
+        return Err(format!(
+            "--resolution must be at least {finest:e} on [{from}, {to}] (4 units in the last place of f64 there; \
+             a finer bracket cannot be bisected), got {}",
+            limits::value(resolution)
+        ));
+    }
+    horizon.check_count(setup.t_end, ESCALATION[ESCALATION.len() - 1])
+}
+
 /// Sweeps `axis` over `[from, to]`: `scan` points in parallel, then bisection
-/// to `resolution`.
+/// to `resolution` (at most [`limits::MAX_BISECTION_STEPS`] steps per edge).
+/// The arguments are checked first ([`check`]).
 pub fn sweep(
     setup: &Setup,
     axis: Axis,
@@ -67,7 +92,7 @@ pub fn sweep(
     resolution: f64,
     horizon: &Horizon,
 ) -> Result<Line, String> {
-    let scan = scan.max(2);
+    check(setup, from, to, scan, resolution, horizon)?;
     let values: Vec<f64> = (0..scan).map(|i| from + (to - from) * (i as f64 / (scan - 1) as f64)).collect();
     // Validate once up front so a bad value is one error, not one per point.
     axis.apply(setup, from).validate()?;
@@ -86,8 +111,12 @@ pub fn sweep(
     let bisect =
         |mut lo: f64, mut hi: f64, class: Class, points: &mut Vec<Point>| -> Result<(f64, f64, Class), String> {
             let mut beyond = points.iter().find(|p| p.value == hi).map_or(Class::Undecided, |p| p.verdict.class);
-            while (hi - lo).abs() > resolution {
-                let mid = 0.5 * (lo + hi);
+            for _ in 0..limits::MAX_BISECTION_STEPS {
+                if (hi - lo).abs() <= resolution {
+                    break;
+                }
+                // Halves first: the same value as (lo + hi)/2, without overflow.
+                let mid = 0.5 * lo + 0.5 * hi;
                 let p = run(setup, axis, mid, horizon)?;
                 let c = p.verdict.class;
                 points.push(p);
@@ -118,4 +147,25 @@ pub fn sweep(
     };
     let (a, b) = (a_edge, b_edge);
     Ok(Line { points, bracket: Some(((a, ca), (b, cb))), incomplete })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn counts_beyond_the_limits_are_refused() {
+        let setup = Setup::epd(0.5, 0.5, &[0.5, 1.0, 0.1, 0.5], 400.0);
+        let h = Horizon::default();
+        assert!(check(&setup, 0.5, 2.0, 9, 1e-4, &h).is_ok());
+        assert!(check(&setup, 0.5, 2.0, limits::MAX_SCAN, 1e-4, &h).is_ok());
+        assert!(check(&setup, 0.5, 2.0, limits::MAX_SCAN + 1, 1e-4, &h).unwrap_err().contains("--scan"));
+        assert!(check(&setup, 0.5, 2.0, 1, 1e-4, &h).unwrap_err().contains("--scan"));
+        let finest = limits::finest_resolution(0.5, 2.0);
+        assert!(check(&setup, 0.5, 2.0, 9, finest, &h).is_ok());
+        assert!(check(&setup, 0.5, 2.0, 9, finest * 0.99, &h).unwrap_err().contains("--resolution must be at least"));
+        assert!(check(&setup, -1e308, 1e308, 9, 1e300, &h).unwrap_err().contains("must be finite"));
+        let long = Setup { t_end: 1e6, ..setup };
+        assert!(check(&long, 0.5, 2.0, 9, 1e-4, &h).unwrap_err().contains("class checks per run"));
+    }
 }

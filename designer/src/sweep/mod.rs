@@ -10,7 +10,7 @@ pub mod line;
 
 pub use classify::{Class, Criteria, Verdict};
 
-use crate::simulate::Setup;
+use crate::simulate::{Setup, limits};
 
 /// A parameter a sweep varies: one initial coordinate, `γ` or `β`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -73,6 +73,28 @@ pub struct Horizon {
     pub criteria: Criteria,
     /// Interval between the checks of the class.
     pub check_every: f64,
+}
+
+impl Horizon {
+    /// Refuses runs of horizon `t_end × factor` (`factor`: the longest
+    /// escalation of a line sweep, 1 otherwise) with more than
+    /// [`limits::MAX_ROWS`] class checks each.
+    pub fn check_count(&self, t_end: f64, factor: f64) -> Result<(), String> {
+        let checks = limits::intervals(t_end * factor, self.check_every.min(t_end * factor));
+        if checks > limits::MAX_ROWS {
+            let escalated =
+                if factor == 1.0 { String::new() } else { format!(" (× {factor}, the longest escalated horizon)") };
+            return Err(format!(
+                "--t-end {}{escalated} with --check-every {} is {} class checks per run; at most {} are allowed \
+                 (raise --check-every or shorten --t-end)",
+                limits::value(t_end),
+                limits::value(self.check_every),
+                limits::show(checks),
+                limits::show(limits::MAX_ROWS)
+            ));
+        }
+        Ok(())
+    }
 }
 
 impl Default for Horizon {
