@@ -57,7 +57,13 @@ pub fn intervals(t_end: f64, dt: f64) -> f64 {
 /// A count for a message: in full below 10^15, else in `e` notation with
 /// three digits.
 pub fn show(v: f64) -> String {
-    if v.abs() < 1e15 && v.fract() == 0.0 { format!("{v:.0}") } else { format!("{v:.2e}") }
+    if !v.is_finite() {
+        format!("more than {:.2e}", f64::MAX)
+    } else if v.abs() < 1e15 && v.fract() == 0.0 {
+        format!("{v:.0}")
+    } else {
+        format!("{v:.2e}")
+    }
 }
 
 /// A flag's value for a message: as given for ordinary magnitudes, else in
@@ -92,6 +98,7 @@ mod tests {
         assert_eq!(intervals(1e300, 1e-300), f64::INFINITY);
         assert_eq!(show(1e11), "100000000000");
         assert_eq!(show(1e302), "1.00e302");
+        assert_eq!(show(f64::INFINITY), "more than 1.80e308");
         assert_eq!(value(1e-9), "1e-9");
         assert_eq!(value(0.01), "0.01");
         assert_eq!(value(1e300), "1e300");

@@ -65,7 +65,8 @@ pub fn sweep(setup: &Setup, a: Range, b: Range, horizon: &Horizon, progress: boo
         if !(r.from.is_finite() && r.to.is_finite() && (r.to - r.from).is_finite()) {
             return Err(format!(
                 "{from_flag} {} and {to_flag} {}: the interval must be finite (its width at most the largest f64)",
-                r.from, r.to
+                limits::value(r.from),
+                limits::value(r.to)
             ));
         }
     }

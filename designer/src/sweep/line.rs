@@ -66,14 +66,18 @@ pub fn check(setup: &Setup, from: f64, to: f64, scan: usize, resolution: f64, ho
     }
     if !(from.is_finite() && to.is_finite() && (to - from).is_finite()) {
         return Err(format!(
-            "--from {from} and --to {to}: the interval must be finite (its width at most the largest f64)"
+            "--from {} and --to {}: the interval must be finite (its width at most the largest f64)",
+            limits::value(from),
+            limits::value(to)
         ));
     }
     let finest = limits::finest_resolution(from, to);
     if !(resolution >= finest && resolution.is_finite()) {
         return Err(format!(
-            "--resolution must be at least {finest:e} on [{from}, {to}] (4 units in the last place of f64 there; \
+            "--resolution must be at least {finest:e} on [{}, {}] (4 units in the last place of f64 there; \
              a finer bracket cannot be bisected), got {}",
+            limits::value(from),
+            limits::value(to),
             limits::value(resolution)
         ));
     }
