@@ -58,15 +58,20 @@ pub fn writable_file(what: &'static str, path: &Path) -> Result<(), Error> {
     })
 }
 
-/// Checks that each of `names` can be written in `dir` ([`writable_dir`], and
-/// [`regular_or_absent`] for each file).
+/// Checks that each of `names` can be written in `dir` ([`writable_dir`],
+/// [`regular_or_absent`] for each file, and no two of them the same file —
+/// two names can be, through a symbolic link).
 pub fn writable_files<'a>(
     what: &'static str,
     dir: &Path,
     names: impl IntoIterator<Item = &'a str>,
 ) -> Result<(), Error> {
     writable_dir(what, dir)?;
-    names.into_iter().try_for_each(|name| regular_or_absent(what, &dir.join(name)))
+    let paths: Vec<PathBuf> = names.into_iter().map(|name| dir.join(name)).collect();
+    paths.iter().try_for_each(|path| regular_or_absent(what, path))?;
+    let targets: Vec<(&'static str, &str, &Path)> =
+        paths.iter().map(|path| (what, "another output", path.as_path())).collect();
+    distinct(&targets)
 }
 
 /// Checks that `path` is absent or a regular file (following symbolic links):
@@ -420,6 +425,13 @@ mod tests {
             assert!(names(dir.path()) == ["sub"], "nothing written");
         }
         assert!(distinct(&[("a", "a", &a), ("b", "b", &dir.path().join("b.rs"))]).is_ok());
+        #[cfg(unix)]
+        {
+            std::fs::write(&a, "").unwrap();
+            std::os::unix::fs::symlink(&a, dir.path().join("b.rs")).unwrap();
+            let e = writable_files("--out", dir.path(), ["a.rs", "b.rs"]).unwrap_err().to_string();
+            assert!(e.contains("b.rs: is the same file as another output"), "{e}");
+        }
     }
 
     #[cfg(unix)]
