@@ -21,7 +21,8 @@ fn certify_mutated(
         let mut law = ControlLaw::derive(&plant, &design);
         mutate(&plant, &mut design, &mut law);
         let certificate = Certificate::certify(&plant, &design, &law);
-        let controller = pipeline::finish("mutant", &plant, &design, &law, certificate, true).expect("finish");
+        let inputs = pipeline::chained_inputs(n).expect("Proposition 4 as a spec");
+        let controller = pipeline::finish("mutant", &plant, &design, &law, certificate, true, &inputs).expect("finish");
         let failing = controller.failures().cloned().collect();
         (failing, controller.code.is_some())
     })

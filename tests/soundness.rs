@@ -26,8 +26,8 @@ fn spec(name: &str) -> String {
 /// Row 1: exponents above 65535 used to wrap around (`x^(a+b)` became
 /// `x^(a+b−65536)`), and this false design — its true C1 residual is
 /// `x2²x3⁵(k^80000 − k^14464)` — certified with all conditions holding. It is
-/// now stopped, before any wrapped polynomial exists, with one line naming the
-/// limit.
+/// now refused before any algebra: its exponents exceed the limit of spec
+/// expressions (1000), one line at the field, exit 2.
 #[test]
 fn exponents_never_wrap_around() {
     let text = r#"
@@ -56,13 +56,36 @@ J_zero = [["0"]]
 R_zero = [["x2^2*(1 + k^40000*x3^2)"]]
 "#;
     match design(text) {
+        Err(e @ Error::Spec(_)) => {
+            let line = e.to_string();
+            assert_eq!(line.lines().count(), 1, "{line}");
+            assert!(line.contains("design.H_zero") && line.contains("exponent"), "{line}");
+        }
+        Err(other) => panic!("expected the exponent limit of spec expressions, got: {other}"),
+        Ok(c) => panic!("a design beyond the exponent limit was certified (holds = {})", c.holds()),
+    }
+}
+
+/// Row 1, the class: an exponent that only the design's own products would
+/// push past 65535 — here the composition `φ(φ⁻¹(x))`, whose third component
+/// `(x2 − x1^700)^100` reaches degree 70000 in `x1`, though every expression of
+/// the spec is below the limits — stops the design with the exponent limit
+/// named, instead of wrapping around.
+#[test]
+fn products_beyond_the_exponent_limit_stop_the_design() {
+    let remark = spec("brockett-remark.toml");
+    let text = remark
+        .replace(r#"to_design = ["z1", "z2", "(z1*z2 - z3)/2"]"#, r#"to_design = ["z1", "z2 + z1^700", "z3 + z2^100"]"#)
+        .replace(r#"to_original = ["x1", "x2", "x1*x2 - 2*x3"]"#, r#"to_original = ["x1", "x2 - x1^700", "x3"]"#);
+    assert!(text.contains("z2^100"), "the spec was changed");
+    match design(&text) {
         Err(e @ Error::Limit(_)) => {
             let line = e.to_string();
             assert_eq!(line.lines().count(), 1, "{line}");
-            assert!(line.contains("65535") && line.contains(" in k"), "{line}");
+            assert!(line.contains("65535") && line.contains(" in x1"), "{line}");
         }
-        Err(other) => panic!("expected the exponent limit, got: {other}"),
-        Ok(c) => panic!("a design beyond the exponent limit was certified (holds = {})", c.holds()),
+        Err(other) => panic!("expected the exponent limit of the arithmetic, got: {other}"),
+        Ok(c) => panic!("a design beyond the exponent limit was designed (holds = {})", c.holds()),
     }
 }
 

@@ -128,7 +128,7 @@ fn spec_inputs(formulas: &crate::spec::Formulas, plant: &Plant) -> crosscheck::I
 /// The cross-check's inputs of the chained form: Proposition 4 written out as
 /// a spec ([`crosscheck::chained::spec_text`]) and read by the spec parser,
 /// independently of [`Design::proposition4`].
-fn chained_inputs(n: usize) -> Result<crosscheck::Inputs, crate::Error> {
+pub fn chained_inputs(n: usize) -> Result<crosscheck::Inputs, crate::Error> {
     let path = std::path::Path::new("proposition-4.toml");
     let spec = crate::spec::parse(path, crosscheck::chained::spec_text(n))?;
     let f = spec.formulas();

@@ -36,7 +36,7 @@
  *   - structure.r_zero_psd: R_0 = R_0ᵀ ⪰ 0 — holds
  *   - C2.epd: (R_ℓ + R_ℓᵀ)·Hs ⪰ 0 for γ > 0, β ≥ 0 — holds
  *   - C1.matching: A_ℓᵀ(J_ℓ − R_ℓ)∇H_ℓ + A_0ᵀ(J_0 − R_0)∇H_0 = 0 — holds
- *   - C3.minimum: ∇H(0) = 0 and ∇²H ≻ 0 — holds
+ *   - C3.minimum: ∇H(0) = 0 and ∇²H(0) ≻ 0 — holds
  *   - law.polynomial: u = (SᵀS)⁻¹Sᵀ[(J_ℓ − R_ℓ)∇H_ℓ ; (J_0 − R_0)∇H_0] is a polynomial — holds
  *   - law.closed_loop: S(x)·u(x) = (J − R)∇H — holds
  *   - law.split: u = u_ES + u_EPD — holds
@@ -48,6 +48,8 @@
  *   - identity.dissipation: Q = x2²·(x3² + γ·Hs²) — holds
  *   - identity.q_nonnegative: Q ≥ 0 — holds
  *   - emit.faithful: every emitted function expands to the derived polynomial — holds
+ *   - emit.arguments: every emitted function reads only its arguments — holds
+ *   - crosscheck.independent: every identity that holds re-evaluated at random rational points, with independent exact arithmetic — holds
  */
 #ifndef EPD_ORDER3F_H
 #define EPD_ORDER3F_H
