@@ -27,7 +27,7 @@ fn every_condition_holds_for_orders_3_to_30() {
         let failing: Vec<_> = c.failures().map(|k| k.id).collect();
         assert!(failing.is_empty(), "order {n}: {failing:?}");
         assert!(c.code.is_some(), "order {n}: code is emitted");
-        assert_eq!(c.checks.len(), 22, "order {n}: every condition was checked");
+        assert_eq!(c.checks.len(), 23, "order {n}: every condition was checked");
     }
 }
 

@@ -129,3 +129,59 @@ fn the_minimum_condition_says_local_unless_h_is_quadratic() {
     let c3 = quadratic.checks.iter().find(|k| k.id == "C3.minimum").expect("C3");
     assert!(c3.detail.contains("global") && c3.detail.contains("proper"), "{}", c3.detail);
 }
+
+/// The design of the nonholonomic integrator with `H_0 = c·x3²/2` and
+/// `R_0 = x2²/c` for a big integer `c` (C1 holds for any `c > 0`).
+fn scaled_zero_energy(c: &str) -> String {
+    format!(
+        r#"
+name = "big"
+state = ["x1", "x2", "x3"]
+[[parameter]]
+name = "gamma"
+sign = "> 0"
+[[parameter]]
+name = "beta"
+sign = ">= 0"
+[plant]
+S = [["1", "0"], ["0", "1"], ["x2", "0"]]
+[partition]
+ell = ["x1", "x2"]
+zero = ["x3"]
+[design]
+H_ell = "(x1^2 + x2^2)/2"
+H_zero = "{c}*x3^2/2"
+J_ell = [["0", "-x3"], ["x3", "0"]]
+R_ell = [["0", "0"], ["0", "gamma*Hs"]]
+J_zero = [["0"]]
+R_zero = [["x2^2/{c}"]]
+[claims]
+zero_dynamics = ["-x2^2*x3"]
+"#
+    )
+}
+
+/// Row 6: a 54-digit coefficient is valid input, and ended in an internal
+/// error (exit 3, "coefficient numerator fits in i64") in code generation.
+/// It is exact throughout now: a 30-digit one certifies and is emitted as its
+/// nearest `f64`; a 54-digit one (≈ 1.2·10⁵³, beyond `f32`, whose code would
+/// compute with infinity) fails the condition `emit.constants`, naming it.
+#[test]
+fn big_coefficients_are_exact_through_code_generation() {
+    let c = "123456789012345678901234567890";
+    let controller = design(&scaled_zero_energy(c)).unwrap_or_else(|e| panic!("{e}"));
+    assert!(controller.holds(), "{:?}", controller.failures().map(|k| (k.id, &k.detail)).collect::<Vec<_>>());
+    let code = controller.code.expect("code");
+    let nearest: f64 = c.parse().expect("a float");
+    let literal = "123456789012345680000000000000.0";
+    assert_eq!(literal.parse::<f64>(), Ok(nearest), "the literal is the nearest f64");
+    assert!(code.contains(literal), "{literal} in\n{code}");
+
+    let c = "123456789012345678901234567890123456789012345678901234";
+    let controller = design(&scaled_zero_energy(c)).unwrap_or_else(|e| panic!("{e}"));
+    let failing: Vec<_> = controller.failures().map(|k| k.id).collect();
+    assert_eq!(failing, ["emit.constants"]);
+    let check = controller.checks.iter().find(|k| k.id == "emit.constants").expect("checked");
+    assert!(check.detail.contains("f32") && check.detail.contains("1.235e53"), "{}", check.detail);
+    assert!(controller.code.is_none());
+}

@@ -279,6 +279,7 @@ pub fn finish(
     let mut emitted = codegen::lower(&law_polys);
     checks.push(faithfulness(&emitted.verify()));
     checks.push(arguments(&emitted.program));
+    checks.push(constants(&emitted.program));
     checks.push(cross_check(&checks, Some(&emitted.program)));
     let costs: Vec<FunctionCost> =
         emitted.counts().into_iter().map(|(function, ops)| FunctionCost { function, ops, hand: None }).collect();
@@ -498,4 +499,30 @@ fn arguments(program: &codegen::program::Program) -> Check {
         ),
     };
     Check { id: "emit.arguments", condition, source: "code generation", verdict, detail, residual }
+}
+
+/// `emit.constants`: every constant of the program is a finite `f64` and
+/// `f32`, nonzero when it is nonzero (else that precision computes another law).
+fn constants(program: &codegen::program::Program) -> Check {
+    let condition = "every constant of the emitted code is a finite, nonzero f64 and f32".to_string();
+    let lost = program.unrepresentable_constants();
+    let (verdict, detail, residual) = match lost.first() {
+        None => {
+            (Verdict::Holds, "each exact constant stays finite and nonzero when rounded to f64 and to f32".into(), None)
+        }
+        Some((c, float, rounded)) => (
+            Verdict::Fails,
+            format!(
+                "the constant {} becomes {rounded} in {float}, so the {float} code would not compute the certified law",
+                codegen::expr::display(c)
+            ),
+            Some(
+                lost.iter()
+                    .map(|(c, f, _)| format!("{f}: {}", codegen::expr::display(c)))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+            ),
+        ),
+    };
+    Check { id: "emit.constants", condition, source: "code generation", verdict, detail, residual }
 }

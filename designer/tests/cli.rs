@@ -101,7 +101,7 @@ fn order_6_designs_reports_and_writes_code_and_library() {
         designer(&["--order", "6", "--out-dir", dir.path().to_str().unwrap(), "--report", report.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let text = stdout(&o);
-    assert!(text.contains("Result: all 22 conditions hold."), "{text}");
+    assert!(text.contains("Result: all 23 conditions hold."), "{text}");
     assert!(text.contains("u2    = x3·("), "{text}");
     assert!(text.contains("has the wrong sign"), "the printed Q slip is shown: {text}");
     assert_eq!(files(dir.path()), vec!["certificate.json", "lib.rs", "order6.rs"]);

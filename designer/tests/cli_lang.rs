@@ -49,7 +49,7 @@ fn lang_c_writes_the_header_source_pairs_and_the_report() {
     assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
     assert_eq!(files(dir.path()), ["epd_order4.c", "epd_order4.h", "epd_order4f.c", "epd_order4f.h", "r.json"]);
     let stdout = String::from_utf8_lossy(&o.stdout);
-    assert!(stdout.contains("Result: all 22 conditions hold.") && stdout.contains("epd_order4f.c"), "{stdout}");
+    assert!(stdout.contains("Result: all 23 conditions hold.") && stdout.contains("epd_order4f.c"), "{stdout}");
     let source = std::fs::read_to_string(dir.path().join("epd_order4.c")).unwrap();
     assert!(source.contains("void epd_order4_control(const double x[4], double gamma, double beta, double u[2])\n{"));
 }

@@ -49,6 +49,7 @@
  *   - identity.q_nonnegative: Q ≥ 0 — holds
  *   - emit.faithful: every emitted function expands to the derived polynomial — holds
  *   - emit.arguments: every emitted function reads only its arguments — holds
+ *   - emit.constants: every constant of the emitted code is a finite, nonzero f64 and f32 — holds
  *   - crosscheck.independent: every identity that holds re-evaluated at random rational points, with independent exact arithmetic — holds
  */
 #ifndef EPD_ORDER3F_H

@@ -29,6 +29,13 @@ pub fn to_f64(c: &Rat) -> f64 {
     }
 }
 
+/// `c` for a report: in full up to 40 characters, else its magnitude
+/// (`≈ 1.235e53`).
+pub fn display(c: &Rat) -> String {
+    let full = c.to_string();
+    if full.len() <= 40 { full } else { format!("≈ {:.3e}", to_f64(c)) }
+}
+
 /// Binding strength of an expression, for the printers of the graph (Rust
 /// tokens, C, math notation): `+ −`, `· /` and unary minus have the same
 /// relative precedence in all three.

@@ -157,6 +157,30 @@ impl Program {
         unbound
     }
 
+    /// The constants the functions use that a floating-point type cannot
+    /// carry — infinite, or a nonzero value that rounds to zero, in `f64` or
+    /// `f32` — as `(value, type, what it becomes)`. The emitted code would
+    /// compute another law than the certified one, so such a program is not
+    /// emitted.
+    pub fn unrepresentable_constants(&self) -> Vec<(super::expr::Rat, &'static str, f64)> {
+        use num_traits::Zero;
+        let roots: Vec<Id> = self.functions.iter().flat_map(|f| self.roots(f)).collect();
+        let mut out = Vec::new();
+        for id in self.graph.reachable(&roots) {
+            let Node::Const(k) = self.graph.node(id) else { continue };
+            let c = self.graph.value(k);
+            let lost = |v: f64| !v.is_finite() || (v == 0.0 && !c.is_zero());
+            let double = super::expr::to_f64(c);
+            let single = f64::from(double as f32);
+            if lost(double) {
+                out.push((c.clone(), "f64", double));
+            } else if lost(single) {
+                out.push((c.clone(), "f32", single));
+            }
+        }
+        out
+    }
+
     /// The variables of `kind` that a function reads.
     pub fn reads(&self, f: &Function, kind: impl Fn(&VarKind) -> bool) -> Vec<usize> {
         self.graph.variables(&self.roots(f)).into_iter().filter(|&v| kind(&self.vars[v].kind)).collect()
