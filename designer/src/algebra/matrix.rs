@@ -157,28 +157,38 @@ impl PolyMatrix {
         self.submatrix(rows, &cols)
     }
 
-    /// Determinant by cofactor expansion along the sparsest row (for the
-    /// small matrices `SᵀS` and principal minors; cost grows like `k!`).
+    /// Determinant by fraction-free (Bareiss) elimination: `k³` polynomial
+    /// products and exact divisions instead of the `k!` terms of cofactor
+    /// expansion, so `SᵀS` and the minors of a plant with many inputs stay
+    /// cheap. Each division is exact (Sylvester's identity), so the result is
+    /// the determinant itself, the same polynomial whatever the method.
     pub fn determinant(&self) -> Poly {
         assert_eq!(self.rows, self.cols, "determinant of a non-square matrix");
-        match self.rows {
-            0 => panic!("determinant of an empty matrix"),
-            1 => self.get(0, 0).clone(),
-            k => {
-                let row = (0..k).min_by_key(|&i| (0..k).filter(|&j| !self.get(i, j).is_zero()).count()).unwrap_or(0);
-                let mut det = self.zero_entry();
-                for j in 0..k {
-                    let a = self.get(row, j);
-                    if a.is_zero() {
-                        continue;
-                    }
-                    let minor = self.minor(row, j).determinant();
-                    let term = mul(a, &minor);
-                    det = if (row + j) % 2 == 0 { add(&det, &term) } else { sub(&det, &term) };
-                }
-                det
+        let k = self.rows;
+        assert!(k > 0, "determinant of an empty matrix");
+        let mut a: Vec<Vec<Poly>> = (0..k).map(|i| (0..k).map(|j| self.get(i, j).clone()).collect()).collect();
+        let mut negate = false;
+        let mut previous = self.zero_entry().one();
+        for c in 0..k - 1 {
+            let Some(p) = (c..k).find(|&r| !a[r][c].is_zero()) else { return self.zero_entry() };
+            if p != c {
+                a.swap(p, c);
+                negate = !negate;
             }
+            for i in c + 1..k {
+                for j in c + 1..k {
+                    let cross = sub(&mul(&a[c][c], &a[i][j]), &mul(&a[i][c], &a[c][j]));
+                    a[i][j] = if previous.is_one() {
+                        cross
+                    } else {
+                        cross.try_div(&previous).expect("Bareiss divisions are exact")
+                    };
+                }
+            }
+            previous = a[c][c].clone();
         }
+        let det = a[k - 1][k - 1].clone();
+        if negate { neg(&det) } else { det }
     }
 
     /// The matrix with row `i` and column `j` removed.
@@ -248,6 +258,36 @@ mod tests {
             assert_eq!(prod.get(0, 0), &det);
             assert!(prod.get(0, 1).is_zero() && prod.get(1, 0).is_zero());
             assert_eq!(prod.get(1, 1), &det);
+        });
+    }
+
+    /// Bareiss elimination against the Leibniz formula, on a 4×4 polynomial
+    /// matrix whose leading entry is zero (so a row swap is needed).
+    #[test]
+    fn bareiss_determinant_is_the_leibniz_determinant() {
+        crate::engine::run(|| {
+            let ring = Ring::chained(4);
+            let x = |k| ring.x(k);
+            let c = |n| ring.rational(n, 1);
+            let rows = vec![
+                vec![ring.zero(), x(1), c(2), mul(&x(2), &x(3))],
+                vec![x(4), c(1), x(2), c(-3)],
+                vec![mul(&x(1), &x(1)), x(3), c(5), x(4)],
+                vec![c(1), sub(&x(2), &x(1)), x(1), c(7)],
+            ];
+            let m = PolyMatrix::from_rows(rows.clone(), 4);
+            let mut leibniz = ring.zero();
+            let perms: Vec<[usize; 4]> = (0..4)
+                .flat_map(|a| (0..4).flat_map(move |b| (0..4).flat_map(move |c| (0..4).map(move |d| [a, b, c, d]))))
+                .filter(|p| (0..4).all(|i| (0..i).all(|j| p[i] != p[j])))
+                .collect();
+            for p in perms {
+                let inversions =
+                    (0..4).flat_map(|i| (i + 1..4).map(move |j| (i, j))).filter(|&(i, j)| p[i] > p[j]).count();
+                let term = (0..4).fold(ring.rational(1, 1), |acc, i| mul(&acc, &rows[i][p[i]]));
+                leibniz = if inversions % 2 == 0 { add(&leibniz, &term) } else { sub(&leibniz, &term) };
+            }
+            assert_eq!(m.determinant(), leibniz);
         });
     }
 
