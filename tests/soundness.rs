@@ -30,31 +30,9 @@ fn spec(name: &str) -> String {
 /// expressions (1000), one line at the field, exit 2.
 #[test]
 fn exponents_never_wrap_around() {
-    let text = r#"
-name = "overflow"
-state = ["x1", "x2", "x3"]
-[[parameter]]
-name = "gamma"
-sign = "> 0"
-[[parameter]]
-name = "beta"
-sign = ">= 0"
-[[parameter]]
-name = "k"
-sign = "> 0"
-[plant]
-S = [["1", "0"], ["0", "1"], ["x2", "0"]]
-[partition]
-ell = ["x1", "x2"]
-zero = ["x3"]
-[design]
-H_ell = "(x1^2 + x2^2)/2"
-H_zero = "x3^2/2 + k^40000*x3^4/4 - k^14464*x3^6/6"
-J_ell = [["0", "-(x3 + 2*k^40000*x3^3 - k^54464*x3^7)"], ["x3 + 2*k^40000*x3^3 - k^54464*x3^7", "0"]]
-R_ell = [["0", "0"], ["0", "gamma*Hs"]]
-J_zero = [["0"]]
-R_zero = [["x2^2*(1 + k^40000*x3^2)"]]
-"#;
+    let g = acceptance::specgen::wrap_around_at(40000);
+    assert!(g.text.contains("k^54464*x3^7") && g.text.contains("k^14464"), "the issue's spec:\n{}", g.text);
+    let text = g.text.as_str();
     match design(text) {
         Err(e @ Error::Spec(_)) => {
             let line = e.to_string();

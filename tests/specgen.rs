@@ -165,7 +165,13 @@ pub fn perturbed(rng: &mut impl Rng, max_exponent: u32) -> Generated {
 /// k^(a+c)·x3⁷)`, `R_0 = x2²(1 + k^a·x3²)`. Its true C1 residual is
 /// `x2²x3⁵(k^(2a) − k^c)`, which vanishes once `k^(2a)` wraps to `k^c`.
 pub fn wrap_around(rng: &mut impl Rng) -> Generated {
-    let a: u32 = rng.random_range(32768..=43690);
+    wrap_around_at(rng.random_range(32768..=43690))
+}
+
+/// The row-1 construction for a given `a ∈ [32768, 43690]` (issue 10 used
+/// `a = 40000`: `k^80000` wrapped to `k^14464`).
+pub fn wrap_around_at(a: u32) -> Generated {
+    assert!((32768..=43690).contains(&a), "a + c = 3a − 65536 must stay a 16-bit exponent");
     let c = 2 * a - 65536;
     let text = format!(
         r#"name = "wrap"
