@@ -6,6 +6,8 @@
 //! the chained-form law this turns the expanded `u2` into
 //! `x3·(x1 + x4·(x3 + x5) + …) − γ·x2·Hs`: `O(n)` operations.
 
+use std::collections::HashMap;
+
 use num_integer::Integer;
 use num_traits::{One, Signed as _, Zero};
 
@@ -76,7 +78,7 @@ fn build_sum(g: &mut Graph, terms: &[Term]) -> Signed {
     let content = Rat::new(num_gcd, den_lcm);
     if !content.is_one() {
         let scaled: Vec<Term> = terms.iter().map(|t| Term { coef: &t.coef / &content, exps: t.exps.clone() }).collect();
-        let non_unit = |ts: &[Term]| ts.iter().filter(|t| !t.coef.abs().is_one()).count();
+        let non_unit = |ts: &[Term]| ts.iter().filter(|t| !unit(&t.coef)).count();
         let grouped = shared_coefficient(terms).map_or(usize::MAX, |(_, _, rest)| 1 + non_unit(&rest));
         if non_unit(&scaled) + 1 < non_unit(terms) && non_unit(&scaled) < grouped {
             let c = g.constant(content);
@@ -120,25 +122,41 @@ fn build_sum(g: &mut Graph, terms: &[Term]) -> Signed {
     add_signed(g, head, tail)
 }
 
+/// `|a| = |b|`, without allocating (the coefficients are reduced fractions).
+fn same_magnitude(a: &Rat, b: &Rat) -> bool {
+    a.denom() == b.denom() && a.numer().magnitude() == b.numer().magnitude()
+}
+
+/// `|c| = 1`, without allocating.
+fn unit(c: &Rat) -> bool {
+    c.denom().is_one() && c.numer().magnitude().is_one()
+}
+
 /// The most frequent coefficient magnitude other than 1, when at least two
-/// terms share it: those terms divided by it, and the others.
+/// terms share it (the first such magnitude in term order among the most
+/// frequent): those terms divided by it, and the others. Counted in one pass
+/// with a hash map, so the cost is linear in the number of terms.
 fn shared_coefficient(terms: &[Term]) -> Option<(Rat, Vec<Term>, Vec<Term>)> {
-    let mut best: Option<(Rat, usize)> = None;
-    for t in terms {
-        let c = t.coef.abs();
-        if c.is_one() {
-            continue;
-        }
-        let k = terms.iter().filter(|u| u.coef.abs() == c).count();
-        if k >= 2 && best.as_ref().is_none_or(|(_, b)| k > *b) {
-            best = Some((c, k));
+    fn key(t: &Term) -> (&num_bigint::BigUint, &num_bigint::BigInt) {
+        (t.coef.numer().magnitude(), t.coef.denom())
+    }
+    let mut counts: HashMap<_, usize> = HashMap::new();
+    for t in terms.iter().filter(|t| !unit(&t.coef)) {
+        *counts.entry(key(t)).or_default() += 1;
+    }
+    let mut best: Option<(&Term, usize)> = None;
+    for t in terms.iter().filter(|t| !unit(&t.coef)) {
+        let k = counts[&key(t)];
+        if k >= 2 && best.is_none_or(|(_, b)| k > b) {
+            best = Some((t, k));
         }
     }
-    let (c, _) = best?;
-    if terms.iter().all(|t| t.coef.abs() == c) {
+    let (first, k) = best?;
+    if k == terms.len() {
         return None;
     }
-    let (group, rest): (Vec<Term>, Vec<Term>) = terms.iter().cloned().partition(|t| t.coef.abs() == c);
+    let c = first.coef.abs();
+    let (group, rest): (Vec<Term>, Vec<Term>) = terms.iter().cloned().partition(|t| same_magnitude(&t.coef, &c));
     let group = group.into_iter().map(|t| Term { coef: t.coef.signum(), ..t }).collect();
     Some((c, group, rest))
 }
@@ -192,7 +210,7 @@ fn pairwise(g: &mut Graph, ids: &[Id]) -> Option<Id> {
 pub fn monomial(g: &mut Graph, t: &Term) -> Signed {
     let magnitude = t.coef.abs();
     let product = power_product(g, &t.exps);
-    let id = match (product, magnitude.is_one()) {
+    let id = match (product, unit(&magnitude)) {
         (Some(p), true) => p,
         (Some(p), false) => {
             let c = g.constant(magnitude);
