@@ -144,15 +144,16 @@ fn claimed(
     derived: Option<&Derived>,
     checks: &[Check],
 ) -> crosscheck::Claimed {
-    let sparse = |p: &Poly| crosscheck::Sparse {
-        terms: p
-            .into_iter()
-            .map(|t| {
-                let exps =
-                    t.exponents.iter().enumerate().filter(|(_, e)| **e > 0).map(|(v, &e)| (v, u32::from(e))).collect();
-                (crate::algebra::to_big(t.coefficient), exps)
-            })
-            .collect(),
+    let sparse = |p: &Poly| {
+        crosscheck::Sparse::new(
+            p.into_iter()
+                .map(|t| {
+                    let exps =
+                        t.exponents.iter().enumerate().filter(|(_, e)| **e > 0).map(|(v, &e)| (v, u32::from(e))).collect();
+                    (crate::algebra::to_big(t.coefficient), exps)
+                })
+                .collect(),
+        )
     };
     let matrix = |m: &PolyMatrix| (0..m.rows()).map(|i| (0..m.cols()).map(|j| sparse(m.get(i, j))).collect()).collect();
     let list = |v: &Option<Vec<Poly>>| v.as_ref().map(|v| v.iter().map(sparse).collect());
@@ -225,19 +226,21 @@ pub fn finish(
             program: None,
         });
     };
+    let summary = summary(plant, design);
     let ring = &plant.ring;
     let hs = design.shifted_energy();
-    let pretty = |p: &crate::algebra::Poly| codegen::pretty(ring, &hs, p);
+    let notation = codegen::Notation::new(ring, &hs);
+    let pretty = |p: &crate::algebra::Poly| notation.pretty(p);
     let fractions = |v: &crate::control_law::RationalVector| (0..v.len()).map(|i| v.component(i)).collect::<Vec<_>>();
     let pretty_fraction = |(n, d): &codegen::Fraction| {
-        if d.is_one() { pretty(n) } else { format!("({}) / ({})", pretty(n), codegen::pretty_expanded(ring, d)) }
+        if d.is_one() { pretty(n) } else { format!("({}) / ({})", pretty(n), notation.expanded(d)) }
     };
     let (u, es, epd) = (fractions(&law.u), fractions(&law.energy_shaping), fractions(&law.pumping_damping));
     let formulas = Formulas {
         u: u.iter().map(pretty_fraction).collect(),
         energy_shaping: es.iter().map(pretty_fraction).collect(),
         pumping_damping: epd.iter().map(pretty_fraction).collect(),
-        shifted_energy: codegen::pretty_expanded(ring, &hs),
+        shifted_energy: notation.expanded(&hs),
         shifted_energy_rate: pretty(&derived.shifted_energy_rate),
         zero_dynamics: plant
             .partition
@@ -309,7 +312,6 @@ pub fn finish(
         for d in &program.definitions {
             lines.push(format!("{} = {}", program.vars[d.var].math, math::render_definition(program, d.root)));
         }
-        let summary = summary(plant, design);
         let line =
             |key: &str| summary.iter().find(|(k, _)| k == key).map(|(_, v)| format!("`{v}`")).unwrap_or_default();
         let ctx = ControllerContext {
@@ -334,50 +336,52 @@ pub fn finish(
         None
     };
     let program = code.as_ref().map(|_| emitted.program);
-    let summary = summary(plant, design);
     let parameters = plant.ring.parameters().to_vec();
     let title = plant.title.clone();
     Ok(Controller { name, title, order, source, checks, formulas, errata, parameters, summary, code, costs, program })
 }
 
-/// The plant and the design in a few lines.
+/// The plant and the design in a few lines. Only what is shown is rendered:
+/// a long matrix or list shows its first few entries and a count, so the
+/// summary of order `n` costs `O(n)` formulas, not the `O(n²)` entries of `A`.
 fn summary(plant: &Plant, design: &Design) -> Vec<(String, String)> {
     let hs = design.shifted_energy();
-    let pretty = |p: &crate::algebra::Poly| codegen::pretty(&plant.ring, &hs, p);
+    let notation = codegen::Notation::new(&plant.ring, &hs);
+    let pretty = |p: &crate::algebra::Poly| notation.pretty(p);
     let names = |idx: &[usize]| idx.iter().map(|&i| plant.state_name(i)).collect::<Vec<_>>().join(", ");
     let entries = |name: &str, m: &crate::algebra::PolyMatrix, idx: &[usize]| {
-        let all: Vec<String> = m
+        let shown: Vec<String> = m
             .nonzero_entries()
+            .take(7)
             .map(|(i, j, p)| {
                 format!("{name}[{},{}] = {}", plant.state_name(idx[i]), plant.state_name(idx[j]), pretty(p))
             })
             .collect();
-        match all.len() {
+        match shown.len() {
             0 => format!("{name} = 0"),
-            k if k <= 6 => all.join(", "),
-            k => format!("{}, … ({} nonzero entries)", all[..6].join(", "), k),
+            k if k <= 6 => shown.join(", "),
+            _ => format!("{}, … ({} nonzero entries)", shown[..6].join(", "), m.nonzero_entries().count()),
         }
     };
     let (ell, zero) = (&plant.partition.ell, &plant.partition.zero);
     // ẋ = S(x)u, one row per coordinate, in the given ring and its notation.
     let equations = |ring: &crate::algebra::Ring, s: &crate::algebra::PolyMatrix| {
-        let rows: Vec<String> = (0..s.rows())
-            .map(|i| {
-                let terms: Vec<String> = (0..s.cols())
-                    .filter(|&j| !s.get(i, j).is_zero())
-                    .map(|j| {
-                        let e = s.get(i, j);
-                        let shown = codegen::pretty_expanded(ring, e);
-                        if e.is_one() { format!("u{}", j + 1) } else { format!("{shown}·u{}", j + 1) }
-                    })
-                    .collect();
-                format!("{} = {}", ring.dot(i), if terms.is_empty() { "0".into() } else { terms.join(" + ") })
-            })
-            .collect();
-        if rows.len() <= 6 {
-            rows.join(", ")
+        let expanded = codegen::Notation::new(ring, &ring.zero());
+        let row = |i: usize| {
+            let terms: Vec<String> = (0..s.cols())
+                .filter(|&j| !s.get(i, j).is_zero())
+                .map(|j| {
+                    let e = s.get(i, j);
+                    if e.is_one() { format!("u{}", j + 1) } else { format!("{}·u{}", expanded.expanded(e), j + 1) }
+                })
+                .collect();
+            format!("{} = {}", ring.dot(i), if terms.is_empty() { "0".into() } else { terms.join(" + ") })
+        };
+        let n = s.rows();
+        if n <= 6 {
+            (0..n).map(row).collect::<Vec<_>>().join(", ")
         } else {
-            format!("{}, …, {}", rows[..4].join(", "), rows[rows.len() - 1])
+            format!("{}, …, {}", (0..4).map(row).collect::<Vec<_>>().join(", "), row(n - 1))
         }
     };
     let mut lines: Vec<(String, String)> = Vec::new();
@@ -385,7 +389,8 @@ fn summary(plant: &Plant, design: &Design) -> Vec<(String, String)> {
         None => lines.push(("plant".into(), equations(&plant.ring, &plant.s))),
         Some(c) => {
             let list = |ring: &crate::algebra::Ring, ps: &[crate::algebra::Poly]| {
-                ps[..plant.n()].iter().map(|p| codegen::pretty_expanded(ring, p)).collect::<Vec<_>>().join(", ")
+                let expanded = codegen::Notation::new(ring, &ring.zero());
+                ps[..plant.n()].iter().map(|p| expanded.expanded(p)).collect::<Vec<_>>().join(", ")
             };
             lines.push(("plant".into(), equations(&c.original, &c.s_original)));
             lines.push((
@@ -401,16 +406,15 @@ fn summary(plant: &Plant, design: &Design) -> Vec<(String, String)> {
             lines.push(("plant in x".into(), equations(&plant.ring, &plant.s)));
         }
     }
-    let columns: Vec<String> = (0..plant.a.cols())
-        .map(|j| {
-            let entries: Vec<String> = (0..plant.n()).map(|i| pretty(plant.a.get(i, j))).collect();
-            format!("({})", entries.join(", "))
-        })
-        .collect();
-    let a_line = match columns.len() {
-        k if k <= 4 => format!("columns {}", columns.join(", ")),
-        k => format!("columns {}, … ({k} columns)", columns[..3].join(", ")),
+    let column = |j: usize| {
+        let entries: Vec<String> = (0..plant.n()).map(|i| pretty(plant.a.get(i, j))).collect();
+        format!("({})", entries.join(", "))
     };
+    let a_line = match plant.a.cols() {
+        k if k <= 4 => format!("columns {}", (0..k).map(column).collect::<Vec<_>>().join(", ")),
+        k => format!("columns {}, … ({k} columns)", (0..3).map(column).collect::<Vec<_>>().join(", ")),
+    };
+    let expanded = |p: &crate::algebra::Poly| notation.expanded(p);
     lines.extend([
         ("A(x)".into(), a_line),
         ("partition".into(), format!("x_ℓ = ({}), x_0 = ({})", names(ell), names(zero))),
@@ -418,12 +422,12 @@ fn summary(plant: &Plant, design: &Design) -> Vec<(String, String)> {
             "energies".into(),
             format!(
                 "H_ℓ = {}, H_0 = {}, Hs = {}",
-                codegen::pretty_expanded(&plant.ring, &design.h_ell),
-                codegen::pretty_expanded(&plant.ring, &design.h_zero),
+                expanded(&design.h_ell),
+                expanded(&design.h_zero),
                 match &design.beta {
                     b if b.is_zero() => "H_ℓ".to_string(),
-                    b if b.nterms() == 1 => format!("H_ℓ − {}", codegen::pretty_expanded(&plant.ring, b)),
-                    b => format!("H_ℓ − ({})", codegen::pretty_expanded(&plant.ring, b)),
+                    b if b.nterms() == 1 => format!("H_ℓ − {}", expanded(b)),
+                    b => format!("H_ℓ − ({})", expanded(b)),
                 }
             ),
         ),

@@ -90,6 +90,7 @@ pub struct Faithfulness {
 
 /// The shared state of lowering polynomials into one graph: the extended
 /// variable map and the named intermediate `hs = Hs(x)`.
+#[derive(Clone)]
 struct Lowering {
     ext: Arc<Vec<PolyVariable>>,
     vars: Vec<Var>,
@@ -399,19 +400,53 @@ impl Emitted {
     }
 }
 
-/// Renders `p` in the paper's notation, factored but not rewritten in `Hs`.
+/// The formulas of one design in the paper's notation, for reports and docs.
+///
+/// Rendering a polynomial lowers it into an expression graph that already
+/// holds `Hs`; building that graph is the expensive part (`O(n)` terms of `Hs`
+/// over `n + 2` variables), so it is built once here and each formula starts
+/// from a copy — the same text as a fresh lowering, without the `O(n²)`
+/// rebuild per formula that made reports of high orders cubic.
+#[derive(Clone)]
+pub struct Notation {
+    named: Lowering,
+    expanded: Lowering,
+}
+
+impl Notation {
+    /// The notation of a design over `ring` whose shifted energy is `hs`.
+    pub fn new(ring: &Ring, shifted_energy: &Poly) -> Notation {
+        let mut named = Lowering::new(ring, shifted_energy, 0);
+        named.prefer_named = true;
+        Notation { named, expanded: Lowering::new(ring, &ring.zero(), 0) }
+    }
+
+    /// `p` factored like emitted code and written in terms of `Hs` where
+    /// that is shorter.
+    pub fn pretty(&self, p: &Poly) -> String {
+        let mut l = self.named.clone();
+        let id = l.place(p);
+        math::render(&l.program(vec![]), id)
+    }
+
+    /// `p` factored, not rewritten in `Hs`.
+    pub fn expanded(&self, p: &Poly) -> String {
+        let mut l = self.expanded.clone();
+        let lifted = l.lift(p);
+        let id = l.place_exact(&lifted);
+        math::render(&l.program(vec![]), id)
+    }
+}
+
+/// Renders `p` in the paper's notation, factored but not rewritten in `Hs`
+/// (one formula; for many, build a [`Notation`] once).
 pub fn pretty_expanded(ring: &Ring, p: &Poly) -> String {
-    let mut l = Lowering::new(ring, &ring.zero(), 0);
-    let lifted = l.lift(p);
-    let id = l.place_exact(&lifted);
-    math::render(&l.program(vec![]), id)
+    Notation::new(ring, &ring.zero()).expanded(p)
 }
 
 /// Renders `p` in the paper's notation, factored like emitted code and
-/// written in terms of `Hs` where that is shorter (for reports and docs).
+/// written in terms of `Hs` where that is shorter (one formula; for many,
+/// build a [`Notation`] once).
 pub fn pretty(ring: &Ring, shifted_energy: &Poly, p: &Poly) -> String {
-    let mut l = Lowering::new(ring, shifted_energy, 0);
-    l.prefer_named = true;
-    let id = l.place(p);
-    math::render(&l.program(vec![]), id)
+    Notation::new(ring, shifted_energy).pretty(p)
 }
