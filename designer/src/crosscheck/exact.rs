@@ -28,7 +28,19 @@ pub fn dot(a: &[Q], b: &[Q]) -> Q {
 /// `M + Mᵀ` of a square matrix.
 pub fn symmetric_part_twice(m: &Matrix) -> Matrix {
     let k = m.len();
-    (0..k).map(|i| (0..k).map(|j| &m[i][j] + &m[j][i]).collect()).collect()
+    let sum = |a: &Q, b: &Q| match (a.is_zero(), b.is_zero()) {
+        (true, true) => Q::zero(),
+        (false, true) => a.clone(),
+        (true, false) => b.clone(),
+        (false, false) => a + b,
+    };
+    (0..k).map(|i| (0..k).map(|j| sum(&m[i][j], &m[j][i])).collect()).collect()
+}
+
+/// `Mᵀ N`, column by column (`dot` skips zeros).
+pub fn transpose_mul(m: &Matrix, m_cols: usize, n: &Matrix, n_cols: usize) -> Matrix {
+    let (mt, nt) = (transpose(m, m_cols), transpose(n, n_cols));
+    mt.iter().map(|a| nt.iter().map(|b| dot(a, b)).collect()).collect()
 }
 
 /// The rank, by elimination with the first nonzero pivot of each column.
@@ -47,14 +59,21 @@ pub fn rank(m: &Matrix) -> usize {
     r
 }
 
-/// Row `i` −= (a[i][col] / a[p][col]) · row `p`.
+/// Row `i` −= (a[i][col] / a[p][col]) · row `p` (`p ≠ i`), skipping the
+/// zeros of row `p` (the matrices at a point are mostly zeros).
 fn eliminate(a: &mut [Vec<Q>], p: usize, i: usize, col: usize) {
     if a[i][col].is_zero() {
         return;
     }
     let factor = &a[i][col] / &a[p][col];
-    let pivot_row = a[p].clone();
-    for (target, source) in a[i].iter_mut().zip(&pivot_row).skip(col) {
+    let (pivot_row, row) = if p < i {
+        let (head, tail) = a.split_at_mut(i);
+        (&head[p], &mut tail[0])
+    } else {
+        let (head, tail) = a.split_at_mut(p);
+        (&tail[0], &mut head[i])
+    };
+    for (target, source) in row.iter_mut().zip(pivot_row).skip(col) {
         if !source.is_zero() {
             *target -= &factor * source;
         }

@@ -22,9 +22,9 @@
 //!
 //! A polynomial identity that is false fails at a random point of a set of
 //! size `N` with probability at least `1 − d/N` (Schwartz–Zippel, `d` its
-//! degree); the points here have coordinates `a/b` with `|a| ≤ 2¹⁶`,
-//! `1 ≤ b ≤ 2⁸`, drawn afresh in every run (so no design can be tuned to
-//! them), and every identity is tested at each of them. A sign condition that
+//! degree); the points here have integer coordinates `|a| ≤ 2²⁰` (so `N` is
+//! about 2²¹ per coordinate), drawn afresh in every run (so no design can be
+//! tuned to them), and every identity is tested at each of them. A sign condition that
 //! "holds" is tested for what it implies at each point (a matrix proven `⪰ 0`
 //! is positive semidefinite there, exactly). Only conditions the prover says
 //! hold are re-checked: a disagreement is a bug in one of the two, and the
@@ -36,7 +36,7 @@ pub mod jet;
 pub mod program;
 pub mod sparse;
 
-use num_traits::{One, Signed, Zero};
+use num_traits::{Signed, Zero};
 use rand::{Rng, SeedableRng};
 
 use crate::certificate::{Check, Verdict};
@@ -234,27 +234,25 @@ fn os_seed() -> u64 {
     h.finish()
 }
 
-/// `a/b` with `|a| ≤ 2¹⁶`, `1 ≤ b ≤ 2⁸`.
-fn random_rational(rng: &mut impl Rng) -> Q {
-    let a: i64 = rng.random_range(-(1 << 16)..=(1 << 16));
-    let b: i64 = rng.random_range(1..=(1 << 8));
-    Q::new(a.into(), b.into())
+/// An integer `a` with `|a| ≤ 2²⁰`.
+fn random_integer(rng: &mut impl Rng) -> i64 {
+    rng.random_range(-(1 << 20)..=(1 << 20))
 }
 
-/// State and parameters: parameters declared `> 0` positive, `≥ 0`
+/// State and parameters, integers: parameters declared `> 0` positive, `≥ 0`
 /// nonnegative (zero one time in four, the boundary case).
 fn random_point(rng: &mut impl Rng, inputs: &Inputs) -> Vec<Q> {
-    let mut point: Vec<Q> = (0..inputs.n).map(|_| random_rational(rng)).collect();
+    let mut point: Vec<i64> = (0..inputs.n).map(|_| random_integer(rng)).collect();
     for &positive in &inputs.positive {
-        let magnitude = random_rational(rng).abs();
-        let value = match (positive, magnitude.is_zero(), rng.random_range(0..4)) {
-            (true, true, _) => Q::one(),
-            (false, _, 0) => Q::zero(),
+        let magnitude = random_integer(rng).abs();
+        let value = match (positive, magnitude, rng.random_range(0..4)) {
+            (true, 0, _) => 1,
+            (false, _, 0) => 0,
             _ => magnitude,
         };
         point.push(value);
     }
-    point
+    point.into_iter().map(|v| Q::from_integer(v.into())).collect()
 }
 
 struct Run<'a> {
@@ -271,6 +269,8 @@ struct Design {
     full: Vec<Q>,
     /// State and parameters (the prover's variables).
     point: Vec<Q>,
+    /// The same point as integers, for the prover's polynomials.
+    integers: Vec<num_bigint::BigInt>,
     /// `S(x)` in the design coordinates.
     s: Matrix,
     grad_ell: Vec<Q>,
@@ -288,11 +288,25 @@ struct Design {
     s_code: Matrix,
 }
 
+impl Design {
+    /// `Hs` at the point.
+    fn shifted_energy(&self) -> &Q {
+        &self.full[self.full.len() - 1]
+    }
+
+    /// `Q = ∇H_0ᵀR_0∇H_0 + ½·Hs·∇H_ℓᵀ(R_ℓ + R_ℓᵀ)∇H_ℓ` (eq. (q)) at the point.
+    fn dissipation(&self) -> Q {
+        let zero = exact::dot(&self.grad_zero, &exact::mul_vec(&self.r_zero, &self.grad_zero));
+        let ell = exact::dot(&self.grad_ell, &exact::mul_vec(&exact::symmetric_part_twice(&self.r_ell), &self.grad_ell));
+        zero + self.shifted_energy() * ell / Q::from_integer(2.into())
+    }
+}
+
 fn eval_matrix(m: &[Vec<Formula>], values: &[Q]) -> Matrix {
     m.iter().map(|row| row.iter().map(|f| f.eval(values)).collect()).collect()
 }
 
-fn eval_sparse_matrix(m: &[Vec<Sparse>], point: &[Q], powers: &mut Powers) -> Matrix {
+fn eval_sparse_matrix(m: &[Vec<Sparse>], point: &[num_bigint::BigInt], powers: &mut Powers) -> Matrix {
     m.iter().map(|row| row.iter().map(|p| p.eval(point, powers)).collect()).collect()
 }
 
@@ -370,6 +384,7 @@ impl Run<'_> {
         Design {
             full,
             point: point.to_vec(),
+            integers: point.iter().map(|v| v.to_integer()).collect(),
             s,
             grad_ell,
             grad_zero,
@@ -400,7 +415,7 @@ impl Run<'_> {
     fn inputs_as_read(&mut self, d: &Design, powers: &mut Powers) {
         let c = self.claimed;
         let same_matrix = |a: &Matrix, b: &[Vec<Sparse>], powers: &mut Powers| {
-            a.len() == b.len() && eval_sparse_matrix(b, &d.point, powers) == *a
+            a.len() == b.len() && eval_sparse_matrix(b, &d.integers, powers) == *a
         };
         let ok = same_matrix(&d.s, &c.s, powers)
             && same_matrix(&d.j_ell, &c.j_ell, powers)
@@ -412,7 +427,7 @@ impl Run<'_> {
         for (name, formula, sparse) in
             [("H_ℓ", &i.h_ell, &c.h_ell), ("H_0", &i.h_zero, &c.h_zero), ("the target", &i.target, &c.target)]
         {
-            let (a, b) = (formula.eval(&d.full), sparse.eval(&d.point, powers));
+            let (a, b) = (formula.eval(&d.full), sparse.eval(&d.integers, powers));
             self.expect("design.read", a == b, || format!("the prover's {name} is {b}, the spec's {a}"));
         }
     }
@@ -420,12 +435,10 @@ impl Run<'_> {
     fn plant(&mut self, d: &Design, powers: &mut Powers) {
         let n = self.inputs.n;
         let m = d.s.first().map_or(0, Vec::len);
-        let a = eval_sparse_matrix(&self.claimed.a, &d.point, powers);
+        let a = eval_sparse_matrix(&self.claimed.a, &d.integers, powers);
         if self.holds("plant.annihilator") {
-            let ats: Vec<Q> = (0..a.first().map_or(0, Vec::len))
-                .flat_map(|c| (0..m).map(move |k| (c, k)))
-                .map(|(c, k)| (0..n).fold(Q::zero(), |acc, r| acc + &a[r][c] * &d.s[r][k]))
-                .collect();
+            let ats: Vec<Q> =
+                exact::transpose_mul(&a, a.first().map_or(0, Vec::len), &d.s, m).into_iter().flatten().collect();
             self.expect("plant.annihilator", ats.iter().all(Zero::is_zero), || format!("AᵀS = {}", show(&ats)));
         }
         if self.holds("plant.rank") {
@@ -467,11 +480,10 @@ impl Run<'_> {
             self.expect("structure.r_zero_psd", ok, || "R_0 is not symmetric positive semidefinite".into());
         }
         if self.holds("C2.epd") {
-            let hs = d.full[d.full.len() - 1].clone();
-            let m: Matrix = exact::symmetric_part_twice(&d.r_ell)
-                .into_iter()
-                .map(|row| row.into_iter().map(|v| v * &hs).collect())
-                .collect();
+            let hs = d.shifted_energy().clone();
+            let scaled = |v: Q| if v.is_zero() { v } else { v * &hs };
+            let m: Matrix =
+                exact::symmetric_part_twice(&d.r_ell).into_iter().map(|row| row.into_iter().map(scaled).collect()).collect();
             self.expect("C2.epd", exact::positive_semidefinite(&m), || "(R_ℓ + R_ℓᵀ)·Hs is not ⪰ 0".into());
         }
     }
@@ -480,17 +492,17 @@ impl Run<'_> {
         if !self.holds("C1.matching") {
             return;
         }
-        let a = eval_sparse_matrix(&self.claimed.a, &d.point, powers);
+        let a = eval_sparse_matrix(&self.claimed.a, &d.integers, powers);
         let i = self.inputs;
         let k = a.first().map_or(0, Vec::len);
         let ell_field = exact::mul_vec(&sub_matrix(&d.j_ell, &d.r_ell), &d.grad_ell);
         let zero_field = exact::mul_vec(&sub_matrix(&d.j_zero, &d.r_zero), &d.grad_zero);
-        let residual: Vec<Q> = (0..k)
-            .map(|c| {
-                let ell = i.ell.iter().zip(&ell_field).fold(Q::zero(), |acc, (&r, v)| acc + &a[r][c] * v);
-                i.zero.iter().zip(&zero_field).fold(ell, |acc, (&r, v)| acc + &a[r][c] * v)
-            })
-            .collect();
+        // The field (J − R)∇H in state order, then Aᵀ times it (zeros skipped).
+        let mut field = vec![Q::zero(); i.n];
+        for (&r, v) in i.ell.iter().zip(ell_field).chain(i.zero.iter().zip(zero_field)) {
+            field[r] = v;
+        }
+        let residual: Vec<Q> = exact::transpose(&a, k).iter().map(|column| exact::dot(column, &field)).collect();
         self.expect("C1.matching", residual.iter().all(Zero::is_zero), || {
             format!("A_ℓᵀ(J_ℓ − R_ℓ)∇H_ℓ + A_0ᵀ(J_0 − R_0)∇H_0 = {}", show(&residual))
         });
@@ -508,8 +520,8 @@ impl Run<'_> {
         let c = self.claimed;
         let total: Vec<Q> = d.shaping.iter().zip(&d.epd).map(|(a, b)| a + b).collect();
         let value = |f: &Fraction, powers: &mut Powers| -> Option<Vec<Q>> {
-            let den = f.denominator.eval(&d.point, powers);
-            (!den.is_zero()).then(|| f.numerators.iter().map(|p| p.eval(&d.point, powers) / &den).collect())
+            let den = f.denominator.eval(&d.integers, powers);
+            (!den.is_zero()).then(|| f.numerators.iter().map(|p| p.eval(&d.integers, powers) / &den).collect())
         };
         let (u, es, epd) = (value(&c.u, powers), value(&c.energy_shaping, powers), value(&c.pumping_damping, powers));
         if self.holds("law.polynomial") {
@@ -548,7 +560,7 @@ impl Run<'_> {
     fn identities(&mut self, d: &Design, u: &[Q], powers: &mut Powers) {
         let i = self.inputs;
         let xdot = exact::mul_vec(&d.s, u);
-        let hs = d.full[d.full.len() - 1].clone();
+        let hs = d.shifted_energy().clone();
         let x_ell_dot: Vec<Q> = i.ell.iter().map(|&k| xdot[k].clone()).collect();
         let x_zero_dot: Vec<Q> = i.zero.iter().map(|&k| xdot[k].clone()).collect();
         let hs_rate = exact::dot(&d.grad_ell, &x_ell_dot);
@@ -570,12 +582,10 @@ impl Run<'_> {
                 format!("ẋ_0 = {}, stated {}", show(&x_zero_dot), show(&expected))
             });
         }
-        let q_def = exact::dot(&d.grad_zero, &exact::mul_vec(&d.r_zero, &d.grad_zero))
-            + &hs * exact::dot(&d.grad_ell, &exact::mul_vec(&exact::symmetric_part_twice(&d.r_ell), &d.grad_ell))
-                / Q::from_integer(2.into());
+        let q_def = d.dissipation();
         let q_rate = -(&hs * &hs_rate + exact::dot(&d.grad_zero, &x_zero_dot));
         if self.holds("identity.lyapunov_rate") {
-            let prover = self.claimed.dissipation.as_ref().map(|q| q.eval(&d.point, powers));
+            let prover = self.claimed.dissipation.as_ref().map(|q| q.eval(&d.integers, powers));
             let ok = q_rate == q_def && prover.as_ref().is_none_or(|p| *p == q_def);
             self.expect("identity.lyapunov_rate", ok, || format!("−V̇ = {q_rate}, Q of eq. (q) = {q_def}"));
         }
@@ -596,7 +606,7 @@ impl Run<'_> {
         }
         let i = self.inputs;
         let n = i.n;
-        let hs = d.full[d.full.len() - 1].clone();
+        let hs = d.shifted_energy().clone();
         let (Some(u), Some(es), Some(epd)) = (
             Self::least_squares(&d.s, &d.shaping.iter().zip(&d.epd).map(|(a, b)| a + b).collect::<Vec<_>>()),
             Self::least_squares(&d.s, &d.shaping),
@@ -608,10 +618,7 @@ impl Run<'_> {
         let plain = JetAlgebra { point: &d.full, differentiate: &[], second: false };
         let (h_ell, h_zero) = (plain.jet(&i.h_ell).value, plain.jet(&i.h_zero).value);
         let half = Q::new(1.into(), 2.into());
-        let q_def = exact::dot(&d.grad_zero, &exact::mul_vec(&d.r_zero, &d.grad_zero))
-            + &hs
-                * exact::dot(&d.grad_ell, &exact::mul_vec(&exact::symmetric_part_twice(&d.r_ell), &d.grad_ell))
-                * &half;
+        let q_def = d.dissipation();
         let expected = |name: &str| -> Option<Vec<Q>> {
             Some(match name {
                 "control" => u.clone(),
