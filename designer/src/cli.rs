@@ -1,6 +1,8 @@
 //! The command line: a thin layer over [`crate::Config`] (the design step,
-//! the default action) and over [`crate::simulate`], [`crate::sweep`] and
-//! [`crate::experiments`] (the subcommands `simulate`, `sweep`, `experiments`).
+//! the default action). The subcommands `simulate`, `sweep` and `experiments`
+//! are designer-sim's ([`designer_sim::cli`]): their flags are its `Args`
+//! structs and they run its functions, so `designer simulate …` and
+//! `designer-sim simulate …` behave and write the same.
 //!
 //! Exit codes: 0 when every condition holds (and, with `--check`, the files on
 //! disk match); 1 when a condition does not hold or `--check` finds a
@@ -36,15 +38,13 @@ pub struct Cli {
     design: DesignArgs,
 }
 
-/// The subcommands; without one, `designer` runs the design step.
+/// The subcommands, designer-sim's (their help text comes with their flags);
+/// without one, `designer` runs the design step.
 #[derive(Debug, Subcommand)]
 enum Command {
-    /// Simulate the closed loop (EPD, or Pomet's / Astolfi's baseline) and plot it.
-    Simulate(crate::subcommands::SimulateArgs),
-    /// Classify runs along a line (bisecting the boundary) or on a grid.
-    Sweep(crate::subcommands::SweepArgs),
-    /// Run the paper's experiments E1–E4 and write the figures and report.md.
-    Experiments(crate::subcommands::ExperimentsArgs),
+    Simulate(designer_sim::cli::SimulateArgs),
+    Sweep(designer_sim::cli::SweepArgs),
+    Experiments(designer_sim::cli::ExperimentsArgs),
 }
 
 /// Flags of the design step.
@@ -52,7 +52,7 @@ enum Command {
 #[command(group(clap::ArgGroup::new("what").required(true).args(["order", "spec"])))]
 pub struct DesignArgs {
     /// Order n of the chained form (3 ≤ n ≤ 200).
-    #[arg(long, value_name = "N", value_parser = parse_order, allow_negative_numbers = true)]
+    #[arg(long, value_name = "N", value_parser = designer_sim::parse_order, allow_negative_numbers = true)]
     order: Option<usize>,
     /// A spec file describing any polynomial driftless system and its design (see designer/specs/).
     #[arg(long, value_name = "FILE")]
@@ -69,14 +69,6 @@ pub struct DesignArgs {
     /// Write the certificate as JSON to FILE.
     #[arg(long, value_name = "FILE")]
     report: Option<PathBuf>,
-}
-
-pub(crate) fn parse_order(s: &str) -> Result<usize, String> {
-    let n: i64 = s.trim().parse().map_err(|_| format!("`{s}` is not an integer; the order must be in 3..=200"))?;
-    if !(3..=200).contains(&n) {
-        return Err(format!("{n} is outside 3..=200"));
-    }
-    Ok(n as usize)
 }
 
 /// A clap error as the one line `designer` prints (after `error: `).
@@ -122,9 +114,7 @@ pub fn main_with(args: impl IntoIterator<Item = OsString>) -> ExitCode {
     };
     let result = match cli.command {
         None => run(cli.design),
-        Some(Command::Simulate(args)) => crate::subcommands::simulate(args),
-        Some(Command::Sweep(args)) => crate::subcommands::sweep(args),
-        Some(Command::Experiments(args)) => crate::subcommands::experiments(args),
+        Some(command) => return numeric(command),
     };
     match result {
         Ok(code) => code,
@@ -137,6 +127,19 @@ pub fn main_with(args: impl IntoIterator<Item = OsString>) -> ExitCode {
             ExitCode::from(2)
         }
     }
+}
+
+/// Runs a subcommand of designer-sim; its error is one line, as designer-sim prints it.
+fn numeric(command: Command) -> ExitCode {
+    let result = match command {
+        Command::Simulate(args) => designer_sim::cli::simulate(args),
+        Command::Sweep(args) => designer_sim::cli::sweep(args),
+        Command::Experiments(args) => designer_sim::cli::experiments(args),
+    };
+    result.unwrap_or_else(|e| {
+        eprintln!("error: {e}");
+        e.exit_code()
+    })
 }
 
 fn run(args: DesignArgs) -> Result<ExitCode, Error> {

@@ -14,12 +14,12 @@
 use std::path::{Path, PathBuf};
 
 use crate::error::Error;
-use crate::output::{self, Difference};
 use crate::pipeline::{self, Controller};
 use crate::report::json::Report;
+use designer_sim::output::{self, Difference};
 
-/// The supported orders of the chained form.
-pub const ORDERS: std::ops::RangeInclusive<usize> = 3..=200;
+/// The supported orders of the chained form (one constant for both crates).
+pub use designer_sim::ORDERS;
 
 /// What to design and where its outputs go.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -239,7 +239,7 @@ impl Config {
 
     /// Designs, certifies and — only if every condition holds — writes the
     /// controller and refreshes `lib.rs`. The JSON report is written either way.
-    /// The files of the run are written all or none (see [`crate::output`]).
+    /// The files of the run are written all or none (see [`designer_sim::output`]).
     pub fn emit(&self) -> Result<Emission, Error> {
         let loaded = self.validate(Run::Emit)?;
         let controller = Self::design_loaded(loaded)?;
@@ -272,10 +272,10 @@ impl Config {
     /// The `lib.rs` for the modules on disk plus `module`, or `None` when the
     /// directory has a `lib.rs` of its own.
     fn library(&self, module: &str) -> Result<Option<String>, Error> {
-        if !output::library_is_ours(&self.out_dir) {
+        if !crate::library::library_is_ours(&self.out_dir) {
             return Ok(None);
         }
-        let (orders, others) = output::modules_present(&self.out_dir, module)?;
+        let (orders, others) = crate::library::modules_present(&self.out_dir, module)?;
         Ok(Some(crate::codegen::template::library(&orders, &others)?))
     }
 

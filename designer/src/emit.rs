@@ -79,9 +79,9 @@ use std::path::{Path, PathBuf};
 use crate::codegen::{self, c};
 use crate::config::{Config, Drift, Emission, Run};
 use crate::error::Error;
-use crate::output;
 use crate::pipeline::Controller;
 use crate::report::json::Report;
+use designer_sim::output;
 
 /// The language `designer --lang` writes.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
@@ -153,7 +153,7 @@ impl Config {
     /// files of [`crate::codegen::c`] into the output directory (set it with
     /// [`Config::out_dir`]; `designer --lang c` defaults to `generated/c`).
     /// The JSON report is written either way. The files of the run are
-    /// written all or none (see [`crate::output`]).
+    /// written all or none (see [`designer_sim::output`]).
     pub fn emit_c(&self) -> Result<Emission, Error> {
         let loaded = self.validate(Run::EmitC)?;
         let controller = Self::design_loaded(loaded)?;

@@ -9,7 +9,11 @@ use std::path::PathBuf;
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
     /// The order is outside the supported range.
-    #[error("order {order} is outside 3..=200 (the chained form needs n >= 3)")]
+    #[error(
+        "order {order} is outside {}..={} (the chained form needs n >= 3)",
+        crate::config::ORDERS.start(),
+        crate::config::ORDERS.end()
+    )]
     Order {
         /// The rejected order.
         order: usize,
@@ -43,9 +47,6 @@ pub enum Error {
     /// A spec file is malformed (with its line and column).
     #[error(transparent)]
     Spec(#[from] crate::spec::SpecError),
-    /// A value outside its accepted range; the message names the flag.
-    #[error("{0}")]
-    Input(String),
     /// The design would exceed a limit of the exact arithmetic (an exponent
     /// above [`crate::algebra::MAX_EXPONENT`]); the message names it.
     #[error("{0}")]
@@ -60,6 +61,17 @@ pub enum Error {
     /// The file template failed to produce Rust (a bug: please report it).
     #[error(transparent)]
     Template(#[from] crate::codegen::template::TemplateError),
+}
+
+/// The file checks and writes of [`designer_sim::output`], as this crate's
+/// variants (`what` is the flag that chose the path: `--out-dir`, `--report`).
+impl From<designer_sim::output::Error> for Error {
+    fn from(e: designer_sim::output::Error) -> Error {
+        match e {
+            designer_sim::output::Error::Unusable { what, path, reason } => Error::Output { what, path, reason },
+            designer_sim::output::Error::Write { path, source } => Error::Write { path, source },
+        }
+    }
 }
 
 fn first_failure(report: &crate::report::json::Report) -> String {

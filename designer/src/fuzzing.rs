@@ -1,9 +1,10 @@
-//! The properties the fuzz targets of `designer/fuzz` check, here so that the
-//! corpus regression test (`designer/tests/fuzz_corpus.rs`, run by
-//! `cargo test`) checks the very same ones. A violated property panics: in
-//! `cargo fuzz` that is a finding, in the test a failure.
+//! The property the fuzz target `cli_args` of `designer/fuzz` checks, here so
+//! that the corpus regression test (`designer/tests/fuzz_corpus.rs`, run by
+//! `cargo test`) checks the very same one. A violated property panics: in
+//! `cargo fuzz` that is a finding, in the test a failure. (The target `x0`
+//! checks `designer_sim::fuzzing::x0`, replayed by designer-sim's tests.)
 //!
-//! Neither property runs anything: no design, no Symbolica, no files.
+//! The property runs nothing: no design, no Symbolica, no files.
 
 use std::ffi::OsString;
 
@@ -17,24 +18,11 @@ pub fn arguments(data: &[u8]) -> Vec<OsString> {
 /// Any command line parses or gets the one-line message `designer` prints:
 /// non-empty, one line, no panic. (`cli::parse_only` reduces clap's message
 /// to its first line itself, so in practice this property catches panics in
-/// clap and in the value parsers — `parse_order`, `parse_vector` — and an
-/// empty message.)
+/// clap and in the value parsers — `designer_sim::parse_order`,
+/// `designer_sim::cli::parse_vector` — and an empty message.)
 pub fn cli_args(data: &[u8]) {
     if let Err(message) = crate::cli::parse_only(arguments(data)) {
         assert!(!message.trim().is_empty(), "an empty error message");
         assert_eq!(message.lines().count(), 1, "not one line: {message:?}");
-    }
-}
-
-/// Any `--x0` text parses into one number per comma-separated entry, or gets a
-/// one-line message naming the entry that is not a number.
-pub fn x0(data: &[u8]) {
-    let text = String::from_utf8_lossy(data);
-    match crate::subcommands::parse_vector(&text) {
-        Ok(v) => assert_eq!(v.len(), text.split(',').count(), "{text:?} gave {v:?}"),
-        Err(message) => {
-            assert_eq!(message.lines().count(), 1, "not one line: {message:?}");
-            assert!(message.contains("is not a number"), "{message:?}");
-        }
     }
 }

@@ -1,5 +1,10 @@
 //! Designs, certifies and emits energy pumping-and-damping IDA-PBC controllers
 //! for nonholonomic systems in chained form (Yi, Ortega, Zhang).
+//!
+//! The numeric half — the reference, the closed-loop simulation, the sweeps,
+//! the paper's experiments and the file writes — is the Symbolica-free crate
+//! `designer_sim`, which this crate depends on (`designer simulate|sweep|experiments`
+//! run its command line).
 
 pub mod algebra;
 pub mod certificate;
@@ -12,19 +17,14 @@ pub mod design;
 pub mod emit;
 pub mod engine;
 pub mod error;
-pub mod experiments;
 pub mod formula;
 pub mod fuzzing;
-pub mod output;
+pub mod library;
 pub mod paper;
 pub mod pipeline;
 pub mod plant;
-pub mod reference;
 pub mod report;
-pub mod simulate;
 pub mod spec;
-pub mod subcommands;
-pub mod sweep;
 
 pub use config::{Config, Drift, Emission};
 pub use emit::{Certified, Lang};

@@ -337,3 +337,66 @@ fn new_files_follow_the_umask_and_existing_files_keep_their_mode() {
     assert_eq!(mode(&dir.path().join("order5.rs")), 0o664);
     assert_eq!(mode(&dir.path().join("lib.rs")), 0o640, "lib.rs existed: its mode is kept");
 }
+
+/// `designer simulate|sweep|experiments` are designer-sim's subcommands: the
+/// same flags write byte-identical files through `designer` (a process) and
+/// through designer-sim's command line (`designer_sim::cli::main_with`, what
+/// the `designer-sim` binary runs), refuse bad input with the same line, and
+/// `experiments` is there.
+#[test]
+fn the_numeric_subcommands_are_designer_sims() {
+    let simulate = |out: &str| -> Vec<String> {
+        ["simulate", "--order", "3", "--gamma", "5", "--beta", "0.5", "--x0", "3,2,2", "--t-end", "1", "--out", out]
+            .map(String::from)
+            .to_vec()
+    };
+    let sweep = |out: &str| -> Vec<String> {
+        let grid = ["--grid", "gamma", "--grid-from", "0.5", "--grid-to", "5", "--grid-steps", "2", "--steps", "2"];
+        let mut v: Vec<String> =
+            ["sweep", "--order", "4", "--gamma", "0.5", "--beta", "0.5", "--x0", "0.5,1,0.1,0.5", "--vary", "x4"]
+                .map(String::from)
+                .to_vec();
+        v.extend(["--from", "0.5", "--to", "2", "--t-end", "20", "--out", out].map(String::from));
+        v.extend(grid.map(String::from));
+        v
+    };
+    for args in [simulate, sweep] {
+        let (a, b) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+        let through_designer = args(a.path().to_str().unwrap());
+        let o = designer(&through_designer.iter().map(String::as_str).collect::<Vec<_>>());
+        assert_eq!(o.status.code(), Some(0), "{through_designer:?}: {}", stderr(&o));
+        assert!(!stdout(&o).contains("Symbolica"), "no licence box: the numeric path never starts Symbolica");
+        let through_sim = args(b.path().to_str().unwrap());
+        let code = designer_sim::cli::main_with(
+            std::iter::once("designer-sim".into()).chain(through_sim.iter().map(Into::into)),
+        );
+        assert_eq!(code, std::process::ExitCode::SUCCESS, "{through_sim:?}");
+        let names = files(a.path());
+        assert_eq!(names.len(), 3, "{names:?}");
+        assert_eq!(names, files(b.path()));
+        for name in &names {
+            let (x, y) = (std::fs::read(a.path().join(name)).unwrap(), std::fs::read(b.path().join(name)).unwrap());
+            assert!(x == y, "{name} differs between designer and designer-sim");
+        }
+    }
+    let o = designer(&[
+        "sweep",
+        "--order",
+        "4",
+        "--x0",
+        "0.5,1,0.1,0.5",
+        "--vary",
+        "x4",
+        "--from",
+        "0.5",
+        "--to",
+        "2",
+        "--scan",
+        "1",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(stderr(&o), "error: --scan must be in 2..=100000, got 1\n");
+    let o = designer(&["experiments", "--help"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stdout(&o).contains("Usage: designer experiments --out <DIR>"), "{}", stdout(&o));
+}

@@ -1,7 +1,7 @@
 //! The crates in `designer/examples/consumers/` are separate projects outside
 //! the workspace; each is built here offline (from the local registry cache),
 //! run, and what it prints is checked against the numeric reference
-//! (`designer::reference`, nalgebra, no Symbolica).
+//! (`designer_sim::reference`, nalgebra, no Symbolica).
 //!
 //! Each crate is staged into a scratch directory (its relative `path`
 //! dependencies made absolute, the workspace's `Cargo.lock` copied in so it
@@ -20,7 +20,7 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use designer::reference::Chained;
+use designer_sim::reference::Chained;
 
 fn workspace() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("workspace root").to_path_buf()

@@ -1,7 +1,8 @@
-//! The fuzz corpus of `designer/fuzz` as regression tests: every input the
-//! fuzzer kept (seeds, and any finding added to the corpus) is replayed
-//! through the same property the fuzz target checks (`designer::fuzzing`).
-//! No design runs, so no Symbolica.
+//! The `cli_args` fuzz corpus of `designer/fuzz` as regression tests: every
+//! input the fuzzer kept (seeds, and any finding added to the corpus) is
+//! replayed through the same property the fuzz target checks
+//! (`designer::fuzzing`). No design runs, so no Symbolica. (The `x0` corpus is
+//! replayed by designer-sim's `tests/fuzz_corpus.rs`.)
 
 use std::path::{Path, PathBuf};
 
@@ -31,23 +32,16 @@ fn cli_args_corpus_parses_or_gets_one_line() {
     replay("cli_args", designer::fuzzing::cli_args);
 }
 
+/// The parser behaves as the property assumes, on inputs chosen to break a
+/// careless parser: a non-integer order, a well-formed one, and a newline
+/// inside a subcommand's value (which must not make a two-line message).
 #[test]
-fn x0_corpus_parses_or_names_the_bad_entry() {
-    replay("x0", designer::fuzzing::x0);
-}
-
-/// The parsers behave as the properties assume, on inputs chosen to break a
-/// careless parser: an empty entry, an overflow to infinity, a newline inside
-/// an entry (which must not make a two-line message), a non-integer order.
-#[test]
-fn the_properties_are_not_vacuous() {
+fn the_property_is_not_vacuous() {
     assert_eq!(designer::fuzzing::arguments(b"--order\x006").len(), 3);
-    assert_eq!(designer::subcommands::parse_vector("1,,2").unwrap_err(), "`` is not a number (expected e.g. 3,2,2)");
-    assert_eq!(designer::subcommands::parse_vector("1e999").unwrap(), vec![f64::INFINITY]);
-    let err = designer::subcommands::parse_vector("1\n2,3").unwrap_err();
-    assert_eq!(err.lines().count(), 1, "{err:?}");
-    designer::fuzzing::x0(b"1\n2,3");
     let err = designer::cli::parse_only(designer::fuzzing::arguments(b"--order\x00six")).unwrap_err();
     assert!(err.contains("--order") && err.contains("not an integer"), "{err}");
     assert!(designer::cli::parse_only(designer::fuzzing::arguments(b"--order\x006")).is_ok());
+    let err = designer::cli::parse_only(designer::fuzzing::arguments(b"simulate\x00--order\x003\x00--x0\x001\n2,3"))
+        .unwrap_err();
+    assert_eq!(err.lines().count(), 1, "a subcommand's value parser too: {err:?}");
 }

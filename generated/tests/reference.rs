@@ -1,8 +1,8 @@
 //! Every generated function against the independent numeric reference
-//! (`designer::reference`: nalgebra, no Symbolica, no generated code), at 1000
+//! (`designer_sim::reference`: nalgebra, no Symbolica, no generated code), at 1000
 //! seeded random states per order, for every order present in `src/`.
 
-use designer::reference::Chained;
+use designer_sim::reference::Chained;
 use nalgebra::DVector;
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};

@@ -2,13 +2,110 @@
 //! validation (one-line errors that name the flag and the accepted range) and
 //! a thin layer over [`crate::simulate`], [`crate::sweep`] and
 //! [`crate::experiments`]. Nothing here touches Symbolica.
+//!
+//! The binary `designer-sim` parses [`Cli`]; `designer` holds the same
+//! [`SimulateArgs`], [`SweepArgs`] and [`ExperimentsArgs`] in its own
+//! subcommands and calls the same [`simulate`], [`sweep`] and [`experiments`].
+//!
+//! Exit codes: 0 when the run finished; 1 when `simulate`'s run stopped
+//! before `--t-end` or `sweep` found no boundary; 2 for bad input or an
+//! unusable output path ([`Error::exit_code`]), before anything is written.
 
+use std::ffi::OsString;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use clap::{Args, ValueEnum};
+use clap::{Args, Parser, Subcommand, ValueEnum};
 
-use crate::error::Error;
+use crate::ORDERS;
+
+/// Simulates the closed loops of the certified EPD IDA-PBC controllers and the
+/// classic baselines, sweeps where they stop working, and reproduces the
+/// paper's experiments (no Symbolica).
+#[derive(Debug, Parser)]
+#[command(name = "designer-sim", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+// The subcommands (`designer` has the same three); each one's help text is
+// the doc comment of its `Args` struct.
+#[derive(Debug, Subcommand)]
+enum Command {
+    Simulate(SimulateArgs),
+    Sweep(SweepArgs),
+    Experiments(ExperimentsArgs),
+}
+
+/// A command line refused, or an output that cannot be used: the one line
+/// the binaries print after `error: `, exit code 2.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// What the numeric library refused, in the terms of the flags.
+    #[error("{0}")]
+    Refused(#[from] crate::Error),
+}
+
+impl Error {
+    /// The exit code of a refused command: 2.
+    pub fn exit_code(&self) -> ExitCode {
+        ExitCode::from(2)
+    }
+}
+
+/// `--order`: an integer in [`ORDERS`] (`designer` parses its `--order` with
+/// this too).
+pub fn parse_order(s: &str) -> Result<usize, String> {
+    let (lo, hi) = (ORDERS.start(), ORDERS.end());
+    let n: i64 = s.trim().parse().map_err(|_| format!("`{s}` is not an integer; the order must be in {lo}..={hi}"))?;
+    match usize::try_from(n) {
+        Ok(n) if ORDERS.contains(&n) => Ok(n),
+        _ => Err(format!("{n} is outside {lo}..={hi}")),
+    }
+}
+
+/// A clap error as the one line `designer-sim` prints (after `error: `).
+fn one_line(e: &clap::Error) -> String {
+    let text = e.to_string();
+    let mut lines = text.lines().map(str::trim).filter(|l| !l.is_empty());
+    let mut first = lines.next().unwrap_or("invalid arguments").to_string();
+    if first.ends_with(':')
+        && let Some(next) = lines.next()
+    {
+        first = format!("{first} {next}");
+    }
+    first.strip_prefix("error: ").unwrap_or(&first).to_string()
+}
+
+/// Parses `args` (`args[0]` is the program name) and runs; every error is
+/// one line on stderr.
+pub fn main_with(args: impl IntoIterator<Item = OsString>) -> ExitCode {
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => {
+            let _ = e.print();
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            eprintln!("error: {}", one_line(&e));
+            return ExitCode::from(2);
+        }
+    };
+    run(cli.command).unwrap_or_else(|e| {
+        eprintln!("error: {e}");
+        e.exit_code()
+    })
+}
+
+/// Runs one subcommand.
+fn run(command: Command) -> Result<ExitCode, Error> {
+    match command {
+        Command::Simulate(args) => simulate(args),
+        Command::Sweep(args) => sweep(args),
+        Command::Experiments(args) => experiments(args),
+    }
+}
 use crate::simulate::{Implementation, Kind, Noise, Setup, Tolerances};
 use crate::sweep::classify::Verdict;
 use crate::sweep::grid::Range;
@@ -40,7 +137,7 @@ pub enum ImplementationArg {
 #[derive(Debug, Args)]
 pub struct LoopArgs {
     /// Order n of the chained form (3 ≤ n ≤ 200).
-    #[arg(long, value_name = "N", value_parser = crate::cli::parse_order, allow_negative_numbers = true)]
+    #[arg(long, value_name = "N", value_parser = parse_order, allow_negative_numbers = true)]
     order: usize,
     /// γ > 0, gain of the pumping-and-damping term.
     #[arg(long, value_name = "G", default_value_t = 1.0, allow_hyphen_values = true)]
@@ -65,7 +162,7 @@ pub struct LoopArgs {
     blow_up: f64,
 }
 
-/// `designer simulate`.
+/// Simulate the closed loop (EPD, or Pomet's / Astolfi's baseline) and plot it.
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
     #[command(flatten)]
@@ -99,7 +196,7 @@ pub struct SimulateArgs {
     out: PathBuf,
 }
 
-/// `designer sweep`.
+/// Classify runs along a line (bisecting the boundary) or on a grid.
 #[derive(Debug, Args)]
 pub struct SweepArgs {
     #[command(flatten)]
@@ -154,7 +251,7 @@ pub struct SweepArgs {
     out: Option<PathBuf>,
 }
 
-/// `designer experiments`.
+/// Run the paper's experiments E1–E4 and write the figures and report.md.
 #[derive(Debug, Args)]
 pub struct ExperimentsArgs {
     /// Directory for the figures, the CSV files and report.md (must exist).
@@ -182,13 +279,13 @@ pub fn parse_vector(s: &str) -> Result<Vec<f64>, String> {
 }
 
 fn input(message: String) -> Error {
-    Error::Input(message)
+    Error::Refused(crate::Error::Input(message))
 }
 
 /// `--out DIR`: a writable directory in which each of `names` is absent or a
 /// regular file.
 fn out_dir<'a>(dir: &Path, names: impl IntoIterator<Item = &'a str>) -> Result<(), Error> {
-    crate::output::writable_files("--out", dir, names)
+    Ok(crate::output::writable_files("--out", dir, names).map_err(crate::Error::from)?)
 }
 
 /// The files of a grid sweep.
@@ -350,8 +447,9 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode, Error> {
                 setup.gamma,
                 setup.beta
             );
-            let figure =
-                grid.heat_map(&title).map_err(|reason| Error::Output { what: "--out", path: dir.clone(), reason })?;
+            let figure = grid.heat_map(&title).map_err(|reason| {
+                crate::Error::from(crate::output::Error::Unusable { what: "--out", path: dir.clone(), reason })
+            })?;
             let [csv, svg, png] = GRID_FILES;
             let written = crate::simulate::write_all(
                 dir,

@@ -2,10 +2,10 @@
 //! and the generated controllers against the nalgebra reference in closed
 //! loop. Numeric only: nothing here touches Symbolica.
 
-use designer::experiments::{self, E2_GAMMA, X0};
-use designer::simulate::integrate::norm;
-use designer::simulate::{Implementation, Kind, Noise, Setup};
-use designer::sweep::{Class, Horizon, classify::classify};
+use designer_sim::experiments::{self, E2_GAMMA, X0};
+use designer_sim::simulate::integrate::norm;
+use designer_sim::simulate::{Implementation, Kind, Noise, Setup};
+use designer_sim::sweep::{Class, Horizon, classify::classify};
 
 #[test]
 fn e1_energy_regulation_reaches_beta_with_x3_to_zero() {
@@ -17,7 +17,7 @@ fn e1_energy_regulation_reaches_beta_with_x3_to_zero() {
         assert!(o.summary.x3 < 1e-6, "β = {beta}: |x3(T)| = {}", o.summary.x3);
         // V = Hs²/2 + x3²/2 never increases (V̇ = −Q ≤ 0), up to integration error.
         let v: Vec<f64> =
-            o.trajectory.samples.iter().map(|s| designer::simulate::summary::lyapunov(&s.x, beta)).collect();
+            o.trajectory.samples.iter().map(|s| designer_sim::simulate::summary::lyapunov(&s.x, beta)).collect();
         assert!(v.windows(2).all(|w| w[1] <= w[0] + 1e-9));
     }
 }
@@ -122,7 +122,7 @@ fn lyapunov_never_increases_along_simulated_trajectories() {
         let o = Setup::epd(gamma, beta, x0, 20.0).run().unwrap();
         assert!(o.summary.stop.is_none(), "{x0:?}");
         let v: Vec<f64> =
-            o.trajectory.samples.iter().map(|s| designer::simulate::summary::lyapunov(&s.x, beta)).collect();
+            o.trajectory.samples.iter().map(|s| designer_sim::simulate::summary::lyapunov(&s.x, beta)).collect();
         assert!(v.len() > 100, "{x0:?}: {} samples", v.len());
         let scale = v[0].max(1.0);
         for (k, w) in v.windows(2).enumerate() {

@@ -281,13 +281,13 @@ impl Outcome {
     /// streamed into its temporary file).
     pub fn write(&self, dir: &Path) -> Result<Vec<PathBuf>, Error> {
         let figure = plot::render(&self.title(), &plot::standard_panels(&self.trajectory, self.setup.beta))
-            .map_err(|reason| Error::Output { what: "--out", path: dir.to_path_buf(), reason })?;
+            .map_err(|reason| crate::output::Error::Unusable { what: "--out", path: dir.to_path_buf(), reason })?;
         let [csv_name, svg_name, png_name] = Self::FILES;
         let mut batch = crate::output::Batch::new();
         batch.add_stream("--out", dir.join(csv_name), |w| csv::write(&self.trajectory, self.setup.beta, w));
         batch.add("--out", dir.join(svg_name), figure.svg);
         batch.add("--out", dir.join(png_name), figure.png);
-        batch.commit()
+        Ok(batch.commit()?)
     }
 }
 
@@ -297,5 +297,5 @@ pub fn write_all(dir: &Path, files: &[(&str, &[u8])]) -> Result<Vec<PathBuf>, Er
     for (name, bytes) in files {
         batch.add("--out", dir.join(name), *bytes);
     }
-    batch.commit()
+    Ok(batch.commit()?)
 }

@@ -1,13 +1,12 @@
-//! The numeric subcommands of the `designer` binary: `simulate`, `sweep`,
-//! `experiments`. They never touch Symbolica (so never print its licence box)
-//! and may run in parallel; bad input is one line on stderr, exit code 2, and
-//! nothing written.
+//! The `designer-sim` binary: `simulate`, `sweep`, `experiments`. They never
+//! touch Symbolica (so never print its licence box) and may run in parallel;
+//! bad input is one line on stderr, exit code 2, and nothing written.
 
 use std::path::Path;
 use std::process::{Command, Output};
 
-fn designer(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_designer")).args(args).output().expect("run designer")
+fn sim(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_designer-sim")).args(args).output().expect("run designer-sim")
 }
 
 fn stderr(o: &Output) -> String {
@@ -38,7 +37,7 @@ fn no_licence_box(o: &Output) {
 fn simulate_writes_the_trajectory_and_figures_and_never_touches_symbolica() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().to_str().unwrap();
-    let o = designer(&[
+    let o = sim(&[
         "simulate", "--order", "3", "--gamma", "5", "--beta", "0.5", "--x0", "3,2,2", "--t-end", "60", "--out", out,
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
@@ -69,7 +68,7 @@ fn simulate_higher_orders_and_baselines() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().to_str().unwrap();
     // An order that is not compiled into `generated` runs on the nalgebra reference.
-    let o = designer(&[
+    let o = sim(&[
         "simulate",
         "--order",
         "9",
@@ -89,8 +88,7 @@ fn simulate_higher_orders_and_baselines() {
     let header =
         std::fs::read_to_string(dir.path().join("trajectory.csv")).unwrap().lines().next().unwrap().to_string();
     assert_eq!(header, "t,x1,x2,x3,x4,x5,x6,x7,x8,x9,u1,u2,H_l,V");
-    let o =
-        designer(&["simulate", "--order", "3", "--controller", "pomet", "--x0", "3,2,2", "--t-end", "2", "--out", out]);
+    let o = sim(&["simulate", "--order", "3", "--controller", "pomet", "--x0", "3,2,2", "--t-end", "2", "--out", out]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(stdout(&o).contains("Pomet"));
     no_licence_box(&o);
@@ -100,19 +98,8 @@ fn simulate_higher_orders_and_baselines() {
 fn astolfi_singularity_stops_the_run_with_time_and_state() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().to_str().unwrap();
-    let o = designer(&[
-        "simulate",
-        "--order",
-        "3",
-        "--controller",
-        "astolfi",
-        "--x0",
-        "0,1,1",
-        "--t-end",
-        "5",
-        "--out",
-        out,
-    ]);
+    let o =
+        sim(&["simulate", "--order", "3", "--controller", "astolfi", "--x0", "0,1,1", "--t-end", "5", "--out", out]);
     assert_eq!(o.status.code(), Some(1), "a run that stops early exits 1: {}", stderr(&o));
     let text = stdout(&o);
     assert!(text.contains("stopped") && text.contains("last state"), "{text}");
@@ -265,7 +252,7 @@ fn bad_input_is_one_line_exit_2_and_nothing_written() {
     ];
     for (args, needle) in &cases {
         let a: Vec<&str> = args.iter().map(String::as_str).collect();
-        let o = designer(&a);
+        let o = sim(&a);
         let err = stderr(&o);
         assert_eq!(o.status.code(), Some(2), "{a:?}: {err}");
         assert_eq!(err.lines().count(), 1, "{a:?}: one line, got {err:?}");
@@ -278,7 +265,7 @@ fn bad_input_is_one_line_exit_2_and_nothing_written() {
 
 #[test]
 fn the_line_sweep_call_that_other_tools_rely_on() {
-    let o = designer(&[
+    let o = sim(&[
         "sweep",
         "--order",
         "4",
@@ -308,7 +295,7 @@ fn the_line_sweep_call_that_other_tools_rely_on() {
 fn the_grid_sweep_writes_csv_and_a_heat_map() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().to_str().unwrap();
-    let o = designer(&[
+    let o = sim(&[
         "sweep",
         "--order",
         "4",
@@ -355,7 +342,7 @@ fn seeded_simulation_is_bit_identical_across_runs() {
     let run = |seed: &str| {
         let dir = tempfile::tempdir().unwrap();
         let out = dir.path().to_str().unwrap();
-        let o = designer(&[
+        let o = sim(&[
             "simulate",
             "--order",
             "3",
@@ -465,7 +452,7 @@ fn extreme_numbers_are_refused_with_the_limit_named() {
     ];
     for (args, needle) in &cases {
         let a: Vec<&str> = args.iter().map(String::as_str).collect();
-        let o = designer(&a);
+        let o = sim(&a);
         let err = stderr(&o);
         assert_eq!(o.status.code(), Some(2), "{a:?}: {err}");
         assert_eq!(err.lines().count(), 1, "{a:?}: one line, got {err:?}");
@@ -528,7 +515,7 @@ fn numeric_outputs_are_all_or_nothing_and_follow_the_umask() {
     ];
     for (args, needle) in &cases {
         let a: Vec<&str> = args.iter().map(String::as_str).collect();
-        let o = designer(&a);
+        let o = sim(&a);
         let err = stderr(&o);
         let before = ["report.md", "sweep.png", "trajectory.png", "trajectory.svg"];
         assert_eq!(files(dir.path()), before, "{a:?}: nothing written: {err}");
@@ -538,7 +525,7 @@ fn numeric_outputs_are_all_or_nothing_and_follow_the_umask() {
         assert!(stdout(&o).is_empty(), "{a:?}: refused before running");
     }
     std::fs::remove_dir(dir.path().join("trajectory.svg")).unwrap();
-    let o = designer(&simulate(out).iter().map(String::as_str).collect::<Vec<_>>());
+    let o = sim(&simulate(out).iter().map(String::as_str).collect::<Vec<_>>());
     assert_eq!(o.status.code(), Some(2), "the FIFO is refused too: {}", stderr(&o));
     assert!(stderr(&o).contains("trajectory.png: is not a regular file (a FIFO)"), "{}", stderr(&o));
     assert!(std::fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo(), "still a FIFO");
@@ -549,7 +536,7 @@ fn numeric_outputs_are_all_or_nothing_and_follow_the_umask() {
     let o = Command::new("sh")
         .arg("-c")
         .arg("umask 027; exec \"$0\" \"$@\"")
-        .arg(env!("CARGO_BIN_EXE_designer"))
+        .arg(env!("CARGO_BIN_EXE_designer-sim"))
         .args(simulate(fresh.path().to_str().unwrap()))
         .output()
         .unwrap();

@@ -129,7 +129,7 @@ pub fn e4_grid(horizon: &Horizon, steps: usize, progress: bool) -> Result<Grid, 
 }
 
 fn fig_err(dir: &Path) -> impl Fn(String) -> Error + '_ {
-    move |reason| Error::Output { what: "--out", path: dir.to_path_buf(), reason }
+    move |reason| Error::Output(crate::output::Error::Unusable { what: "--out", path: dir.to_path_buf(), reason })
 }
 
 fn lines(title: &str, curves: Vec<Curve>) -> Panel {
