@@ -140,7 +140,7 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
 /// What every consumer prints agrees with the reference: `u` and `V` within
 /// 1e-12, the `f32` form within single-precision tolerance.
 fn assert_controller_output(name: &str, stdout: &str) {
-    let reference = Chained::new(6);
+    let reference = Chained::new(6).unwrap();
     let u = reference.control(&X, GAMMA, BETA);
     let got = values(stdout, "control");
     assert_eq!(got.len(), 2, "{name}: {stdout}");

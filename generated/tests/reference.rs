@@ -74,7 +74,7 @@ fn every_function_matches_the_nalgebra_reference() {
     let mut orders = Vec::new();
     macro_rules! check {
         ($n:literal, $m:ident) => {{
-            let c = Chained::new($n);
+            let c = Chained::new($n).unwrap();
             for s in samples($n) {
                 let got = evaluate!(generated::$m, f64, &s);
                 for ((name, a), (_, b)) in got.iter().zip(reference(&c, &s)) {
@@ -109,7 +109,7 @@ fn single_precision_matches_double_precision() {
 fn closed_loop_lies_in_the_image_of_s() {
     macro_rules! check {
         ($n:literal, $m:ident) => {{
-            let c = Chained::new($n);
+            let c = Chained::new($n).unwrap();
             for s in samples($n) {
                 let f = evaluate!(generated::$m, f64, &s)[3].1.clone();
                 let f = DVector::from_vec(f);

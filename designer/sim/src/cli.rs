@@ -17,7 +17,12 @@ use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
-use crate::ORDERS;
+use crate::error::{escalated, finite};
+use crate::simulate::limits::{show, value};
+use crate::{
+    Axis, Criteria, Horizon, Implementation, Interval, Kind, Noise, ORDERS, Outcome, Parameter, Range, Reason, Setup,
+    Tolerances, Verdict,
+};
 
 /// Simulates the closed loops of the certified EPD IDA-PBC controllers and the
 /// classic baselines, sweeps where they stop working, and reproduces the
@@ -39,12 +44,47 @@ enum Command {
 }
 
 /// A command line refused, or an output that cannot be used: the one line
-/// the binaries print after `error: `, exit code 2.
+/// the binaries print after `error: ` (naming the flag), exit code 2
+/// ([`Error::exit_code`]). Nothing was run or written.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
-    /// What the numeric library refused, in the terms of the flags.
-    #[error("{0}")]
+    /// What the numeric library refused, said in the terms of the flags.
+    #[error("{}", message(.0))]
     Refused(#[from] crate::Error),
+    /// `--x0` has another number of entries than `--order` says.
+    #[error("--x0 has {entries} entries but --order is {order}: give exactly {order} numbers")]
+    X0Length {
+        /// Entries of `--x0`.
+        entries: usize,
+        /// `--order`.
+        order: usize,
+    },
+    /// `--vary` or `--grid` names no axis.
+    #[error("{flag}: {source}")]
+    Axis {
+        /// `--vary` or `--grid`.
+        flag: &'static str,
+        /// [`crate::Error::Axis`].
+        source: crate::Error,
+    },
+    /// `--from` and `--to` are equal.
+    #[error("--from and --to must differ, both are {value}")]
+    EmptyInterval {
+        /// Their value.
+        value: f64,
+    },
+    /// `--grid` names the axis `--vary` names.
+    #[error("--grid must differ from --vary (both are {axis})")]
+    SameAxes {
+        /// The axis, as a CSV column (`x4`, `gamma`).
+        axis: String,
+    },
+    /// `--grid` without `--grid-from` and `--grid-to`.
+    #[error("--grid needs --grid-from and --grid-to")]
+    GridEnds,
+    /// `--grid` without `--out`.
+    #[error("--out DIR is required with --grid (sweep.csv and the heat map go there)")]
+    GridOut,
 }
 
 impl Error {
@@ -54,14 +94,138 @@ impl Error {
     }
 }
 
+/// The flag that sets `what`.
+fn flag(what: Parameter) -> String {
+    match what {
+        Parameter::State(i) => return format!("--x0 entry x{}", i + 1),
+        Parameter::From(Interval::First) => "--from",
+        Parameter::To(Interval::First) => "--to",
+        Parameter::From(Interval::Second) => "--grid-from",
+        Parameter::To(Interval::Second) => "--grid-to",
+        Parameter::Gamma => "--gamma",
+        Parameter::Beta => "--beta",
+        Parameter::TEnd => "--t-end",
+        Parameter::Rtol => "--rtol",
+        Parameter::Atol => "--atol",
+        Parameter::DtOut => "--dt-out",
+        Parameter::Noise => "--noise",
+        Parameter::NoiseDt => "--noise-dt",
+        Parameter::Step => "--step",
+        Parameter::BlowUp => "--blow-up",
+        Parameter::Band => "--band",
+        Parameter::CheckEvery => "--check-every",
+        Parameter::TargetTol => "--target-tol",
+        Parameter::SetTol => "--set-tol",
+        Parameter::AwayTol => "--away-tol",
+        Parameter::Resolution => "--resolution",
+    }
+    .to_string()
+}
+
+/// The flags of the two ends of `interval`.
+fn ends(interval: Interval) -> (String, String) {
+    (flag(Parameter::From(interval)), flag(Parameter::To(interval)))
+}
+
+/// A library error as the one line that names the flags.
+fn message(e: &crate::Error) -> String {
+    use crate::Error as E;
+    match e {
+        E::Input { what, value, reason: Reason::NotWithinNoiseDt { noise_dt } } => {
+            format!("{} must be in (0, --noise-dt = {noise_dt}], got {value}", flag(*what))
+        }
+        E::Input { what, value, reason } => format!("{} {reason}, got {value}", flag(*what)),
+        E::Order { order } => {
+            format!("--x0 has {order} entries; the order must be in {}..={}", ORDERS.start(), ORDERS.end())
+        }
+        E::Baseline { kind, order } => format!(
+            "--controller {} is defined for --order 3 only (the paper gives it for the nonholonomic integrator), got \
+             order {order}",
+            kind.name()
+        ),
+        E::NotCompiledIn { order } => format!(
+            "--implementation generated: order {order} is not compiled into the generated crate (orders {:?})",
+            generated::ORDERS
+        ),
+        E::NotEpd { .. } => "a sweep classifies EPD runs only (--controller epd)".into(),
+        E::TooManyRows { t_end, dt_out, rows, limit } => format!(
+            "--t-end {} with --dt-out {} gives {} rows of trajectory.csv; at most {} are allowed (raise --dt-out or \
+             shorten --t-end)",
+            value(*t_end),
+            value(*dt_out),
+            show(*rows),
+            show(*limit)
+        ),
+        E::TooManyValues { t_end, dt_out, rows, columns, limit } => format!(
+            "--t-end {} with --dt-out {} gives {} rows of {columns} numbers in trajectory.csv; at most {} numbers are \
+             allowed (raise --dt-out or shorten --t-end)",
+            value(*t_end),
+            value(*dt_out),
+            show(*rows),
+            show(*limit)
+        ),
+        E::TooManyHoldSteps { noise_dt, step, steps, limit } => format!(
+            "--noise-dt {} with --step {} is {} RK4 steps per hold interval; at most {} are allowed (raise --step)",
+            value(*noise_dt),
+            value(*step),
+            show(*steps),
+            show(*limit)
+        ),
+        E::TooManySteps { t_end, step, steps, limit } => format!(
+            "--t-end {} with --step {} is {} RK4 steps; at most {} are allowed (shorten --t-end or raise --step)",
+            value(*t_end),
+            value(*step),
+            show(*steps),
+            show(*limit)
+        ),
+        E::TooManyChecks { t_end, factor, check_every, checks, limit } => format!(
+            "--t-end {}{} with --check-every {} is {} class checks per run; at most {} are allowed (raise \
+             --check-every or shorten --t-end)",
+            value(*t_end),
+            escalated(*factor),
+            value(*check_every),
+            show(*checks),
+            show(*limit)
+        ),
+        E::ScanPoints { scan, limit } => format!("--scan must be in 2..={limit}, got {scan}"),
+        E::InfiniteInterval { interval, from, to } => {
+            let (from_flag, to_flag) = ends(*interval);
+            format!(
+                "{from_flag} {} and {to_flag} {}: the interval must be finite (its width at most the largest f64)",
+                value(*from),
+                value(*to)
+            )
+        }
+        E::ResolutionTooFine { resolution, finest, from, to } => format!(
+            "--resolution must be at least {finest:e} on [{}, {}] (4 units in the last place of f64 there; a finer \
+             bracket cannot be bisected), got {}",
+            value(*from),
+            value(*to),
+            value(*resolution)
+        ),
+        E::GridSize { steps, grid_steps, limit } => {
+            format!("--steps and --grid-steps must each be >= 2 with at most {limit} cells, got {steps} x {grid_steps}")
+        }
+        // The one output flag of every subcommand.
+        E::Output(e) => match e {
+            crate::output::Error::Unusable { what, path, reason } => {
+                crate::output::Error::Unusable { what, path: path.clone(), reason: reason.clone() }
+                    .named("--out")
+                    .to_string()
+            }
+            other => other.to_string(),
+        },
+        E::NotAnOrder { .. } | E::Axis { .. } | E::NotANumber { .. } | E::Figure { .. } => e.to_string(),
+    }
+}
+
 /// `--order`: an integer in [`ORDERS`] (`designer` parses its `--order` with
-/// this too).
-pub fn parse_order(s: &str) -> Result<usize, String> {
-    let (lo, hi) = (ORDERS.start(), ORDERS.end());
-    let n: i64 = s.trim().parse().map_err(|_| format!("`{s}` is not an integer; the order must be in {lo}..={hi}"))?;
+/// this too): [`crate::Error::NotAnOrder`] or [`crate::Error::Order`] if not.
+pub fn parse_order(s: &str) -> Result<usize, crate::Error> {
+    let n: i64 = s.trim().parse().map_err(|_| crate::Error::NotAnOrder { text: s.to_string() })?;
     match usize::try_from(n) {
         Ok(n) if ORDERS.contains(&n) => Ok(n),
-        _ => Err(format!("{n} is outside {lo}..={hi}")),
+        _ => Err(crate::Error::Order { order: n }),
     }
 }
 
@@ -106,10 +270,6 @@ fn run(command: Command) -> Result<ExitCode, Error> {
         Command::Experiments(args) => experiments(args),
     }
 }
-use crate::simulate::{Implementation, Kind, Noise, Setup, Tolerances};
-use crate::sweep::classify::Verdict;
-use crate::sweep::grid::Range;
-use crate::sweep::{Axis, Criteria, Horizon};
 
 /// `--controller`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -261,31 +421,25 @@ pub struct ExperimentsArgs {
 
 /// A comma-separated vector given on the command line.
 #[derive(Clone, Debug, PartialEq)]
-pub struct State(pub Vec<f64>);
+struct State(Vec<f64>);
 
-fn parse_state(s: &str) -> Result<State, String> {
+fn parse_state(s: &str) -> Result<State, crate::Error> {
     parse_vector(s).map(State)
 }
 
-/// Parses `a,b,c` into numbers (any finite or non-finite f64; ranges are checked later).
-pub fn parse_vector(s: &str) -> Result<Vec<f64>, String> {
+/// Parses `a,b,c` into numbers (any finite or non-finite f64; ranges are
+/// checked later): [`crate::Error::NotANumber`] names the first entry that is
+/// not one.
+pub fn parse_vector(s: &str) -> Result<Vec<f64>, crate::Error> {
     s.split(',')
-        .map(|p| {
-            p.trim()
-                .parse::<f64>()
-                .map_err(|_| format!("`{}` is not a number (expected e.g. 3,2,2)", p.trim().escape_debug()))
-        })
+        .map(|p| p.trim().parse::<f64>().map_err(|_| crate::Error::NotANumber { entry: p.trim().to_string() }))
         .collect()
-}
-
-fn input(message: String) -> Error {
-    Error::Refused(crate::Error::Input(message))
 }
 
 /// `--out DIR`: a writable directory in which each of `names` is absent or a
 /// regular file.
 fn out_dir<'a>(dir: &Path, names: impl IntoIterator<Item = &'a str>) -> Result<(), Error> {
-    Ok(crate::output::writable_files("--out", dir, names).map_err(crate::Error::from)?)
+    crate::output::writable_files("--out", dir, names).map_err(|e| Error::Refused(e.into()))
 }
 
 /// The files of a grid sweep.
@@ -294,12 +448,7 @@ const GRID_FILES: [&str; 3] = ["sweep.csv", "sweep.svg", "sweep.png"];
 impl LoopArgs {
     fn setup(&self, t_end: f64) -> Result<Setup, Error> {
         if self.x0.0.len() != self.order {
-            return Err(input(format!(
-                "--x0 has {} entries but --order is {}: give exactly {} numbers",
-                self.x0.0.len(),
-                self.order,
-                self.order
-            )));
+            return Err(Error::X0Length { entries: self.x0.0.len(), order: self.order });
         }
         let mut setup = Setup::epd(self.gamma, self.beta, &self.x0.0, t_end);
         setup.tolerances = Tolerances { rtol: self.rtol, atol: self.atol };
@@ -313,7 +462,10 @@ impl LoopArgs {
     }
 }
 
-/// `designer simulate …`.
+/// `simulate …`: validates (one line naming the flag, before anything is
+/// integrated or written), runs, writes `trajectory.csv`, `.svg` and `.png`
+/// into `--out`, prints the summary. Exit code 1 when the run stopped before
+/// `--t-end` (what was integrated is written).
 pub fn simulate(args: SimulateArgs) -> Result<ExitCode, Error> {
     let mut setup = args.common.setup(args.t_end)?;
     setup.kind = match args.controller {
@@ -325,10 +477,10 @@ pub fn simulate(args: SimulateArgs) -> Result<ExitCode, Error> {
     setup.band = args.band;
     setup.step = args.step;
     setup.noise = args.noise.map(|amplitude| Noise { amplitude, dt: args.noise_dt, seed: args.seed });
-    setup.validate_run().map_err(input)?;
-    setup.law().map_err(input)?;
-    out_dir(&args.out, crate::simulate::Outcome::FILES)?;
-    let outcome = setup.run().map_err(input)?;
+    setup.validate_run()?;
+    setup.law()?;
+    out_dir(&args.out, Outcome::FILES)?;
+    let outcome = setup.run()?;
     let written = outcome.write(&args.out)?;
     println!("{}", outcome.title());
     print!("{}", outcome.summary.text(setup.beta));
@@ -342,45 +494,40 @@ pub fn simulate(args: SimulateArgs) -> Result<ExitCode, Error> {
     Ok(ExitCode::SUCCESS)
 }
 
-/// `designer sweep …`.
+/// `sweep …`: a line sweep (scan, then bisect the boundary; the last line of
+/// stdout is `critical <axis> = <value>`, exit code 1 when there is no
+/// boundary), or with `--grid` a grid written as `sweep.csv` and a heat map.
 pub fn sweep(args: SweepArgs) -> Result<ExitCode, Error> {
     let mut setup = args.common.setup(args.t_end)?;
     setup.dt_out = args.check_every;
     let n = args.common.order;
-    let axis = Axis::parse(&args.vary, n).map_err(|e| input(format!("--vary: {e}")))?;
-    for (flag, v) in [("--from", args.from), ("--to", args.to)] {
-        if !v.is_finite() {
-            return Err(input(format!("{flag} must be a finite number, got {v}")));
-        }
-    }
+    let axis = Axis::parse(&args.vary, n).map_err(|source| Error::Axis { flag: "--vary", source })?;
+    finite(Parameter::From(Interval::First), args.from)?;
+    finite(Parameter::To(Interval::First), args.to)?;
     if args.from == args.to {
-        return Err(input(format!("--from and --to must differ, both are {}", args.from)));
+        return Err(Error::EmptyInterval { value: args.from });
     }
-    if !(args.check_every > 0.0 && args.check_every.is_finite()) {
-        return Err(input(format!("--check-every must be > 0, got {}", args.check_every)));
-    }
-    for (flag, v) in [("--target-tol", args.target_tol), ("--set-tol", args.set_tol), ("--away-tol", args.away_tol)] {
-        if !(v > 0.0 && v.is_finite()) {
-            return Err(input(format!("{flag} must be > 0, got {v}")));
-        }
-    }
-    setup.validate().map_err(input)?;
-    setup.law().map_err(input)?;
     let horizon = Horizon {
         criteria: Criteria { target_tol: args.target_tol, set_tol: args.set_tol, away_tol: args.away_tol },
         check_every: args.check_every,
     };
+    horizon.validate()?;
+    setup.validate()?;
+    setup.law()?;
     match &args.grid {
         None => {
             if !(args.resolution > 0.0 && args.resolution.is_finite()) {
-                return Err(input(format!("--resolution must be > 0, got {}", args.resolution)));
+                let e = crate::Error::Input {
+                    what: Parameter::Resolution,
+                    value: args.resolution,
+                    reason: Reason::NotPositive,
+                };
+                return Err(e.into());
             }
             if let Some(dir) = &args.out {
                 out_dir(dir, [GRID_FILES[0]])?;
             }
-            let line =
-                crate::sweep::line::sweep(&setup, axis, args.from, args.to, args.scan, args.resolution, &horizon)
-                    .map_err(input)?;
+            let line = crate::sweep_line(&setup, axis, args.from, args.to, args.scan, args.resolution, &horizon)?;
             let mut points = line.points.clone();
             points.sort_by(|a, b| a.value.total_cmp(&b.value));
             let name = axis.name();
@@ -421,35 +568,30 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode, Error> {
             }
         }
         Some(grid_axis) => {
-            let b_axis = Axis::parse(grid_axis, n).map_err(|e| input(format!("--grid: {e}")))?;
+            let b_axis = Axis::parse(grid_axis, n).map_err(|source| Error::Axis { flag: "--grid", source })?;
             if b_axis == axis {
-                return Err(input(format!("--grid must differ from --vary (both are {})", axis.column())));
+                return Err(Error::SameAxes { axis: axis.column() });
             }
             let (Some(gf), Some(gt)) = (args.grid_from, args.grid_to) else {
-                return Err(input("--grid needs --grid-from and --grid-to".into()));
+                return Err(Error::GridEnds);
             };
-            for (flag, v) in [("--grid-from", gf), ("--grid-to", gt)] {
-                if !v.is_finite() {
-                    return Err(input(format!("{flag} must be a finite number, got {v}")));
-                }
-            }
-            crate::sweep::grid::check_size(args.steps, args.grid_steps).map_err(input)?;
+            finite(Parameter::From(Interval::Second), gf)?;
+            finite(Parameter::To(Interval::Second), gt)?;
+            crate::sweep::grid::check_size(args.steps, args.grid_steps)?;
             let Some(dir) = &args.out else {
-                return Err(input("--out DIR is required with --grid (sweep.csv and the heat map go there)".into()));
+                return Err(Error::GridOut);
             };
             out_dir(dir, GRID_FILES)?;
             let a = Range { axis, from: args.from, to: args.to, steps: args.steps };
             let b = Range { axis: b_axis, from: gf, to: gt, steps: args.grid_steps };
-            let grid = crate::sweep::grid::sweep(&setup, a, b, &horizon, true).map_err(input)?;
+            let grid = crate::sweep_grid(&setup, a, b, &horizon, true)?;
             let title = format!(
                 "n = {n}, x(0) = {}, γ = {}, β = {}: where runs end",
                 crate::simulate::summary::vector_short(&setup.x0),
                 setup.gamma,
                 setup.beta
             );
-            let figure = grid.heat_map(&title).map_err(|reason| {
-                crate::Error::from(crate::output::Error::Unusable { what: "--out", path: dir.clone(), reason })
-            })?;
+            let figure = grid.heat_map(&title)?;
             let [csv, svg, png] = GRID_FILES;
             let written = crate::simulate::write_all(
                 dir,
@@ -466,7 +608,8 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode, Error> {
     }
 }
 
-/// `designer experiments --out DIR`.
+/// `experiments --out DIR`: E1–E4, every figure, a CSV per run and
+/// `report.md`, all written or none.
 pub fn experiments(args: ExperimentsArgs) -> Result<ExitCode, Error> {
     let names = crate::experiments::file_names();
     out_dir(&args.out, names.iter().map(String::as_str))?;
@@ -483,9 +626,90 @@ mod tests {
 
     #[test]
     fn vectors_parse_and_name_the_bad_entry() {
-        assert_eq!(parse_vector("3,2,-2.5"), Ok(vec![3.0, 2.0, -2.5]));
-        assert!(parse_vector("3,x,2").unwrap_err().contains("`x` is not a number"));
+        assert_eq!(parse_vector("3,2,-2.5").unwrap(), vec![3.0, 2.0, -2.5]);
+        let e = parse_vector("3, x ,2").unwrap_err();
+        assert!(matches!(&e, crate::Error::NotANumber { entry } if entry == "x"), "{e:?}");
+        assert_eq!(e.to_string(), "`x` is not a number (expected e.g. 3,2,2)");
         assert!(parse_vector("").is_err());
         assert!(parse_vector("NaN,1,1").unwrap()[0].is_nan(), "NaN parses; validation rejects it later");
+    }
+
+    #[test]
+    fn orders_parse_within_the_one_range() {
+        assert_eq!(parse_order(" 6 ").unwrap(), 6);
+        assert_eq!(parse_order("200").unwrap(), *ORDERS.end());
+        assert!(matches!(parse_order("201"), Err(crate::Error::Order { order: 201 })));
+        assert!(matches!(parse_order("-3"), Err(crate::Error::Order { order: -3 })));
+        assert_eq!(
+            parse_order("six").unwrap_err().to_string(),
+            "`six` is not an integer; the order must be in 3..=200"
+        );
+    }
+
+    /// The library says what is wrong in its terms; the command line names the flag.
+    #[test]
+    fn library_errors_become_lines_that_name_the_flag() {
+        let cases: Vec<(crate::Error, &str, &str)> = vec![
+            (
+                crate::Error::Input { what: Parameter::Gamma, value: -1.0, reason: Reason::NotPositive },
+                "gamma must be > 0, got -1",
+                "--gamma must be > 0, got -1",
+            ),
+            (
+                crate::Error::Input { what: Parameter::State(1), value: f64::NAN, reason: Reason::NotFinite },
+                "x2(0) must be a finite number, got NaN",
+                "--x0 entry x2 must be a finite number, got NaN",
+            ),
+            (
+                crate::Error::Input {
+                    what: Parameter::Step,
+                    value: 0.5,
+                    reason: Reason::NotWithinNoiseDt { noise_dt: 0.01 },
+                },
+                "the RK4 step must be in (0, 0.01] (the noise sample time), got 0.5",
+                "--step must be in (0, --noise-dt = 0.01], got 0.5",
+            ),
+            (
+                crate::Error::Input {
+                    what: Parameter::To(Interval::Second),
+                    value: f64::INFINITY,
+                    reason: Reason::NotFinite,
+                },
+                "the end of the second interval must be a finite number, got inf",
+                "--grid-to must be a finite number, got inf",
+            ),
+            (
+                crate::Error::TooManyRows { t_end: 1e9, dt_out: 0.01, rows: 1e11, limit: 1e7 },
+                "a horizon of 1000000000 with an output interval of 0.01 gives 100000000000 rows; at most 10000000 are \
+                 allowed",
+                "--t-end 1000000000 with --dt-out 0.01 gives 100000000000 rows of trajectory.csv; at most 10000000 are \
+                 allowed (raise --dt-out or shorten --t-end)",
+            ),
+            (
+                crate::Error::InfiniteInterval { interval: Interval::Second, from: -1e308, to: 1e308 },
+                "the second interval [-1e308, 1e308] must be finite (its width at most the largest f64)",
+                "--grid-from -1e308 and --grid-to 1e308: the interval must be finite (its width at most the largest f64)",
+            ),
+            (
+                crate::Error::Baseline { kind: Kind::Pomet, order: 4 },
+                "the pomet law is defined for order 3 only (the paper gives it for the nonholonomic integrator), not for \
+                 order 4",
+                "--controller pomet is defined for --order 3 only (the paper gives it for the nonholonomic integrator), \
+                 got order 4",
+            ),
+            (
+                crate::Error::Output(crate::output::Error::Unusable {
+                    what: "output",
+                    path: "d/trajectory.svg".into(),
+                    reason: "is a directory".into(),
+                }),
+                "output d/trajectory.svg: is a directory",
+                "--out d/trajectory.svg: is a directory",
+            ),
+        ];
+        for (e, library, cli) in cases {
+            assert_eq!(e.to_string(), library);
+            assert_eq!(Error::from(e).to_string(), cli);
+        }
     }
 }

@@ -41,12 +41,12 @@ pub const E4_X0: [f64; 3] = [0.5, 1.0, 0.1];
 pub const E4_T: f64 = 100.0;
 
 /// E1: energy regulation, `β = 0.5` and `β = 2`.
-pub fn e1() -> Result<Vec<Outcome>, String> {
+pub fn e1() -> Result<Vec<Outcome>, Error> {
     E1_BETAS.iter().map(|&beta| Setup::epd(E1_GAMMA, beta, &X0, E1_T).run()).collect()
 }
 
 /// E2: state regulation (`β = 0`) under EPD and under Pomet's law.
-pub fn e2() -> Result<(Outcome, Outcome), String> {
+pub fn e2() -> Result<(Outcome, Outcome), Error> {
     let epd = Setup::epd(E2_GAMMA, 0.0, &X0, E2_T);
     Ok((epd.clone().run()?, epd.with_kind(Kind::Pomet).run()?))
 }
@@ -55,7 +55,7 @@ pub fn e2() -> Result<(Outcome, Outcome), String> {
 pub const E2_LONG: [f64; 3] = [60.0, 600.0, 6000.0];
 
 /// `|x(T)|` of E2's EPD run for each horizon in [`E2_LONG`] (output every 1).
-pub fn e2_decay() -> Result<Vec<(f64, f64)>, String> {
+pub fn e2_decay() -> Result<Vec<(f64, f64)>, Error> {
     E2_LONG
         .iter()
         .map(|&t| {
@@ -78,7 +78,7 @@ pub fn time_to_band(o: &Outcome, band: f64) -> Option<f64> {
 }
 
 /// E3: E2 with held measurement noise, EPD against Astolfi's law, for `seed`.
-pub fn e3(seed: u64) -> Result<(Outcome, Outcome), String> {
+pub fn e3(seed: u64) -> Result<(Outcome, Outcome), Error> {
     let mut epd = Setup::epd(E2_GAMMA, 0.0, &X0, E2_T);
     epd.noise = Some(Noise { seed, ..E3_NOISE });
     Ok((epd.clone().run()?, epd.with_kind(Kind::Astolfi).run()?))
@@ -94,7 +94,7 @@ pub fn e4_setup(gamma: f64, x4: f64, t_end: f64) -> Setup {
 }
 
 /// E4's runs, each plotted over [`E4_T`] and classified over the sweep horizon.
-pub fn e4(horizon: &Horizon, t_classify: f64) -> Result<Vec<(Outcome, Verdict)>, String> {
+pub fn e4(horizon: &Horizon, t_classify: f64) -> Result<Vec<(Outcome, Verdict)>, Error> {
     E4_RUNS
         .iter()
         .map(|&(gamma, x4)| {
@@ -113,12 +113,12 @@ pub fn e4(horizon: &Horizon, t_classify: f64) -> Result<Vec<(Outcome, Verdict)>,
 pub const E4_SWEEP_T: f64 = 400.0;
 
 /// E4's critical `x4(0)`: the line sweep of the paper's setting over `[0.5, 2]`.
-pub fn e4_critical(horizon: &Horizon) -> Result<Line, String> {
+pub fn e4_critical(horizon: &Horizon) -> Result<Line, Error> {
     crate::sweep::line::sweep(&e4_setup(E4_GAMMA, 0.5, E4_SWEEP_T), Axis::State(3), 0.5, 2.0, 9, 1e-4, horizon)
 }
 
 /// E4's grid: `x4(0) ∈ [0.5, 3]` × `γ ∈ [0.5, 50]`.
-pub fn e4_grid(horizon: &Horizon, steps: usize, progress: bool) -> Result<Grid, String> {
+pub fn e4_grid(horizon: &Horizon, steps: usize, progress: bool) -> Result<Grid, Error> {
     crate::sweep::grid::sweep(
         &e4_setup(E4_GAMMA, 0.5, E4_SWEEP_T),
         Range { axis: Axis::State(3), from: 0.5, to: 3.0, steps },
@@ -126,10 +126,6 @@ pub fn e4_grid(horizon: &Horizon, steps: usize, progress: bool) -> Result<Grid, 
         horizon,
         progress,
     )
-}
-
-fn fig_err(dir: &Path) -> impl Fn(String) -> Error + '_ {
-    move |reason| Error::Output(crate::output::Error::Unusable { what: "--out", path: dir.to_path_buf(), reason })
 }
 
 fn lines(title: &str, curves: Vec<Curve>) -> Panel {
@@ -216,7 +212,6 @@ pub fn file_names() -> Vec<String> {
 /// Runs E1–E4 and writes the figures, one CSV per run, and `report.md` into
 /// `dir`. Everything is computed and rendered before the first file is written.
 pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
-    let input = Error::Input;
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();
     let mut report = String::new();
     let mut table = String::new();
@@ -232,7 +227,7 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
     let _ = writeln!(table, "|---|---|---|---|---|");
 
     // E1.
-    let e1 = e1().map_err(input)?;
+    let e1 = e1()?;
     for o in &e1 {
         let b = o.setup.beta;
         files.push((e1_csv(b), csv::render(&o.trajectory, b).into_bytes()));
@@ -266,17 +261,16 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
     let mut controls = plot::control_curves(&e1[0].trajectory, ", β = 0.5", 0, false);
     controls.extend(plot::control_curves(&e1[1].trajectory, ", β = 2", 0, true));
     panels.push(lines("(d) control inputs (solid β = 0.5, dashed β = 2)", controls));
-    let fig = plot::render("E1: energy regulation of the nonholonomic integrator, γ = 5, x(0) = (3, 2, 2)", &panels)
-        .map_err(fig_err(dir))?;
+    let fig = plot::render("E1: energy regulation of the nonholonomic integrator, γ = 5, x(0) = (3, 2, 2)", &panels)?;
     files.push(("e1.svg".into(), fig.svg.into_bytes()));
     files.push(("e1.png".into(), fig.png));
 
     // E2.
-    let (epd, pomet) = e2().map_err(input)?;
+    let (epd, pomet) = e2()?;
     files.push(("e2-epd.csv".into(), csv::render(&epd.trajectory, 0.0).into_bytes()));
     files.push(("e2-pomet.csv".into(), csv::render(&pomet.trajectory, 0.0).into_bytes()));
     let n0 = crate::simulate::integrate::norm(&X0);
-    let decay = e2_decay().map_err(input)?;
+    let decay = e2_decay()?;
     let shrinking = decay.windows(2).all(|w| w[1].1 < 0.5 * w[0].1) && decay.last().is_some_and(|d| d.1 < 0.01 * n0);
     let shown: Vec<String> = decay.iter().map(|(t, v)| format!("\\|x({t})\\| = {}", fmt(*v))).collect();
     let _ = writeln!(
@@ -317,9 +311,10 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
             c
         }),
     ];
-    let fig =
-        plot::render("E2: state regulation (β = 0, γ = 1), EPD IDA-PBC against Pomet's law, x(0) = (3, 2, 2)", &panels)
-            .map_err(fig_err(dir))?;
+    let fig = plot::render(
+        "E2: state regulation (β = 0, γ = 1), EPD IDA-PBC against Pomet's law, x(0) = (3, 2, 2)",
+        &panels,
+    )?;
     files.push(("e2.svg".into(), fig.svg.into_bytes()));
     files.push(("e2.png".into(), fig.png));
 
@@ -327,7 +322,7 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
     let mut e3_rows = Vec::new();
     let mut first = None;
     for seed in E3_SEEDS {
-        let (epd3, ast) = e3(seed).map_err(input)?;
+        let (epd3, ast) = e3(seed)?;
         e3_rows.push((seed, epd3.summary.clone(), ast.summary.clone(), tail_peak(&epd3, 10.0)));
         if first.is_none() {
             first = Some((epd3, ast));
@@ -368,14 +363,13 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
         lines("(d) control inputs, EPD IDA-PBC with noise", plot::control_curves(&epd3.trajectory, "", 0, false)),
     ];
     let fig =
-        plot::render("E3: measurement noise ±0.1 held 0.01 s, EPD IDA-PBC against Astolfi's law (seed 1)", &panels)
-            .map_err(fig_err(dir))?;
+        plot::render("E3: measurement noise ±0.1 held 0.01 s, EPD IDA-PBC against Astolfi's law (seed 1)", &panels)?;
     files.push(("e3.svg".into(), fig.svg.into_bytes()));
     files.push(("e3.png".into(), fig.png));
 
     // E4.
     let horizon = Horizon::default();
-    let e4 = e4(&horizon, E4_SWEEP_T).map_err(input)?;
+    let e4 = e4(&horizon, E4_SWEEP_T)?;
     let expected = [Class::Target, Class::Undesired, Class::Target, Class::Target];
     let mut panels = Vec::new();
     for ((o, v), want) in e4.iter().zip(expected) {
@@ -401,10 +395,10 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
         });
         panels.push(lines(&format!("γ = {g}, x(0) = (0.5, 1, 0.1, {x4}): {}", v.class.word()), c));
     }
-    let fig = plot::render("E4: EPD IDA-PBC of the chained form, n = 4, β = 0.5", &panels).map_err(fig_err(dir))?;
+    let fig = plot::render("E4: EPD IDA-PBC of the chained form, n = 4, β = 0.5", &panels)?;
     files.push(("e4.svg".into(), fig.svg.into_bytes()));
     files.push(("e4.png".into(), fig.png));
-    let line = e4_critical(&horizon).map_err(input)?;
+    let line = e4_critical(&horizon)?;
     let critical = line.critical();
     let _ = writeln!(
         table,
@@ -413,11 +407,9 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
         line.incomplete.as_deref().map(|w| format!(" ({w})")).unwrap_or_default(),
         yes(critical.is_some_and(|c| c > 0.9 && c < 1.0))
     );
-    let grid = e4_grid(&horizon, 16, progress).map_err(input)?;
+    let grid = e4_grid(&horizon, 16, progress)?;
     files.push(("e4-grid.csv".into(), grid.csv().into_bytes()));
-    let fig = grid
-        .heat_map("E4: where runs end, n = 4, β = 0.5, x(0) = (0.5, 1, 0.1, x4(0)), horizon 400")
-        .map_err(fig_err(dir))?;
+    let fig = grid.heat_map("E4: where runs end, n = 4, β = 0.5, x(0) = (0.5, 1, 0.1, x4(0)), horizon 400")?;
     files.push(("e4-grid.svg".into(), fig.svg.into_bytes()));
     files.push(("e4-grid.png".into(), fig.png));
 

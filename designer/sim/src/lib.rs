@@ -1,4 +1,46 @@
-//! The numeric half of the designer, with no Symbolica.
+//! The numeric half of the designer: the closed loops of the certified EPD
+//! IDA-PBC controllers simulated against the classic baselines, sweeps of
+//! where Proposition 4's local result stops working, and the paper's
+//! experiments E1–E4. Nothing here uses Symbolica (nor the `designer` crate):
+//! no licence box, no one-thread lock, free to run on every core.
+//!
+//! # What a simulation integrates
+//!
+//! The chained form of order `n` (eq. (S)), `ẋ1 = u1`, `ẋ2 = u2`,
+//! `ẋk = x(k−1)·u1` for `k = 3..n`, closed by a law `u = k(t, x̂)` of the
+//! measured state `x̂` ([`Law`]): the EPD law of eq. (u) — from the
+//! certified controllers of the `generated` crate for the orders compiled in,
+//! from the `nalgebra` [`reference`] of the general formula for any other —
+//! or Pomet's or Astolfi's law as printed (n = 3). A [`Setup`] says what to
+//! run; [`Setup::run`] checks it (every count bounded by [`limits`]) and
+//! integrates, without noise with adaptive Dormand–Prince 5(4) segment by
+//! segment between output rows, with held measurement noise ([`Noise`]) with
+//! fixed-step RK4 one hold interval at a time. The control effort `∫|u|² dt`
+//! is integrated with the state. A run that blows up or meets a singularity
+//! stops and says where ([`Stop`]). The [`Outcome`] holds the rows and their
+//! [`Summary`]; [`Outcome::write`] writes `trajectory.csv` and the figures.
+//!
+//! # What a sweep classifies
+//!
+//! For n ≥ 4 an EPD run either reaches the target (`H_ℓ → β`, `x3 → 0`) or
+//! ends in the undesired invariant set `{x2 = 0, x1 + x3x4 + … = 0, x3 ≠ 0,
+//! Hs ≠ 0}` of Proposition 4. [`classify`] integrates until the final state
+//! is *certified* in one [`Class`] — target when `√(Hs² + x3²)` is small
+//! (then for ever, since `V̇ ≤ 0`), undesired when the state sits at the
+//! attracting part of the set or (n = 4) when a bound on `∫x2²` proves `Hs(∞)`
+//! stays away from 0 — and otherwise says *undecided*, never guessing.
+//! [`sweep_line`] scans one parameter ([`Axis`]) in parallel and bisects the
+//! boundary between the classes; [`sweep_grid`] classifies a two-parameter
+//! grid and draws it as a heat map.
+//!
+//! # The rest
+//!
+//! [`experiments`] runs E1–E4 with the paper's parameters and writes
+//! `report.md` beside the figures; [`cli`] is the command line of
+//! `designer-sim` (and of `designer simulate|sweep|experiments`); [`output`]
+//! holds the all-or-nothing file writes both crates use. Every refusal is an
+//! [`Error`] that names the quantity; the command line names the flag.
+
 #![warn(missing_docs)]
 
 pub mod cli;
@@ -7,12 +49,21 @@ pub mod experiments;
 pub mod fuzzing;
 pub mod output;
 pub mod reference;
-pub mod simulate;
-pub mod sweep;
+mod simulate;
+mod sweep;
 
 pub use cli::parse_order;
-pub use error::Error;
+pub use error::{Error, Interval, Parameter, Reason};
+pub use simulate::plot::Figure;
+pub use simulate::{
+    BAND, BLOW_UP, Implementation, Kind, Law, Method, Noise, Outcome, Sample, Setup, Stop, Summary, Tolerances,
+    Trajectory, limits,
+};
+pub use sweep::classify::classify;
+pub use sweep::grid::sweep as sweep_grid;
+pub use sweep::line::sweep as sweep_line;
+pub use sweep::{Axis, Class, Criteria, Grid, Horizon, Line, Point, Range, Verdict};
 
-/// The admissible orders `n` of the chained form, for the design and the
-/// simulation alike.
+/// The admissible orders `n` of the chained form, for the design (`designer
+/// --order`) and the simulation alike.
 pub const ORDERS: std::ops::RangeInclusive<usize> = 3..=200;

@@ -7,6 +7,9 @@
 
 use nalgebra::{DMatrix, DVector};
 
+use crate::ORDERS;
+use crate::error::Error;
+
 /// The chained form of order `n` with the design of Proposition 4.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Chained {
@@ -14,10 +17,12 @@ pub struct Chained {
 }
 
 impl Chained {
-    /// Order `n ≥ 3`.
-    pub fn new(n: usize) -> Chained {
-        assert!(n >= 3, "the chained form needs n >= 3");
-        Chained { n }
+    /// The chained form of order `n` in [`ORDERS`] (else [`Error::Order`]).
+    ///
+    /// The functions below take a state `x` of `n` entries (the length is
+    /// the caller's to get right: a shorter slice panics).
+    pub fn new(n: usize) -> Result<Chained, Error> {
+        if ORDERS.contains(&n) { Ok(Chained { n }) } else { Err(Error::Order { order: n as i64 }) }
     }
 
     /// The order.
@@ -154,7 +159,9 @@ mod tests {
 
     #[test]
     fn integrator_law_matches_proposition_2() {
-        let c = Chained::new(3);
+        assert!(matches!(Chained::new(2), Err(Error::Order { order: 2 })));
+        assert!(matches!(Chained::new(201), Err(Error::Order { order: 201 })));
+        let c = Chained::new(3).unwrap();
         let (x, gamma, beta) = ([3.0, 2.0, 2.0], 5.0, 0.5);
         let u = c.control(&x, gamma, beta);
         let hs = 0.5 * (9.0 + 4.0) - beta;

@@ -3,9 +3,17 @@
 //! loop. Numeric only: nothing here touches Symbolica.
 
 use designer_sim::experiments::{self, E2_GAMMA, X0};
-use designer_sim::simulate::integrate::norm;
-use designer_sim::simulate::{Implementation, Kind, Noise, Setup};
-use designer_sim::sweep::{Class, Horizon, classify::classify};
+use designer_sim::reference::Chained;
+use designer_sim::{Class, Error, Horizon, Implementation, Kind, Noise, Setup, classify};
+
+fn norm(x: &[f64]) -> f64 {
+    x.iter().map(|v| v * v).sum::<f64>().sqrt()
+}
+
+/// `V = Hs²/2 + x3²/2` of eq. (v), from the reference.
+fn lyapunov(x: &[f64], beta: f64) -> f64 {
+    Chained::new(x.len()).unwrap().lyapunov(x, beta)
+}
 
 #[test]
 fn e1_energy_regulation_reaches_beta_with_x3_to_zero() {
@@ -16,8 +24,7 @@ fn e1_energy_regulation_reaches_beta_with_x3_to_zero() {
         assert!(o.summary.energy_error < 1e-6, "β = {beta}: |H_l(T) − β| = {}", o.summary.energy_error);
         assert!(o.summary.x3 < 1e-6, "β = {beta}: |x3(T)| = {}", o.summary.x3);
         // V = Hs²/2 + x3²/2 never increases (V̇ = −Q ≤ 0), up to integration error.
-        let v: Vec<f64> =
-            o.trajectory.samples.iter().map(|s| designer_sim::simulate::summary::lyapunov(&s.x, beta)).collect();
+        let v: Vec<f64> = o.trajectory.samples.iter().map(|s| lyapunov(&s.x, beta)).collect();
         assert!(v.windows(2).all(|w| w[1] <= w[0] + 1e-9));
     }
 }
@@ -102,7 +109,7 @@ fn generated_and_reference_controllers_give_the_same_trajectory() {
 #[test]
 fn baselines_are_refused_above_order_3() {
     let s = Setup::epd(1.0, 0.0, &[1.0, 1.0, 1.0, 1.0], 1.0).with_kind(Kind::Pomet);
-    assert!(s.run().unwrap_err().contains("--order 3 only"));
+    assert!(matches!(s.run(), Err(Error::Baseline { kind: Kind::Pomet, order: 4 })));
 }
 
 /// Issue 6: along simulated closed-loop trajectories of several orders, gains
@@ -121,8 +128,7 @@ fn lyapunov_never_increases_along_simulated_trajectories() {
     for (x0, gamma, beta) in cases {
         let o = Setup::epd(gamma, beta, x0, 20.0).run().unwrap();
         assert!(o.summary.stop.is_none(), "{x0:?}");
-        let v: Vec<f64> =
-            o.trajectory.samples.iter().map(|s| designer_sim::simulate::summary::lyapunov(&s.x, beta)).collect();
+        let v: Vec<f64> = o.trajectory.samples.iter().map(|s| lyapunov(&s.x, beta)).collect();
         assert!(v.len() > 100, "{x0:?}: {} samples", v.len());
         let scale = v[0].max(1.0);
         for (k, w) in v.windows(2).enumerate() {

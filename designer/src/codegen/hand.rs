@@ -117,7 +117,7 @@ mod tests {
             let (gamma, beta) = (5.0, 0.5);
             let mut vars = x.clone();
             vars.extend([gamma, beta]);
-            let reference = designer_sim::reference::Chained::new(n).control(&x, gamma, beta);
+            let reference = designer_sim::reference::Chained::new(n).unwrap().control(&x, gamma, beta);
             for (k, &id) in law.control.iter().enumerate() {
                 let value = eval(&law.graph, id, &vars);
                 assert!((value - reference[k]).abs() <= 1e-12 * reference[k].abs().max(1.0), "order {n}, u{}", k + 1);

@@ -8,6 +8,8 @@
 //! - Astolfi's discontinuous law, as printed in Section 5, E3, with the gains
 //!   `k = 1, p2 = −5, p3 = 9` (READING.md, slip 4) (n = 3 only).
 
+use crate::ORDERS;
+use crate::error::Error;
 use crate::reference::Chained;
 
 /// Which closed loop to simulate.
@@ -103,22 +105,26 @@ pub fn generated_law(n: usize) -> Option<GeneratedLaw> {
 }
 
 impl Law {
-    /// The law of `kind` at order `n`; `None` when it is not defined there
-    /// (a baseline for n ≠ 3, or `Implementation::Generated` for an order that
-    /// is not compiled in).
-    pub fn new(kind: Kind, n: usize, gamma: f64, beta: f64, implementation: Implementation) -> Option<Law> {
-        if !kind.supports(n) || n < 3 {
-            return None;
+    /// The law of `kind` at order `n`. Refused: an order outside [`ORDERS`]
+    /// ([`Error::Order`]), a baseline at n ≠ 3 ([`Error::Baseline`]), and
+    /// `Implementation::Generated` at an order that is not compiled in
+    /// ([`Error::NotCompiledIn`]).
+    pub fn new(kind: Kind, n: usize, gamma: f64, beta: f64, implementation: Implementation) -> Result<Law, Error> {
+        if !ORDERS.contains(&n) {
+            return Err(Error::Order { order: n as i64 });
         }
-        Some(match kind {
+        if !kind.supports(n) {
+            return Err(Error::Baseline { kind, order: n });
+        }
+        Ok(match kind {
             Kind::Pomet => Law::Pomet,
             Kind::Astolfi => Law::Astolfi,
             Kind::Epd => match (implementation, generated_law(n)) {
                 (Implementation::Reference, _) | (Implementation::Auto, None) => {
-                    Law::Reference { chained: Chained::new(n), gamma, beta }
+                    Law::Reference { chained: Chained::new(n)?, gamma, beta }
                 }
                 (_, Some(law)) => Law::Generated { n, gamma, beta, law },
-                (Implementation::Generated, None) => return None,
+                (Implementation::Generated, None) => return Err(Error::NotCompiledIn { order: n }),
             },
         })
     }
@@ -180,7 +186,7 @@ mod tests {
             let law = generated_law(n).expect("compiled in");
             let x: Vec<f64> = (0..n).map(|i| 0.3 + 0.17 * i as f64 - 0.05 * (i * i) as f64).collect();
             let g = law(&x, 2.5, 0.7);
-            let r = Chained::new(n).control(&x, 2.5, 0.7);
+            let r = Chained::new(n).unwrap().control(&x, 2.5, 0.7);
             for k in 0..2 {
                 assert!((g[k] - r[k]).abs() <= 1e-12 * r[k].abs().max(1.0), "order {n}: {g:?} vs {r:?}");
             }
@@ -190,12 +196,17 @@ mod tests {
 
     #[test]
     fn baselines_exist_for_order_3_only() {
-        assert!(Law::new(Kind::Pomet, 3, 1.0, 0.0, Implementation::Auto).is_some());
-        assert!(Law::new(Kind::Pomet, 4, 1.0, 0.0, Implementation::Auto).is_none());
-        assert!(Law::new(Kind::Astolfi, 5, 1.0, 0.0, Implementation::Auto).is_none());
+        assert!(Law::new(Kind::Pomet, 3, 1.0, 0.0, Implementation::Auto).is_ok());
+        let pomet = Law::new(Kind::Pomet, 4, 1.0, 0.0, Implementation::Auto);
+        assert!(matches!(pomet, Err(Error::Baseline { kind: Kind::Pomet, order: 4 })), "{pomet:?}");
+        assert!(matches!(Law::new(Kind::Astolfi, 5, 1.0, 0.0, Implementation::Auto), Err(Error::Baseline { .. })));
         let far = 1 + generated::ORDERS.iter().max().unwrap();
-        assert!(matches!(Law::new(Kind::Epd, far, 1.0, 0.0, Implementation::Auto), Some(Law::Reference { .. })));
-        assert!(Law::new(Kind::Epd, far, 1.0, 0.0, Implementation::Generated).is_none());
+        assert!(matches!(Law::new(Kind::Epd, far, 1.0, 0.0, Implementation::Auto), Ok(Law::Reference { .. })));
+        let generated = Law::new(Kind::Epd, far, 1.0, 0.0, Implementation::Generated);
+        assert!(matches!(generated, Err(Error::NotCompiledIn { order }) if order == far), "{generated:?}");
+        for n in [2, 201] {
+            assert!(matches!(Law::new(Kind::Epd, n, 1.0, 0.0, Implementation::Auto), Err(Error::Order { .. })));
+        }
     }
 
     #[test]

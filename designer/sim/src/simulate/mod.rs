@@ -16,11 +16,12 @@ pub mod summary;
 use std::path::{Path, PathBuf};
 
 pub use controller::{Implementation, Kind, Law};
-pub use integrate::{Method, Tolerances, Trajectory};
+pub use integrate::{Method, Sample, Stop, Tolerances, Trajectory};
 pub use noise::Noise;
 pub use summary::Summary;
 
-use crate::error::Error;
+use crate::ORDERS;
+use crate::error::{Error, Parameter, Reason, finite, positive};
 
 /// Default blow-up bound on `|x|`: a run stops when the state grows past it.
 pub const BLOW_UP: f64 = 1e6;
@@ -87,91 +88,82 @@ impl Setup {
         self.x0.len()
     }
 
-    /// Checks the values; the message names the flag and the accepted range.
-    pub fn validate(&self) -> Result<(), String> {
-        let finite = |flag: &str, v: f64| {
-            if v.is_finite() { Ok(()) } else { Err(format!("{flag} must be a finite number, got {v}")) }
-        };
+    /// Checks the values: every number finite, `γ > 0`, `β ≥ 0`, `T > 0`, the
+    /// tolerances and intervals `> 0`, a noise amplitude with a finite
+    /// `[−A, A]`, an RK4 step in `(0, noise dt]` and RK4 step counts within
+    /// [`limits`], a law defined at this order, a blow-up bound `> 0` and a
+    /// band in `(0, 1)`. The first value that fails is the error.
+    pub fn validate(&self) -> Result<(), Error> {
         let n = self.order();
-        if !(3..=200).contains(&n) {
-            return Err(format!("--x0 has {n} entries; the order must be in 3..=200"));
+        if !ORDERS.contains(&n) {
+            return Err(Error::Order { order: n as i64 });
         }
         for (i, v) in self.x0.iter().enumerate() {
-            finite(&format!("--x0 entry x{}", i + 1), *v)?;
+            finite(Parameter::State(i), *v)?;
         }
-        finite("--gamma", self.gamma)?;
+        finite(Parameter::Gamma, self.gamma)?;
         if self.gamma <= 0.0 {
-            return Err(format!("--gamma must be > 0, got {}", self.gamma));
+            return Err(Error::input(Parameter::Gamma, self.gamma, Reason::NotPositive));
         }
-        finite("--beta", self.beta)?;
+        finite(Parameter::Beta, self.beta)?;
         if self.beta < 0.0 {
-            return Err(format!("--beta must be >= 0, got {}", self.beta));
+            return Err(Error::input(Parameter::Beta, self.beta, Reason::Negative));
         }
-        finite("--t-end", self.t_end)?;
-        if self.t_end <= 0.0 {
-            return Err(format!("--t-end must be > 0, got {}", self.t_end));
-        }
-        for (flag, v) in [("--rtol", self.tolerances.rtol), ("--atol", self.tolerances.atol), ("--dt-out", self.dt_out)]
-        {
-            finite(flag, v)?;
-            if v <= 0.0 {
-                return Err(format!("{flag} must be > 0, got {v}"));
-            }
+        positive(Parameter::TEnd, self.t_end)?;
+        for (what, v) in [
+            (Parameter::Rtol, self.tolerances.rtol),
+            (Parameter::Atol, self.tolerances.atol),
+            (Parameter::DtOut, self.dt_out),
+        ] {
+            positive(what, v)?;
         }
         if let Some(noise) = &self.noise {
-            finite("--noise", noise.amplitude)?;
-            finite("--noise-dt", noise.dt)?;
-            finite("--step", self.step)?;
+            finite(Parameter::Noise, noise.amplitude)?;
+            finite(Parameter::NoiseDt, noise.dt)?;
+            finite(Parameter::Step, self.step)?;
             if noise.amplitude <= 0.0 {
-                return Err(format!("--noise must be > 0, got {}", noise.amplitude));
+                return Err(Error::input(Parameter::Noise, noise.amplitude, Reason::NotPositive));
             }
             if noise.dt <= 0.0 {
-                return Err(format!("--noise-dt must be > 0, got {}", noise.dt));
+                return Err(Error::input(Parameter::NoiseDt, noise.dt, Reason::NotPositive));
             }
             if self.step <= 0.0 || self.step > noise.dt {
-                return Err(format!("--step must be in (0, --noise-dt = {}], got {}", noise.dt, self.step));
+                return Err(Error::input(Parameter::Step, self.step, Reason::NotWithinNoiseDt { noise_dt: noise.dt }));
             }
             if !(2.0 * noise.amplitude).is_finite() {
-                return Err(format!(
-                    "--noise must be at most {:e} (half the largest f64), got {}",
-                    f64::MAX / 2.0,
-                    noise.amplitude
+                return Err(Error::input(
+                    Parameter::Noise,
+                    noise.amplitude,
+                    Reason::AboveHalfMax { max: f64::MAX / 2.0 },
                 ));
             }
             let per_hold = limits::intervals(noise.dt, self.step);
             if per_hold > limits::MAX_RK4_STEPS_PER_HOLD {
-                return Err(format!(
-                    "--noise-dt {} with --step {} is {} RK4 steps per hold interval; at most {} are allowed \
-                     (raise --step)",
-                    limits::value(noise.dt),
-                    limits::value(self.step),
-                    limits::show(per_hold),
-                    limits::show(limits::MAX_RK4_STEPS_PER_HOLD)
-                ));
+                return Err(Error::TooManyHoldSteps {
+                    noise_dt: noise.dt,
+                    step: self.step,
+                    steps: per_hold,
+                    limit: limits::MAX_RK4_STEPS_PER_HOLD,
+                });
             }
             let total = limits::intervals(self.t_end, noise.dt) * per_hold;
             if total > limits::MAX_RK4_STEPS {
-                return Err(format!(
-                    "--t-end {} with --step {} is {} RK4 steps; at most {} are allowed (shorten --t-end or raise \
-                     --step)",
-                    limits::value(self.t_end),
-                    limits::value(self.step),
-                    limits::show(total),
-                    limits::show(limits::MAX_RK4_STEPS)
-                ));
+                return Err(Error::TooManySteps {
+                    t_end: self.t_end,
+                    step: self.step,
+                    steps: total,
+                    limit: limits::MAX_RK4_STEPS,
+                });
             }
         }
         if !self.kind.supports(n) {
-            return Err(format!(
-                "--controller {} is defined for --order 3 only (the paper gives it for the nonholonomic integrator), got order {n}",
-                self.kind.name()
-            ));
+            return Err(Error::Baseline { kind: self.kind, order: n });
         }
         if self.blow_up.is_nan() || self.blow_up <= 0.0 {
-            return Err(format!("--blow-up must be > 0, got {}", self.blow_up));
+            return Err(Error::input(Parameter::BlowUp, self.blow_up, Reason::NotPositive));
         }
         if !(self.band > 0.0 && self.band < 1.0) {
-            return Err(format!("--band must be in (0, 1), got {}", self.band));
+            return Err(Error::input(Parameter::Band, self.band, Reason::NotAFraction));
         }
         Ok(())
     }
@@ -179,29 +171,21 @@ impl Setup {
     /// [`Setup::validate`], and the bounds on the stored trajectory: at most
     /// [`limits::MAX_ROWS`] rows and [`limits::MAX_VALUES`] numbers in
     /// `trajectory.csv`. [`Setup::run`] checks this before integrating.
-    pub fn validate_run(&self) -> Result<(), String> {
+    pub fn validate_run(&self) -> Result<(), Error> {
         self.validate()?;
         let rows = self.rows();
         if rows > limits::MAX_ROWS {
-            return Err(format!(
-                "--t-end {} with --dt-out {} gives {} rows of trajectory.csv; at most {} are allowed (raise --dt-out \
-                 or shorten --t-end)",
-                limits::value(self.t_end),
-                limits::value(self.dt_out),
-                limits::show(rows),
-                limits::show(limits::MAX_ROWS)
-            ));
+            return Err(Error::TooManyRows { t_end: self.t_end, dt_out: self.dt_out, rows, limit: limits::MAX_ROWS });
         }
-        let columns = (self.order() + 5) as f64;
-        if rows * columns > limits::MAX_VALUES {
-            return Err(format!(
-                "--t-end {} with --dt-out {} gives {} rows of {columns} numbers in trajectory.csv; at most {} numbers \
-                 are allowed (raise --dt-out or shorten --t-end)",
-                limits::value(self.t_end),
-                limits::value(self.dt_out),
-                limits::show(rows),
-                limits::show(limits::MAX_VALUES)
-            ));
+        let columns = self.order() + 5;
+        if rows * columns as f64 > limits::MAX_VALUES {
+            return Err(Error::TooManyValues {
+                t_end: self.t_end,
+                dt_out: self.dt_out,
+                rows,
+                columns,
+                limit: limits::MAX_VALUES,
+            });
         }
         Ok(())
     }
@@ -218,15 +202,9 @@ impl Setup {
         }
     }
 
-    /// The law of this setup.
-    pub fn law(&self) -> Result<Law, String> {
-        Law::new(self.kind, self.order(), self.gamma, self.beta, self.implementation).ok_or_else(|| {
-            format!(
-                "--implementation generated: order {} is not compiled into the generated crate (orders {:?})",
-                self.order(),
-                generated::ORDERS
-            )
-        })
+    /// The law of this setup ([`Law::new`]).
+    pub fn law(&self) -> Result<Law, Error> {
+        Law::new(self.kind, self.order(), self.gamma, self.beta, self.implementation)
     }
 
     /// How the loop is integrated.
@@ -239,8 +217,8 @@ impl Setup {
         }
     }
 
-    /// Validates, integrates and measures.
-    pub fn run(&self) -> Result<Outcome, String> {
+    /// Validates ([`Setup::validate_run`]), integrates and measures.
+    pub fn run(&self) -> Result<Outcome, Error> {
         self.validate_run()?;
         let law = self.law()?;
         let trajectory = integrate::integrate(&law, &self.x0, self.t_end, &self.method(), self.blow_up);
@@ -280,22 +258,25 @@ impl Outcome {
     /// (all or none; the figure is rendered before the first write, the CSV
     /// streamed into its temporary file).
     pub fn write(&self, dir: &Path) -> Result<Vec<PathBuf>, Error> {
-        let figure = plot::render(&self.title(), &plot::standard_panels(&self.trajectory, self.setup.beta))
-            .map_err(|reason| crate::output::Error::Unusable { what: "--out", path: dir.to_path_buf(), reason })?;
+        let figure = plot::render(&self.title(), &plot::standard_panels(&self.trajectory, self.setup.beta))?;
         let [csv_name, svg_name, png_name] = Self::FILES;
         let mut batch = crate::output::Batch::new();
-        batch.add_stream("--out", dir.join(csv_name), |w| csv::write(&self.trajectory, self.setup.beta, w));
-        batch.add("--out", dir.join(svg_name), figure.svg);
-        batch.add("--out", dir.join(png_name), figure.png);
+        batch.add_stream(OUTPUT, dir.join(csv_name), |w| csv::write(&self.trajectory, self.setup.beta, w));
+        batch.add(OUTPUT, dir.join(svg_name), figure.svg);
+        batch.add(OUTPUT, dir.join(png_name), figure.png);
         Ok(batch.commit()?)
     }
 }
 
+/// How the library names its output directory in an [`crate::output::Error`]
+/// (the command line renames it `--out`).
+pub(crate) const OUTPUT: &str = "output";
+
 /// Writes each `(name, bytes)` into `dir`, all or none ([`crate::output::Batch`]).
-pub fn write_all(dir: &Path, files: &[(&str, &[u8])]) -> Result<Vec<PathBuf>, Error> {
+pub(crate) fn write_all(dir: &Path, files: &[(&str, &[u8])]) -> Result<Vec<PathBuf>, Error> {
     let mut batch = crate::output::Batch::new();
     for (name, bytes) in files {
-        batch.add("--out", dir.join(name), *bytes);
+        batch.add(OUTPUT, dir.join(name), *bytes);
     }
     Ok(batch.commit()?)
 }

@@ -11,6 +11,7 @@ use plotters::prelude::*;
 
 use super::integrate::Trajectory;
 use super::summary::partial_energy;
+use crate::error::Error;
 
 /// Width and height of a figure in pixels.
 pub const SIZE: (u32, u32) = (1200, 900);
@@ -252,23 +253,25 @@ pub struct Figure {
 }
 
 /// Renders `panels` (2 per row) under `title` as SVG and PNG.
-pub fn render(title: &str, panels: &[Panel]) -> Result<Figure, String> {
+pub fn render(title: &str, panels: &[Panel]) -> Result<Figure, Error> {
     render_drawing(title, &Panels(panels))
 }
 
 /// Renders any [`Drawing`] under `title` as SVG and PNG.
-pub fn render_drawing<D: Drawing>(title: &str, drawing: &D) -> Result<Figure, String> {
+pub fn render_drawing<D: Drawing>(title: &str, drawing: &D) -> Result<Figure, Error> {
+    let fail =
+        |action, format| move |e: &dyn std::fmt::Display| Error::Figure { action, format, reason: e.to_string() };
     register_font();
     let mut svg = String::new();
     draw(SVGBackend::with_string(&mut svg, SIZE).into_drawing_area(), title, drawing)
-        .map_err(|e| format!("cannot draw the SVG figure: {e}"))?;
+        .map_err(|e| fail("draw", "SVG")(&e))?;
     let mut rgb = vec![0u8; (SIZE.0 * SIZE.1 * 3) as usize];
     draw(BitMapBackend::with_buffer(&mut rgb, SIZE).into_drawing_area(), title, drawing)
-        .map_err(|e| format!("cannot draw the PNG figure: {e}"))?;
+        .map_err(|e| fail("draw", "PNG")(&e))?;
     let mut png = Vec::new();
     image::codecs::png::PngEncoder::new(&mut png)
         .write_image(&rgb, SIZE.0, SIZE.1, image::ColorType::Rgb8)
-        .map_err(|e| format!("cannot encode the PNG figure: {e}"))?;
+        .map_err(|e| fail("encode", "PNG")(&e))?;
     Ok(Figure { svg, png })
 }
 

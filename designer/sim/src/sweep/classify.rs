@@ -23,6 +23,7 @@
 //!   (`∫x2² < ∞`) and `Hs ≠ 0`: not at the target (see [`not_reaching_target`]).
 //! - **undecided**: neither by the horizon.
 
+use crate::error::Error;
 use crate::simulate::integrate::{Method, integrate_until_final};
 use crate::simulate::summary::{lyapunov, partial_energy};
 use crate::simulate::{Kind, Setup};
@@ -157,9 +158,9 @@ pub fn decide(x: &[f64], gamma: f64, beta: f64, c: &Criteria) -> Option<Class> {
 
 /// Integrates `setup` (EPD) until its class is decided or the horizon is reached.
 /// Output rows every `check_every` seconds are where the class is checked.
-pub fn classify(setup: &Setup, criteria: &Criteria, check_every: f64) -> Result<Verdict, String> {
+pub fn classify(setup: &Setup, criteria: &Criteria, check_every: f64) -> Result<Verdict, Error> {
     if setup.kind != Kind::Epd {
-        return Err("a sweep classifies EPD runs only (--controller epd)".into());
+        return Err(Error::NotEpd { kind: setup.kind });
     }
     setup.validate()?;
     let law = setup.law()?;

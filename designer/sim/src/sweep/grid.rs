@@ -8,6 +8,7 @@ use rayon::prelude::*;
 
 use super::classify::{Class, Verdict, classify};
 use super::{Axis, Horizon};
+use crate::error::{Error, Interval};
 use crate::simulate::plot::{DrawResult, Drawing};
 use crate::simulate::{Setup, limits};
 
@@ -45,13 +46,10 @@ pub struct Grid {
 
 /// Checks the size of a grid: each axis at least 2 values, at most
 /// [`limits::MAX_CELLS`] cells (computed without overflow).
-pub fn check_size(steps: usize, grid_steps: usize) -> Result<(), String> {
+pub fn check_size(steps: usize, grid_steps: usize) -> Result<(), Error> {
     let cells = steps.saturating_mul(grid_steps);
     if steps < 2 || grid_steps < 2 || cells > limits::MAX_CELLS {
-        return Err(format!(
-            "--steps and --grid-steps must each be >= 2 with at most {} cells, got {steps} x {grid_steps}",
-            limits::MAX_CELLS
-        ));
+        return Err(Error::GridSize { steps, grid_steps, limit: limits::MAX_CELLS });
     }
     Ok(())
 }
@@ -59,15 +57,11 @@ pub fn check_size(steps: usize, grid_steps: usize) -> Result<(), String> {
 /// Classifies every cell of `a × b` around `setup`, in parallel. The size
 /// ([`check_size`]), the intervals (finite) and the horizon
 /// ([`Horizon::check_count`]) are checked first.
-pub fn sweep(setup: &Setup, a: Range, b: Range, horizon: &Horizon, progress: bool) -> Result<Grid, String> {
+pub fn sweep(setup: &Setup, a: Range, b: Range, horizon: &Horizon, progress: bool) -> Result<Grid, Error> {
     check_size(a.steps, b.steps)?;
-    for (from_flag, to_flag, r) in [("--from", "--to", &a), ("--grid-from", "--grid-to", &b)] {
+    for (interval, r) in [(Interval::First, &a), (Interval::Second, &b)] {
         if !(r.from.is_finite() && r.to.is_finite() && (r.to - r.from).is_finite()) {
-            return Err(format!(
-                "{from_flag} {} and {to_flag} {}: the interval must be finite (its width at most the largest f64)",
-                limits::value(r.from),
-                limits::value(r.to)
-            ));
+            return Err(Error::InfiniteInterval { interval, from: r.from, to: r.to });
         }
     }
     horizon.check_count(setup.t_end, 1.0)?;
@@ -93,7 +87,7 @@ pub fn sweep(setup: &Setup, a: Range, b: Range, horizon: &Horizon, progress: boo
             bar.inc(1);
             v
         })
-        .collect::<Result<_, String>>()?;
+        .collect::<Result<_, Error>>()?;
     bar.finish_and_clear();
     let cells = verdicts.chunks(av.len()).map(|row| row.to_vec()).collect();
     Ok(Grid { a, b, cells })
@@ -119,7 +113,7 @@ impl Grid {
     }
 
     /// The heat map (SVG, PNG).
-    pub fn heat_map(&self, title: &str) -> Result<crate::simulate::plot::Figure, String> {
+    pub fn heat_map(&self, title: &str) -> Result<crate::simulate::plot::Figure, Error> {
         crate::simulate::plot::render_drawing(title, self)
     }
 }
@@ -183,7 +177,8 @@ mod tests {
         assert!(super::check_size(12, 12).is_ok());
         assert!(super::check_size(1000, 1000).is_ok());
         assert!(super::check_size(1000, 1001).is_err());
-        assert!(super::check_size(1 << 33, 1 << 33).unwrap_err().contains("at most 1000000 cells"));
+        let e = super::check_size(1 << 33, 1 << 33).unwrap_err();
+        assert!(matches!(e, super::Error::GridSize { steps: 8589934592, grid_steps: 8589934592, limit: 1000000 }));
         assert!(super::check_size(1, 12).is_err());
     }
 }

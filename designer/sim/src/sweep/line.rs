@@ -10,6 +10,7 @@ use rayon::prelude::*;
 
 use super::classify::{Class, Verdict, classify};
 use super::{Axis, Horizon};
+use crate::error::{Error, Interval};
 use crate::simulate::{Setup, limits};
 
 /// One classified point.
@@ -43,7 +44,7 @@ impl Line {
 /// Factors by which the horizon of an undecided run is lengthened, in turn.
 pub const ESCALATION: [f64; 2] = [4.0, 16.0];
 
-fn run(setup: &Setup, axis: Axis, v: f64, horizon: &Horizon) -> Result<Point, String> {
+fn run(setup: &Setup, axis: Axis, v: f64, horizon: &Horizon) -> Result<Point, Error> {
     let at = axis.apply(setup, v);
     let mut verdict = classify(&at, &horizon.criteria, horizon.check_every)?;
     for factor in ESCALATION {
@@ -60,26 +61,16 @@ fn run(setup: &Setup, axis: Axis, v: f64, horizon: &Horizon) -> Result<Point, St
 /// [`crate::simulate::limits`]): `2 ≤ scan ≤ MAX_SCAN`, a finite interval, a
 /// resolution no finer than [`limits::finest_resolution`], and at most
 /// [`limits::MAX_ROWS`] class checks per run at the longest escalated horizon.
-pub fn check(setup: &Setup, from: f64, to: f64, scan: usize, resolution: f64, horizon: &Horizon) -> Result<(), String> {
+pub fn check(setup: &Setup, from: f64, to: f64, scan: usize, resolution: f64, horizon: &Horizon) -> Result<(), Error> {
     if !(2..=limits::MAX_SCAN).contains(&scan) {
-        return Err(format!("--scan must be in 2..={}, got {scan}", limits::MAX_SCAN));
+        return Err(Error::ScanPoints { scan, limit: limits::MAX_SCAN });
     }
     if !(from.is_finite() && to.is_finite() && (to - from).is_finite()) {
-        return Err(format!(
-            "--from {} and --to {}: the interval must be finite (its width at most the largest f64)",
-            limits::value(from),
-            limits::value(to)
-        ));
+        return Err(Error::InfiniteInterval { interval: Interval::First, from, to });
     }
     let finest = limits::finest_resolution(from, to);
     if !(resolution >= finest && resolution.is_finite()) {
-        return Err(format!(
-            "--resolution must be at least {finest:e} on [{}, {}] (4 units in the last place of f64 there; \
-             a finer bracket cannot be bisected), got {}",
-            limits::value(from),
-            limits::value(to),
-            limits::value(resolution)
-        ));
+        return Err(Error::ResolutionTooFine { resolution, finest, from, to });
     }
     horizon.check_count(setup.t_end, ESCALATION[ESCALATION.len() - 1])
 }
@@ -95,14 +86,14 @@ pub fn sweep(
     scan: usize,
     resolution: f64,
     horizon: &Horizon,
-) -> Result<Line, String> {
+) -> Result<Line, Error> {
     check(setup, from, to, scan, resolution, horizon)?;
     let values: Vec<f64> = (0..scan).map(|i| from + (to - from) * (i as f64 / (scan - 1) as f64)).collect();
     // Validate once up front so a bad value is one error, not one per point.
     axis.apply(setup, from).validate()?;
     axis.apply(setup, to).validate()?;
     let mut points: Vec<Point> =
-        values.par_iter().map(|&v| run(setup, axis, v, horizon)).collect::<Result<Vec<_>, String>>()?;
+        values.par_iter().map(|&v| run(setup, axis, v, horizon)).collect::<Result<Vec<_>, Error>>()?;
     // The first decided point, then the first point of the other decided class after it.
     let decided: Vec<usize> = (0..points.len()).filter(|&i| points[i].verdict.class != Class::Undecided).collect();
     let change = decided.windows(2).find(|w| points[w[0]].verdict.class != points[w[1]].verdict.class);
@@ -113,7 +104,7 @@ pub fn sweep(
     let (b, cb) = (points[j].value, points[j].verdict.class);
     // Edge of class `ca` coming from `a`: `lo` is `ca`, `hi` is not.
     let bisect =
-        |mut lo: f64, mut hi: f64, class: Class, points: &mut Vec<Point>| -> Result<(f64, f64, Class), String> {
+        |mut lo: f64, mut hi: f64, class: Class, points: &mut Vec<Point>| -> Result<(f64, f64, Class), Error> {
             let mut beyond = points.iter().find(|p| p.value == hi).map_or(Class::Undecided, |p| p.verdict.class);
             for _ in 0..limits::MAX_BISECTION_STEPS {
                 if (hi - lo).abs() <= resolution {
@@ -163,13 +154,17 @@ mod tests {
         let h = Horizon::default();
         assert!(check(&setup, 0.5, 2.0, 9, 1e-4, &h).is_ok());
         assert!(check(&setup, 0.5, 2.0, limits::MAX_SCAN, 1e-4, &h).is_ok());
-        assert!(check(&setup, 0.5, 2.0, limits::MAX_SCAN + 1, 1e-4, &h).unwrap_err().contains("--scan"));
-        assert!(check(&setup, 0.5, 2.0, 1, 1e-4, &h).unwrap_err().contains("--scan"));
+        let too_many = check(&setup, 0.5, 2.0, limits::MAX_SCAN + 1, 1e-4, &h);
+        assert!(matches!(too_many, Err(Error::ScanPoints { scan, .. }) if scan == limits::MAX_SCAN + 1));
+        assert!(matches!(check(&setup, 0.5, 2.0, 1, 1e-4, &h), Err(Error::ScanPoints { scan: 1, .. })));
         let finest = limits::finest_resolution(0.5, 2.0);
         assert!(check(&setup, 0.5, 2.0, 9, finest, &h).is_ok());
-        assert!(check(&setup, 0.5, 2.0, 9, finest * 0.99, &h).unwrap_err().contains("--resolution must be at least"));
-        assert!(check(&setup, -1e308, 1e308, 9, 1e300, &h).unwrap_err().contains("must be finite"));
+        assert!(matches!(check(&setup, 0.5, 2.0, 9, finest * 0.99, &h), Err(Error::ResolutionTooFine { .. })));
+        let wide = check(&setup, -1e308, 1e308, 9, 1e300, &h);
+        assert!(matches!(wide, Err(Error::InfiniteInterval { interval: Interval::First, .. })), "{wide:?}");
         let long = Setup { t_end: 1e6, ..setup };
-        assert!(check(&long, 0.5, 2.0, 9, 1e-4, &h).unwrap_err().contains("class checks per run"));
+        let e = check(&long, 0.5, 2.0, 9, 1e-4, &h).unwrap_err();
+        assert!(matches!(e, Error::TooManyChecks { factor: 16.0, .. }), "{e:?}");
+        assert!(e.to_string().contains("class checks per run"), "{e}");
     }
 }

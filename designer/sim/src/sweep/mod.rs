@@ -9,7 +9,10 @@ pub mod grid;
 pub mod line;
 
 pub use classify::{Class, Criteria, Verdict};
+pub use grid::{Grid, Range};
+pub use line::{Line, Point};
 
+use crate::error::{Error, Parameter, Reason};
 use crate::simulate::{Setup, limits};
 
 /// A parameter a sweep varies: one initial coordinate, `γ` or `β`.
@@ -25,13 +28,13 @@ pub enum Axis {
 
 impl Axis {
     /// Parses `x1 … xn`, `gamma`, `beta` for order `n`.
-    pub fn parse(s: &str, n: usize) -> Result<Axis, String> {
+    pub fn parse(s: &str, n: usize) -> Result<Axis, Error> {
         match s {
             "gamma" => Ok(Axis::Gamma),
             "beta" => Ok(Axis::Beta),
             _ => match s.strip_prefix('x').and_then(|d| d.parse::<usize>().ok()) {
                 Some(i) if (1..=n).contains(&i) => Ok(Axis::State(i - 1)),
-                _ => Err(format!("`{s}` is not a sweep axis; use x1..x{n}, gamma or beta")),
+                _ => Err(Error::Axis { text: s.to_string(), order: n }),
             },
         }
     }
@@ -76,22 +79,36 @@ pub struct Horizon {
 }
 
 impl Horizon {
+    /// Checks the values: the check interval and the three tolerances `> 0`
+    /// and finite (else [`Reason::NotPositive`]).
+    pub fn validate(&self) -> Result<(), Error> {
+        let c = &self.criteria;
+        for (what, v) in [
+            (Parameter::CheckEvery, self.check_every),
+            (Parameter::TargetTol, c.target_tol),
+            (Parameter::SetTol, c.set_tol),
+            (Parameter::AwayTol, c.away_tol),
+        ] {
+            if !(v > 0.0 && v.is_finite()) {
+                return Err(Error::input(what, v, Reason::NotPositive));
+            }
+        }
+        Ok(())
+    }
+
     /// Refuses runs of horizon `t_end × factor` (`factor`: the longest
     /// escalation of a line sweep, 1 otherwise) with more than
     /// [`limits::MAX_ROWS`] class checks each.
-    pub fn check_count(&self, t_end: f64, factor: f64) -> Result<(), String> {
+    pub fn check_count(&self, t_end: f64, factor: f64) -> Result<(), Error> {
         let checks = limits::intervals(t_end * factor, self.check_every.min(t_end * factor));
         if checks > limits::MAX_ROWS {
-            let escalated =
-                if factor == 1.0 { String::new() } else { format!(" (× {factor}, the longest escalated horizon)") };
-            return Err(format!(
-                "--t-end {}{escalated} with --check-every {} is {} class checks per run; at most {} are allowed \
-                 (raise --check-every or shorten --t-end)",
-                limits::value(t_end),
-                limits::value(self.check_every),
-                limits::show(checks),
-                limits::show(limits::MAX_ROWS)
-            ));
+            return Err(Error::TooManyChecks {
+                t_end,
+                factor,
+                check_every: self.check_every,
+                checks,
+                limit: limits::MAX_ROWS,
+            });
         }
         Ok(())
     }
@@ -109,8 +126,12 @@ mod tests {
 
     #[test]
     fn axes_parse_and_apply() {
-        assert_eq!(Axis::parse("x4", 4), Ok(Axis::State(3)));
+        assert_eq!(Axis::parse("x4", 4).unwrap(), Axis::State(3));
         assert!(Axis::parse("x5", 4).is_err() && Axis::parse("x0", 4).is_err() && Axis::parse("y", 4).is_err());
+        assert_eq!(
+            Axis::parse("x5", 4).unwrap_err().to_string(),
+            "`x5` is not a sweep axis; use x1..x4, gamma or beta"
+        );
         assert_eq!(Axis::State(3).name(), "x4(0)");
         let s = Setup::epd(0.5, 0.5, &[0.5, 1.0, 0.1, 0.5], 10.0);
         assert_eq!(Axis::State(3).apply(&s, 2.0).x0, vec![0.5, 1.0, 0.1, 2.0]);
