@@ -45,7 +45,7 @@ macro_rules! order {
         use $m as m;
         let x: [f64; $n] = state();
         let p = m::Params { gamma: GAMMA, beta: BETA };
-        let reference = designer::reference::Chained::new($n);
+        let reference = designer_sim::reference::Chained::new($n).expect("an admissible order");
         let forms = [
             m::control(&x, &p),
             hand::control(&x, GAMMA, BETA),

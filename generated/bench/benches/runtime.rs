@@ -3,7 +3,7 @@
 //!
 //! Two forms: [`control`] with fixed-size matrices (`SMatrix`, on the stack,
 //! sizes known to the compiler: the fairest nalgebra form, and the one the
-//! targets are measured against), and `designer::reference::Chained::control`,
+//! targets are measured against), and `designer_sim::reference::Chained::control`,
 //! the project's `DMatrix` reference (heap-allocated, the form for an order
 //! known only at run time).
 
