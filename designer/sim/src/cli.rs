@@ -1,9 +1,10 @@
-//! The numeric subcommands `simulate`, `sweep` and `experiments`: flags, their
-//! validation (one-line errors that name the flag and the accepted range) and
-//! a thin layer over [`crate::simulate`], [`crate::sweep`] and
-//! [`crate::experiments`]. Nothing here touches Symbolica.
+//! The command line of the numeric subcommands `simulate`, `sweep` and
+//! `experiments`: their flags, and a thin layer over [`crate::Setup::run`],
+//! [`crate::sweep_line`], [`crate::sweep_grid`] and [`crate::experiments`]
+//! that turns each refusal ([`crate::Error`]) into one line naming the flag
+//! and the accepted range ([`Error`]). Nothing here touches Symbolica.
 //!
-//! The binary `designer-sim` parses [`Cli`]; `designer` holds the same
+//! The binary `designer-sim` runs [`main_with`]; `designer` holds the same
 //! [`SimulateArgs`], [`SweepArgs`] and [`ExperimentsArgs`] in its own
 //! subcommands and calls the same [`simulate`], [`sweep`] and [`experiments`].
 //!
@@ -29,7 +30,7 @@ use crate::{
 /// paper's experiments (no Symbolica).
 #[derive(Debug, Parser)]
 #[command(name = "designer-sim", version, about, long_about = None)]
-pub struct Cli {
+struct Cli {
     #[command(subcommand)]
     command: Command,
 }
@@ -273,7 +274,7 @@ fn run(command: Command) -> Result<ExitCode, Error> {
 
 /// `--controller`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum ControllerArg {
+enum ControllerArg {
     /// EPD IDA-PBC (Proposition 2 / 4).
     Epd,
     /// Pomet's time-varying law (n = 3).
@@ -284,7 +285,7 @@ pub enum ControllerArg {
 
 /// `--implementation`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum ImplementationArg {
+enum ImplementationArg {
     /// The generated controller when the order is compiled in, else the nalgebra reference.
     Auto,
     /// The generated controller only.
@@ -295,7 +296,7 @@ pub enum ImplementationArg {
 
 /// Flags shared by `simulate` and `sweep`: the plant, the law and the integrator.
 #[derive(Debug, Args)]
-pub struct LoopArgs {
+struct LoopArgs {
     /// Order n of the chained form (3 ≤ n ≤ 200).
     #[arg(long, value_name = "N", value_parser = parse_order, allow_negative_numbers = true)]
     order: usize,

@@ -10,7 +10,7 @@
 //! `ẋk = x(k−1)·u1` for `k = 3..n`, closed by a law `u = k(t, x̂)` of the
 //! measured state `x̂` ([`Law`]): the EPD law of eq. (u) — from the
 //! certified controllers of the `generated` crate for the orders compiled in,
-//! from the `nalgebra` [`reference`] of the general formula for any other —
+//! from the `nalgebra` [`reference`](mod@reference) of the general formula for any other —
 //! or Pomet's or Astolfi's law as printed (n = 3). A [`Setup`] says what to
 //! run; [`Setup::run`] checks it (every count bounded by [`limits`]) and
 //! integrates, without noise with adaptive Dormand–Prince 5(4) segment by

@@ -10,8 +10,9 @@
 //!   one, which is written through: the link stays and its target gets the
 //!   new contents); a directory, device, FIFO or socket is refused, never
 //!   replaced;
-//! - no two outputs of one run, nor an output and the spec file read, may be
-//!   the same file (compared after resolving directories and symbolic links);
+//! - no two outputs of one run may be the same file, nor an output and a file
+//!   the run reads (designer's spec file), compared after resolving
+//!   directories and symbolic links ([`distinct`]);
 //! - the files of one run are written all or none: each is staged as a
 //!   temporary file in its target directory (written and flushed), and only
 //!   when every one is staged are they renamed over their targets. If staging

@@ -56,7 +56,7 @@ pub fn intervals(t_end: f64, dt: f64) -> f64 {
 
 /// A count for a message: in full below 10^15, else in `e` notation with
 /// three digits.
-pub fn show(v: f64) -> String {
+pub(crate) fn show(v: f64) -> String {
     if !v.is_finite() {
         format!("more than {:.2e}", f64::MAX)
     } else if v.abs() < 1e15 && v.fract() == 0.0 {
@@ -68,7 +68,7 @@ pub fn show(v: f64) -> String {
 
 /// A flag's value for a message: as given for ordinary magnitudes, else in
 /// `e` notation (`1e-9`, not `0.000000001`).
-pub fn value(v: f64) -> String {
+pub(crate) fn value(v: f64) -> String {
     if v == 0.0 || (1e-4..1e15).contains(&v.abs()) || !v.is_finite() { format!("{v}") } else { format!("{v:e}") }
 }
 

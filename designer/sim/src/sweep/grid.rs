@@ -55,7 +55,8 @@ pub fn check_size(steps: usize, grid_steps: usize) -> Result<(), Error> {
 }
 
 /// Classifies every cell of `a × b` around `setup`, in parallel. The size
-/// ([`check_size`]), the intervals (finite) and the horizon
+/// (each axis at least 2 values, at most [`limits::MAX_CELLS`] cells), the
+/// intervals (finite) and the horizon
 /// ([`Horizon::check_count`]) are checked first.
 pub fn sweep(setup: &Setup, a: Range, b: Range, horizon: &Horizon, progress: bool) -> Result<Grid, Error> {
     check_size(a.steps, b.steps)?;

@@ -77,7 +77,10 @@ pub fn check(setup: &Setup, from: f64, to: f64, scan: usize, resolution: f64, ho
 
 /// Sweeps `axis` over `[from, to]`: `scan` points in parallel, then bisection
 /// to `resolution` (at most [`limits::MAX_BISECTION_STEPS`] steps per edge).
-/// The arguments are checked first ([`check`]).
+/// The arguments are checked first: `2 ≤ scan ≤` [`limits::MAX_SCAN`], a
+/// finite interval, a resolution no finer than [`limits::finest_resolution`],
+/// and at most [`limits::MAX_ROWS`] class checks per run at the longest
+/// escalated horizon.
 pub fn sweep(
     setup: &Setup,
     axis: Axis,
