@@ -29,7 +29,8 @@ use crate::{
 /// classic baselines, sweeps where they stop working, and reproduces the
 /// paper's experiments (no Symbolica).
 #[derive(Debug, Parser)]
-#[command(name = "designer-sim", version, about, long_about = None)]
+// Without a subcommand: one line of error (clap's default would print the whole help).
+#[command(name = "designer-sim", version, about, long_about = None, arg_required_else_help = false)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

@@ -181,6 +181,8 @@ fn bad_input_is_one_line_exit_2_and_nothing_written() {
         (base(&["--out", file.to_str().unwrap()]), "not a directory"),
         (base(&["--out", "/proc"]), "not writable"),
         (vec!["simulate".into(), "--order".into(), "3".into()], "required"),
+        (vec![], "requires a subcommand"),
+        (vec!["bogus".into()], "unrecognized subcommand 'bogus'"),
         (
             vec!["sweep", "--order", "4", "--x0", "0.5,1,0.1,0.5", "--vary", "x5", "--from", "0.5", "--to", "2"]
                 .into_iter()
