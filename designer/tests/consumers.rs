@@ -1,7 +1,7 @@
 //! The crates in `designer/examples/consumers/` are separate projects outside
 //! the workspace; each is built here offline (from the local registry cache),
 //! run, and what it prints is checked against the numeric reference
-//! (`designer::reference`, nalgebra, no Symbolica).
+//! (`designer_sim::reference`, nalgebra, no Symbolica).
 //!
 //! Each crate is staged into a scratch directory (its relative `path`
 //! dependencies made absolute, the workspace's `Cargo.lock` copied in so it
@@ -20,7 +20,7 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use designer::reference::Chained;
+use designer_sim::reference::Chained;
 
 fn workspace() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("workspace root").to_path_buf()
@@ -140,7 +140,7 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
 /// What every consumer prints agrees with the reference: `u` and `V` within
 /// 1e-12, the `f32` form within single-precision tolerance.
 fn assert_controller_output(name: &str, stdout: &str) {
-    let reference = Chained::new(6);
+    let reference = Chained::new(6).unwrap();
     let u = reference.control(&X, GAMMA, BETA);
     let got = values(stdout, "control");
     assert_eq!(got.len(), 2, "{name}: {stdout}");

@@ -1,0 +1,717 @@
+//! The command line of the numeric subcommands `simulate`, `sweep` and
+//! `experiments`: their flags, and a thin layer over [`crate::Setup::run`],
+//! [`crate::sweep_line`], [`crate::sweep_grid`] and [`crate::experiments`]
+//! that turns each refusal ([`crate::Error`]) into one line naming the flag
+//! and the accepted range ([`Error`]). Nothing here touches Symbolica.
+//!
+//! The binary `designer-sim` runs [`main_with`]; `designer` holds the same
+//! [`SimulateArgs`], [`SweepArgs`] and [`ExperimentsArgs`] in its own
+//! subcommands and calls the same [`simulate`], [`sweep`] and [`experiments`].
+//!
+//! Exit codes: 0 when the run finished; 1 when `simulate`'s run stopped
+//! before `--t-end` or `sweep` found no boundary; 2 for bad input or an
+//! unusable output path ([`Error::exit_code`]), before anything is written.
+
+use std::ffi::OsString;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+
+use crate::error::{escalated, finite};
+use crate::simulate::limits::{show, value};
+use crate::{
+    Axis, Criteria, Horizon, Implementation, Interval, Kind, Noise, ORDERS, Outcome, Parameter, Range, Reason, Setup,
+    Tolerances, Verdict,
+};
+
+/// Simulates the closed loops of the certified EPD IDA-PBC controllers and the
+/// classic baselines, sweeps where they stop working, and reproduces the
+/// paper's experiments (no Symbolica).
+#[derive(Debug, Parser)]
+// Without a subcommand: one line of error (clap's default would print the whole help).
+#[command(name = "designer-sim", version, about, long_about = None, arg_required_else_help = false)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+// The subcommands (`designer` has the same three); each one's help text is
+// the doc comment of its `Args` struct.
+#[derive(Debug, Subcommand)]
+enum Command {
+    Simulate(SimulateArgs),
+    Sweep(SweepArgs),
+    Experiments(ExperimentsArgs),
+}
+
+/// A command line refused, or an output that cannot be used: the one line
+/// the binaries print after `error: ` (naming the flag), exit code 2
+/// ([`Error::exit_code`]). Nothing was run or written.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// What the numeric library refused, said in the terms of the flags.
+    #[error("{}", message(.0))]
+    Refused(#[from] crate::Error),
+    /// `--x0` has another number of entries than `--order` says.
+    #[error("--x0 has {entries} entries but --order is {order}: give exactly {order} numbers")]
+    X0Length {
+        /// Entries of `--x0`.
+        entries: usize,
+        /// `--order`.
+        order: usize,
+    },
+    /// `--vary` or `--grid` names no axis.
+    #[error("{flag}: {source}")]
+    Axis {
+        /// `--vary` or `--grid`.
+        flag: &'static str,
+        /// [`crate::Error::Axis`].
+        source: crate::Error,
+    },
+    /// `--from` and `--to` are equal.
+    #[error("--from and --to must differ, both are {value}")]
+    EmptyInterval {
+        /// Their value.
+        value: f64,
+    },
+    /// `--grid` names the axis `--vary` names.
+    #[error("--grid must differ from --vary (both are {axis})")]
+    SameAxes {
+        /// The axis, as a CSV column (`x4`, `gamma`).
+        axis: String,
+    },
+    /// `--grid` without `--grid-from` and `--grid-to`.
+    #[error("--grid needs --grid-from and --grid-to")]
+    GridEnds,
+    /// `--grid` without `--out`.
+    #[error("--out DIR is required with --grid (sweep.csv and the heat map go there)")]
+    GridOut,
+}
+
+impl Error {
+    /// The exit code of a refused command: 2.
+    pub fn exit_code(&self) -> ExitCode {
+        ExitCode::from(2)
+    }
+}
+
+/// The flag that sets `what`.
+fn flag(what: Parameter) -> String {
+    match what {
+        Parameter::State(i) => return format!("--x0 entry x{}", i + 1),
+        Parameter::From(Interval::First) => "--from",
+        Parameter::To(Interval::First) => "--to",
+        Parameter::From(Interval::Second) => "--grid-from",
+        Parameter::To(Interval::Second) => "--grid-to",
+        Parameter::Gamma => "--gamma",
+        Parameter::Beta => "--beta",
+        Parameter::TEnd => "--t-end",
+        Parameter::Rtol => "--rtol",
+        Parameter::Atol => "--atol",
+        Parameter::DtOut => "--dt-out",
+        Parameter::Noise => "--noise",
+        Parameter::NoiseDt => "--noise-dt",
+        Parameter::Step => "--step",
+        Parameter::BlowUp => "--blow-up",
+        Parameter::Band => "--band",
+        Parameter::CheckEvery => "--check-every",
+        Parameter::TargetTol => "--target-tol",
+        Parameter::SetTol => "--set-tol",
+        Parameter::AwayTol => "--away-tol",
+        Parameter::Resolution => "--resolution",
+    }
+    .to_string()
+}
+
+/// The flags of the two ends of `interval`.
+fn ends(interval: Interval) -> (String, String) {
+    (flag(Parameter::From(interval)), flag(Parameter::To(interval)))
+}
+
+/// A library error as the one line that names the flags.
+fn message(e: &crate::Error) -> String {
+    use crate::Error as E;
+    match e {
+        E::Input { what, value, reason: Reason::NotWithinNoiseDt { noise_dt } } => {
+            format!("{} must be in (0, --noise-dt = {noise_dt}], got {value}", flag(*what))
+        }
+        E::Input { what, value, reason } => format!("{} {reason}, got {value}", flag(*what)),
+        E::Order { order } => {
+            format!("--x0 has {order} entries; the order must be in {}..={}", ORDERS.start(), ORDERS.end())
+        }
+        E::Baseline { kind, order } => format!(
+            "--controller {} is defined for --order 3 only (the paper gives it for the nonholonomic integrator), got \
+             order {order}",
+            kind.name()
+        ),
+        E::NotCompiledIn { order } => format!(
+            "--implementation generated: order {order} is not compiled into the generated crate (orders {:?})",
+            generated::ORDERS
+        ),
+        E::NotEpd { .. } => "a sweep classifies EPD runs only (--controller epd)".into(),
+        E::TooManyRows { t_end, dt_out, rows, limit } => format!(
+            "--t-end {} with --dt-out {} gives {} rows of trajectory.csv; at most {} are allowed (raise --dt-out or \
+             shorten --t-end)",
+            value(*t_end),
+            value(*dt_out),
+            show(*rows),
+            show(*limit)
+        ),
+        E::TooManyValues { t_end, dt_out, rows, columns, limit } => format!(
+            "--t-end {} with --dt-out {} gives {} rows of {columns} numbers in trajectory.csv; at most {} numbers are \
+             allowed (raise --dt-out or shorten --t-end)",
+            value(*t_end),
+            value(*dt_out),
+            show(*rows),
+            show(*limit)
+        ),
+        E::TooManyHoldSteps { noise_dt, step, steps, limit } => format!(
+            "--noise-dt {} with --step {} is {} RK4 steps per hold interval; at most {} are allowed (raise --step)",
+            value(*noise_dt),
+            value(*step),
+            show(*steps),
+            show(*limit)
+        ),
+        E::TooManySteps { t_end, step, steps, limit } => format!(
+            "--t-end {} with --step {} is {} RK4 steps; at most {} are allowed (shorten --t-end or raise --step)",
+            value(*t_end),
+            value(*step),
+            show(*steps),
+            show(*limit)
+        ),
+        E::TooManyChecks { t_end, factor, check_every, checks, limit } => format!(
+            "--t-end {}{} with --check-every {} is {} class checks per run; at most {} are allowed (raise \
+             --check-every or shorten --t-end)",
+            value(*t_end),
+            escalated(*factor),
+            value(*check_every),
+            show(*checks),
+            show(*limit)
+        ),
+        E::ScanPoints { scan, limit } => format!("--scan must be in 2..={limit}, got {scan}"),
+        E::InfiniteInterval { interval, from, to } => {
+            let (from_flag, to_flag) = ends(*interval);
+            format!(
+                "{from_flag} {} and {to_flag} {}: the interval must be finite (its width at most the largest f64)",
+                value(*from),
+                value(*to)
+            )
+        }
+        E::ResolutionTooFine { resolution, finest, from, to } => format!(
+            "--resolution must be at least {finest:e} on [{}, {}] (4 units in the last place of f64 there; a finer \
+             bracket cannot be bisected), got {}",
+            value(*from),
+            value(*to),
+            value(*resolution)
+        ),
+        E::GridSize { steps, grid_steps, limit } => {
+            format!("--steps and --grid-steps must each be >= 2 with at most {limit} cells, got {steps} x {grid_steps}")
+        }
+        // The one output flag of every subcommand.
+        E::Output(e) => match e {
+            crate::output::Error::Unusable { what, path, reason } => {
+                crate::output::Error::Unusable { what, path: path.clone(), reason: reason.clone() }
+                    .named("--out")
+                    .to_string()
+            }
+            other => other.to_string(),
+        },
+        E::NotAnOrder { .. } | E::Axis { .. } | E::NotANumber { .. } | E::Figure { .. } => e.to_string(),
+    }
+}
+
+/// `--order`: an integer in [`ORDERS`] (`designer` parses its `--order` with
+/// this too): [`crate::Error::NotAnOrder`] or [`crate::Error::Order`] if not.
+pub fn parse_order(s: &str) -> Result<usize, crate::Error> {
+    let n: i64 = s.trim().parse().map_err(|_| crate::Error::NotAnOrder { text: s.to_string() })?;
+    match usize::try_from(n) {
+        Ok(n) if ORDERS.contains(&n) => Ok(n),
+        _ => Err(crate::Error::Order { order: n }),
+    }
+}
+
+/// A clap error as the one line `designer-sim` prints (after `error: `).
+fn one_line(e: &clap::Error) -> String {
+    let text = e.to_string();
+    let mut lines = text.lines().map(str::trim).filter(|l| !l.is_empty());
+    let mut first = lines.next().unwrap_or("invalid arguments").to_string();
+    if first.ends_with(':')
+        && let Some(next) = lines.next()
+    {
+        first = format!("{first} {next}");
+    }
+    first.strip_prefix("error: ").unwrap_or(&first).to_string()
+}
+
+/// Parses `args` (`args[0]` is the program name) and runs; every error is
+/// one line on stderr.
+pub fn main_with(args: impl IntoIterator<Item = OsString>) -> ExitCode {
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => {
+            let _ = e.print();
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            eprintln!("error: {}", one_line(&e));
+            return ExitCode::from(2);
+        }
+    };
+    run(cli.command).unwrap_or_else(|e| {
+        eprintln!("error: {e}");
+        e.exit_code()
+    })
+}
+
+/// Runs one subcommand.
+fn run(command: Command) -> Result<ExitCode, Error> {
+    match command {
+        Command::Simulate(args) => simulate(args),
+        Command::Sweep(args) => sweep(args),
+        Command::Experiments(args) => experiments(args),
+    }
+}
+
+/// `--controller`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum ControllerArg {
+    /// EPD IDA-PBC (Proposition 2 / 4).
+    Epd,
+    /// Pomet's time-varying law (n = 3).
+    Pomet,
+    /// Astolfi's discontinuous law (n = 3).
+    Astolfi,
+}
+
+/// `--implementation`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum ImplementationArg {
+    /// The generated controller when the order is compiled in, else the nalgebra reference.
+    Auto,
+    /// The generated controller only.
+    Generated,
+    /// The nalgebra reference of the general formula.
+    Reference,
+}
+
+/// Flags shared by `simulate` and `sweep`: the plant, the law and the integrator.
+#[derive(Debug, Args)]
+struct LoopArgs {
+    /// Order n of the chained form (3 ≤ n ≤ 200).
+    #[arg(long, value_name = "N", value_parser = parse_order, allow_negative_numbers = true)]
+    order: usize,
+    /// γ > 0, gain of the pumping-and-damping term.
+    #[arg(long, value_name = "G", default_value_t = 1.0, allow_hyphen_values = true)]
+    gamma: f64,
+    /// β ≥ 0, target level of H_ℓ (0 regulates the state to the origin).
+    #[arg(long, value_name = "B", default_value_t = 0.0, allow_hyphen_values = true)]
+    beta: f64,
+    /// Initial state, N comma-separated numbers, e.g. 3,2,2.
+    #[arg(long, value_name = "X1,X2,...", value_parser = parse_state, allow_hyphen_values = true)]
+    x0: State,
+    /// Relative tolerance of the adaptive Dormand–Prince 5(4) steps.
+    #[arg(long, value_name = "TOL", default_value_t = Tolerances::default().rtol)]
+    rtol: f64,
+    /// Absolute tolerance of the adaptive Dormand–Prince 5(4) steps.
+    #[arg(long, value_name = "TOL", default_value_t = Tolerances::default().atol)]
+    atol: f64,
+    /// Where the EPD law is evaluated.
+    #[arg(long, value_enum, default_value_t = ImplementationArg::Auto)]
+    implementation: ImplementationArg,
+    /// Stop a run when |x| grows past this bound.
+    #[arg(long, value_name = "BOUND", default_value_t = crate::simulate::BLOW_UP)]
+    blow_up: f64,
+}
+
+/// Simulate the closed loop (EPD, or Pomet's / Astolfi's baseline) and plot it.
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    common: LoopArgs,
+    /// Horizon T > 0 (the last row of trajectory.csv is at t = T).
+    #[arg(long, value_name = "T", allow_hyphen_values = true)]
+    t_end: f64,
+    /// The feedback law (pomet and astolfi exist for --order 3 only).
+    #[arg(long, value_enum, default_value_t = ControllerArg::Epd)]
+    controller: ControllerArg,
+    /// Measurement noise: uniform in [−A, A] on every state, held for --noise-dt.
+    #[arg(long, value_name = "A", allow_hyphen_values = true)]
+    noise: Option<f64>,
+    /// Sample time of the noise (a new sample every DT seconds).
+    #[arg(long, value_name = "DT", default_value_t = 0.01, allow_hyphen_values = true)]
+    noise_dt: f64,
+    /// Seed of the noise.
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    seed: u64,
+    /// Fixed RK4 step of noisy runs (shortened to divide each hold interval).
+    #[arg(long, value_name = "H", default_value_t = 0.001, allow_hyphen_values = true)]
+    step: f64,
+    /// Interval between the rows of trajectory.csv.
+    #[arg(long, value_name = "DT", default_value_t = 0.01, allow_hyphen_values = true)]
+    dt_out: f64,
+    /// Settling band, as a fraction of the initial error.
+    #[arg(long, value_name = "FRACTION", default_value_t = crate::simulate::BAND, allow_hyphen_values = true)]
+    band: f64,
+    /// Directory for trajectory.csv, trajectory.svg and trajectory.png (must exist).
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+}
+
+/// Classify runs along a line (bisecting the boundary) or on a grid.
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    common: LoopArgs,
+    /// The parameter to vary: x1..xN (that entry of --x0), gamma or beta.
+    #[arg(long, value_name = "AXIS")]
+    vary: String,
+    /// First value of --vary.
+    #[arg(long, value_name = "V", allow_hyphen_values = true)]
+    from: f64,
+    /// Last value of --vary.
+    #[arg(long, value_name = "V", allow_hyphen_values = true)]
+    to: f64,
+    /// Line mode: points of the first (parallel) scan before bisecting.
+    #[arg(long, value_name = "K", default_value_t = 9)]
+    scan: usize,
+    /// Line mode: bisect until the bracket is this narrow.
+    #[arg(long, value_name = "W", default_value_t = 1e-4, allow_hyphen_values = true)]
+    resolution: f64,
+    /// Horizon of each run; a run still undecided then is reported undecided.
+    #[arg(long, value_name = "T", default_value_t = 400.0, allow_hyphen_values = true)]
+    t_end: f64,
+    /// Check the class every this many seconds (a decided run stops there).
+    #[arg(long, value_name = "DT", default_value_t = 0.5, allow_hyphen_values = true)]
+    check_every: f64,
+    /// Target when √(2V) = √(Hs² + x3²) ≤ this.
+    #[arg(long, value_name = "TOL", default_value_t = Criteria::default().target_tol)]
+    target_tol: f64,
+    /// Undesired set when |x2| and |x1 + x3x4 + … + x(n−1)xn| ≤ this …
+    #[arg(long, value_name = "TOL", default_value_t = Criteria::default().set_tol)]
+    set_tol: f64,
+    /// … and Hs ≥ this and |x3| ≥ this.
+    #[arg(long, value_name = "TOL", default_value_t = Criteria::default().away_tol)]
+    away_tol: f64,
+    /// Grid mode: the second parameter (x1..xN, gamma or beta).
+    #[arg(long, value_name = "AXIS")]
+    grid: Option<String>,
+    /// Grid mode: first value of --grid.
+    #[arg(long, value_name = "V", allow_hyphen_values = true, requires = "grid")]
+    grid_from: Option<f64>,
+    /// Grid mode: last value of --grid.
+    #[arg(long, value_name = "V", allow_hyphen_values = true, requires = "grid")]
+    grid_to: Option<f64>,
+    /// Grid mode: values of --grid.
+    #[arg(long, value_name = "M", default_value_t = 12)]
+    grid_steps: usize,
+    /// Grid mode: values of --vary.
+    #[arg(long, value_name = "N", default_value_t = 12)]
+    steps: usize,
+    /// Directory for sweep.csv, sweep.svg and sweep.png (required in grid mode).
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+}
+
+/// Run the paper's experiments E1–E4 and write the figures and report.md.
+#[derive(Debug, Args)]
+pub struct ExperimentsArgs {
+    /// Directory for the figures, the CSV files and report.md (must exist).
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+}
+
+/// A comma-separated vector given on the command line.
+#[derive(Clone, Debug, PartialEq)]
+struct State(Vec<f64>);
+
+fn parse_state(s: &str) -> Result<State, crate::Error> {
+    parse_vector(s).map(State)
+}
+
+/// Parses `a,b,c` into numbers (any finite or non-finite f64; ranges are
+/// checked later): [`crate::Error::NotANumber`] names the first entry that is
+/// not one.
+pub fn parse_vector(s: &str) -> Result<Vec<f64>, crate::Error> {
+    s.split(',')
+        .map(|p| p.trim().parse::<f64>().map_err(|_| crate::Error::NotANumber { entry: p.trim().to_string() }))
+        .collect()
+}
+
+/// `--out DIR`: a writable directory in which each of `names` is absent or a
+/// regular file.
+fn out_dir<'a>(dir: &Path, names: impl IntoIterator<Item = &'a str>) -> Result<(), Error> {
+    crate::output::writable_files("--out", dir, names).map_err(|e| Error::Refused(e.into()))
+}
+
+/// The files of a grid sweep.
+const GRID_FILES: [&str; 3] = ["sweep.csv", "sweep.svg", "sweep.png"];
+
+impl LoopArgs {
+    fn setup(&self, t_end: f64) -> Result<Setup, Error> {
+        if self.x0.0.len() != self.order {
+            return Err(Error::X0Length { entries: self.x0.0.len(), order: self.order });
+        }
+        let mut setup = Setup::epd(self.gamma, self.beta, &self.x0.0, t_end);
+        setup.tolerances = Tolerances { rtol: self.rtol, atol: self.atol };
+        setup.blow_up = self.blow_up;
+        setup.implementation = match self.implementation {
+            ImplementationArg::Auto => Implementation::Auto,
+            ImplementationArg::Generated => Implementation::Generated,
+            ImplementationArg::Reference => Implementation::Reference,
+        };
+        Ok(setup)
+    }
+}
+
+/// `simulate …`: validates (one line naming the flag, before anything is
+/// integrated or written), runs, writes `trajectory.csv`, `.svg` and `.png`
+/// into `--out`, prints the summary. Exit code 1 when the run stopped before
+/// `--t-end` (what was integrated is written).
+pub fn simulate(args: SimulateArgs) -> Result<ExitCode, Error> {
+    let mut setup = args.common.setup(args.t_end)?;
+    setup.kind = match args.controller {
+        ControllerArg::Epd => Kind::Epd,
+        ControllerArg::Pomet => Kind::Pomet,
+        ControllerArg::Astolfi => Kind::Astolfi,
+    };
+    setup.dt_out = args.dt_out;
+    setup.band = args.band;
+    setup.step = args.step;
+    setup.noise = args.noise.map(|amplitude| Noise { amplitude, dt: args.noise_dt, seed: args.seed });
+    setup.validate_run()?;
+    setup.law()?;
+    out_dir(&args.out, Outcome::FILES)?;
+    let outcome = setup.run()?;
+    let written = outcome.write(&args.out)?;
+    println!("{}", outcome.title());
+    print!("{}", outcome.summary.text(setup.beta));
+    for path in written {
+        println!("wrote {}", path.display());
+    }
+    if let Some(stop) = &outcome.summary.stop {
+        eprintln!("error: the run stopped at t = {} before --t-end {}: {}", stop.t, setup.t_end, stop.reason);
+        return Ok(ExitCode::from(1));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `sweep …`: a line sweep (scan, then bisect the boundary; the last line of
+/// stdout is `critical <axis> = <value>`, exit code 1 when there is no
+/// boundary), or with `--grid` a grid written as `sweep.csv` and a heat map.
+pub fn sweep(args: SweepArgs) -> Result<ExitCode, Error> {
+    let mut setup = args.common.setup(args.t_end)?;
+    setup.dt_out = args.check_every;
+    let n = args.common.order;
+    let axis = Axis::parse(&args.vary, n).map_err(|source| Error::Axis { flag: "--vary", source })?;
+    finite(Parameter::From(Interval::First), args.from)?;
+    finite(Parameter::To(Interval::First), args.to)?;
+    if args.from == args.to {
+        return Err(Error::EmptyInterval { value: args.from });
+    }
+    let horizon = Horizon {
+        criteria: Criteria { target_tol: args.target_tol, set_tol: args.set_tol, away_tol: args.away_tol },
+        check_every: args.check_every,
+    };
+    horizon.validate()?;
+    setup.validate()?;
+    setup.law()?;
+    match &args.grid {
+        None => {
+            if !(args.resolution > 0.0 && args.resolution.is_finite()) {
+                let e = crate::Error::Input {
+                    what: Parameter::Resolution,
+                    value: args.resolution,
+                    reason: Reason::NotPositive,
+                };
+                return Err(e.into());
+            }
+            if let Some(dir) = &args.out {
+                out_dir(dir, [GRID_FILES[0]])?;
+            }
+            let line = crate::sweep_line(&setup, axis, args.from, args.to, args.scan, args.resolution, &horizon)?;
+            let mut points = line.points.clone();
+            points.sort_by(|a, b| a.value.total_cmp(&b.value));
+            let name = axis.name();
+            if let Some(dir) = &args.out {
+                let mut csv = format!("{},{}\n", axis.column(), Verdict::CSV_COLUMNS);
+                for p in &points {
+                    csv.push_str(&format!("{},{}\n", p.value, p.verdict.csv_fields()));
+                }
+                for path in crate::simulate::write_all(dir, &[(GRID_FILES[0], csv.as_bytes())])? {
+                    println!("wrote {}", path.display());
+                }
+            }
+            for p in &points {
+                println!("{name} = {}: {}", p.value, p.verdict.line());
+            }
+            if let Some(why) = &line.incomplete {
+                println!("note: {why}");
+            }
+            let c = &horizon.criteria;
+            println!(
+                "criteria: target when sqrt(Hs^2 + x3^2) <= {}; undesired set when |x2|, |w| <= {} and Hs, |x3| >= {}, \
+                 or (n = 4) when Hs(inf) >= {} is certified; horizon t = {} (x4, x16 for undecided runs)",
+                c.target_tol, c.set_tol, c.away_tol, c.away_tol, setup.t_end
+            );
+            match (line.bracket, line.critical()) {
+                (Some(((a, ca), (b, cb))), Some(critical)) => {
+                    println!("bracket: {name} in [{a}, {b}] ({} at {a}, {} at {b})", ca.word(), cb.word());
+                    println!("critical {name} = {critical}");
+                    Ok(ExitCode::SUCCESS)
+                }
+                _ => {
+                    eprintln!(
+                        "error: no change between target and undesired set along {name} in [{}, {}] (see the classes above)",
+                        args.from, args.to
+                    );
+                    Ok(ExitCode::from(1))
+                }
+            }
+        }
+        Some(grid_axis) => {
+            let b_axis = Axis::parse(grid_axis, n).map_err(|source| Error::Axis { flag: "--grid", source })?;
+            if b_axis == axis {
+                return Err(Error::SameAxes { axis: axis.column() });
+            }
+            let (Some(gf), Some(gt)) = (args.grid_from, args.grid_to) else {
+                return Err(Error::GridEnds);
+            };
+            finite(Parameter::From(Interval::Second), gf)?;
+            finite(Parameter::To(Interval::Second), gt)?;
+            crate::sweep::grid::check_size(args.steps, args.grid_steps)?;
+            let Some(dir) = &args.out else {
+                return Err(Error::GridOut);
+            };
+            out_dir(dir, GRID_FILES)?;
+            let a = Range { axis, from: args.from, to: args.to, steps: args.steps };
+            let b = Range { axis: b_axis, from: gf, to: gt, steps: args.grid_steps };
+            let grid = crate::sweep_grid(&setup, a, b, &horizon, true)?;
+            let title = format!(
+                "n = {n}, x(0) = {}, γ = {}, β = {}: where runs end",
+                crate::simulate::summary::vector_short(&setup.x0),
+                setup.gamma,
+                setup.beta
+            );
+            let figure = grid.heat_map(&title)?;
+            let [csv, svg, png] = GRID_FILES;
+            let written = crate::simulate::write_all(
+                dir,
+                &[(csv, grid.csv().as_bytes()), (svg, figure.svg.as_bytes()), (png, &figure.png)],
+            )?;
+            for (class, count) in grid.counts() {
+                println!("{}: {count} cell(s)", class.word());
+            }
+            for path in written {
+                println!("wrote {}", path.display());
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+    }
+}
+
+/// `experiments --out DIR`: E1–E4, every figure, a CSV per run and
+/// `report.md`, all written or none.
+pub fn experiments(args: ExperimentsArgs) -> Result<ExitCode, Error> {
+    let names = crate::experiments::file_names();
+    out_dir(&args.out, names.iter().map(String::as_str))?;
+    let written = crate::experiments::run_all(&args.out, true)?;
+    for path in written {
+        println!("wrote {}", path.display());
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn vectors_parse_and_name_the_bad_entry() {
+        assert_eq!(parse_vector("3,2,-2.5").unwrap(), vec![3.0, 2.0, -2.5]);
+        let e = parse_vector("3, x ,2").unwrap_err();
+        assert!(matches!(&e, crate::Error::NotANumber { entry } if entry == "x"), "{e:?}");
+        assert_eq!(e.to_string(), "`x` is not a number (expected e.g. 3,2,2)");
+        assert!(parse_vector("").is_err());
+        assert!(parse_vector("NaN,1,1").unwrap()[0].is_nan(), "NaN parses; validation rejects it later");
+    }
+
+    #[test]
+    fn orders_parse_within_the_one_range() {
+        assert_eq!(parse_order(" 6 ").unwrap(), 6);
+        assert_eq!(parse_order("200").unwrap(), *ORDERS.end());
+        assert!(matches!(parse_order("201"), Err(crate::Error::Order { order: 201 })));
+        assert!(matches!(parse_order("-3"), Err(crate::Error::Order { order: -3 })));
+        assert_eq!(
+            parse_order("six").unwrap_err().to_string(),
+            "`six` is not an integer; the order must be in 3..=200"
+        );
+    }
+
+    /// The library says what is wrong in its terms; the command line names the flag.
+    #[test]
+    fn library_errors_become_lines_that_name_the_flag() {
+        let cases: Vec<(crate::Error, &str, &str)> = vec![
+            (
+                crate::Error::Input { what: Parameter::Gamma, value: -1.0, reason: Reason::NotPositive },
+                "gamma must be > 0, got -1",
+                "--gamma must be > 0, got -1",
+            ),
+            (
+                crate::Error::Input { what: Parameter::State(1), value: f64::NAN, reason: Reason::NotFinite },
+                "x2(0) must be a finite number, got NaN",
+                "--x0 entry x2 must be a finite number, got NaN",
+            ),
+            (
+                crate::Error::Input {
+                    what: Parameter::Step,
+                    value: 0.5,
+                    reason: Reason::NotWithinNoiseDt { noise_dt: 0.01 },
+                },
+                "the RK4 step must be in (0, 0.01] (the noise sample time), got 0.5",
+                "--step must be in (0, --noise-dt = 0.01], got 0.5",
+            ),
+            (
+                crate::Error::Input {
+                    what: Parameter::To(Interval::Second),
+                    value: f64::INFINITY,
+                    reason: Reason::NotFinite,
+                },
+                "the end of the second interval must be a finite number, got inf",
+                "--grid-to must be a finite number, got inf",
+            ),
+            (
+                crate::Error::TooManyRows { t_end: 1e9, dt_out: 0.01, rows: 1e11, limit: 1e7 },
+                "a horizon of 1000000000 with an output interval of 0.01 gives 100000000000 rows; at most 10000000 are \
+                 allowed",
+                "--t-end 1000000000 with --dt-out 0.01 gives 100000000000 rows of trajectory.csv; at most 10000000 are \
+                 allowed (raise --dt-out or shorten --t-end)",
+            ),
+            (
+                crate::Error::InfiniteInterval { interval: Interval::Second, from: -1e308, to: 1e308 },
+                "the second interval [-1e308, 1e308] must be finite (its width at most the largest f64)",
+                "--grid-from -1e308 and --grid-to 1e308: the interval must be finite (its width at most the largest f64)",
+            ),
+            (
+                crate::Error::Baseline { kind: Kind::Pomet, order: 4 },
+                "the pomet law is defined for order 3 only (the paper gives it for the nonholonomic integrator), not for \
+                 order 4",
+                "--controller pomet is defined for --order 3 only (the paper gives it for the nonholonomic integrator), \
+                 got order 4",
+            ),
+            (
+                crate::Error::Output(crate::output::Error::Unusable {
+                    what: "output",
+                    path: "d/trajectory.svg".into(),
+                    reason: "is a directory".into(),
+                }),
+                "output d/trajectory.svg: is a directory",
+                "--out d/trajectory.svg: is a directory",
+            ),
+        ];
+        for (e, library, cli) in cases {
+            assert_eq!(e.to_string(), library);
+            assert_eq!(Error::from(e).to_string(), cli);
+        }
+    }
+}
