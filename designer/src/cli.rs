@@ -16,12 +16,31 @@ use std::process::ExitCode;
 use clap::{Args, Parser, Subcommand};
 
 use crate::config::Config;
-use crate::emit::{self, Lang};
+use crate::config::{self, Lang};
 use crate::error::Error;
 use crate::report;
 
 /// Designs, certifies and emits energy pumping-and-damping IDA-PBC controllers
 /// for nonholonomic systems in chained form.
+/// `--lang`: the command line's spelling of [`Lang`] (the library's enum
+/// knows nothing of clap).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum LangArg {
+    /// `orderN.rs`, `no_std`, `f64` and `f32` (module `single`).
+    Rust,
+    /// `epd_<module>.{h,c}` (`double`) and `epd_<module>f.{h,c}` (`float`), C99.
+    C,
+}
+
+impl From<LangArg> for Lang {
+    fn from(lang: LangArg) -> Lang {
+        match lang {
+            LangArg::Rust => Lang::Rust,
+            LangArg::C => Lang::C,
+        }
+    }
+}
+
 #[derive(Debug, Parser)]
 #[command(
     name = "designer",
@@ -61,8 +80,8 @@ pub struct DesignArgs {
     #[arg(long, value_name = "DIR")]
     out_dir: Option<PathBuf>,
     /// The language of the emitted controller: rust (<module>.rs) or c (epd_<module>.h/.c, epd_<module>f.h/.c).
-    #[arg(long, value_enum, value_name = "LANG", default_value_t = Lang::Rust)]
-    lang: Lang,
+    #[arg(long, value_enum, value_name = "LANG", default_value_t = LangArg::Rust)]
+    lang: LangArg,
     /// Certify and compare with the file on disk; write no code.
     #[arg(long)]
     check: bool,
@@ -148,16 +167,16 @@ fn run(args: DesignArgs) -> Result<ExitCode, Error> {
         (None, Some(spec)) => Config::from_spec(spec),
         (None, None) => unreachable!("clap requires --order or --spec"),
     };
-    match (args.out_dir, args.lang) {
+    match (args.out_dir, Lang::from(args.lang)) {
         (Some(dir), _) => config = config.out_dir(dir),
-        (None, Lang::C) => config = config.out_dir(emit::default_c_dir()),
+        (None, Lang::C) => config = config.out_dir(config::default_c_dir()),
         (None, Lang::Rust) => {}
     }
     if let Some(path) = args.report {
         config = config.report(path);
     }
     if args.check {
-        let drift = match args.lang {
+        let drift = match Lang::from(args.lang) {
             Lang::Rust => config.check()?,
             Lang::C => config.check_c()?,
         };
@@ -166,7 +185,7 @@ fn run(args: DesignArgs) -> Result<ExitCode, Error> {
             return Ok(certificate_failed(&drift.controller));
         }
         if drift.differences.is_empty() {
-            match args.lang {
+            match Lang::from(args.lang) {
                 Lang::Rust => println!(
                     "check: {} matches the certified design",
                     config.output_dir().join(format!("{}.rs", drift.controller.name)).display()
@@ -188,7 +207,7 @@ fn run(args: DesignArgs) -> Result<ExitCode, Error> {
         );
         return Ok(ExitCode::from(1));
     }
-    let emission = match args.lang {
+    let emission = match Lang::from(args.lang) {
         Lang::Rust => config.emit()?,
         Lang::C => config.emit_c()?,
     };

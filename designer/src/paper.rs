@@ -50,7 +50,7 @@ pub fn errata(plant: &Plant, design: &Design, derived: &Derived) -> Vec<Erratum>
     let x2sq = mul(&x2, &x2);
     let hs = design.shifted_energy();
     let show = |p: &Poly| {
-        if p.nterms() > 24 { display(p, 6) } else { crate::codegen::pretty(r, &hs, p) }
+        if p.nterms() > 24 { display(p, 6) } else { crate::notation::pretty(r, &hs, p) }
     };
     let mut out = Vec::new();
     // S3, eq. (qexa_prop3): Q = −x2²(γ Hs² + x3²).

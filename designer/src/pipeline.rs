@@ -5,10 +5,11 @@ use serde::Serialize;
 
 use crate::algebra::{Poly, PolyMatrix};
 use crate::certificate::{Certificate, Check, Derived, Verdict};
-use crate::codegen::expr::OpCount;
+use crate::notation::expr::OpCount;
 use crate::codegen::template::{self, ControllerContext, ParameterDoc, TemplateError};
 use crate::codegen::tokens::{self, Float};
-use crate::codegen::{self, Law, math};
+use crate::codegen::{self, Law};
+use crate::notation::math;
 use crate::control_law::ControlLaw;
 use crate::crosscheck;
 use crate::design::Design;
@@ -74,7 +75,7 @@ pub struct Controller {
     pub costs: Vec<FunctionCost>,
     /// The certified straight-line program behind `code`, for other backends
     /// (C: [`codegen::c`]); present exactly when `code` is.
-    pub program: Option<codegen::program::Program>,
+    pub program: Option<crate::notation::program::Program>,
 }
 
 impl Controller {
@@ -203,7 +204,7 @@ pub fn finish(
     let mut checks = certificate.checks;
     let order = plant.n();
     let source = design.source.clone();
-    let cross_check = |checks: &[Check], program: Option<&codegen::program::Program>| {
+    let cross_check = |checks: &[Check], program: Option<&crate::notation::program::Program>| {
         let claimed = claimed(plant, design, law, certificate.derived.as_ref(), checks);
         crosscheck::cross_check(inputs, &claimed, program, crosscheck::Options::default())
     };
@@ -232,7 +233,7 @@ pub fn finish(
     let notation = codegen::Notation::new(ring, &hs);
     let pretty = |p: &crate::algebra::Poly| notation.pretty(p);
     let fractions = |v: &crate::control_law::RationalVector| (0..v.len()).map(|i| v.component(i)).collect::<Vec<_>>();
-    let pretty_fraction = |(n, d): &codegen::Fraction| {
+    let pretty_fraction = |(n, d): &crate::notation::Fraction| {
         if d.is_one() { pretty(n) } else { format!("({}) / ({})", pretty(n), notation.expanded(d)) }
     };
     let (u, es, epd) = (fractions(&law.u), fractions(&law.energy_shaping), fractions(&law.pumping_damping));
@@ -258,7 +259,7 @@ pub fn finish(
     let coordinates = plant.coordinates.as_ref();
     let to_code = |p: &crate::algebra::Poly| coordinates.map_or_else(|| p.clone(), |c| c.pull_back(p));
     let fractions_to_code =
-        |fs: &[codegen::Fraction]| fs.iter().map(|(n, d)| (to_code(n), to_code(d))).collect::<Vec<_>>();
+        |fs: &[crate::notation::Fraction]| fs.iter().map(|(n, d)| (to_code(n), to_code(d))).collect::<Vec<_>>();
     let s_code = coordinates.map_or(&plant.s, |c| &c.s_original);
     let s = (0..s_code.rows()).map(|i| (0..s_code.cols()).map(|j| s_code.get(i, j).clone()).collect()).collect();
     let u_code = fractions_to_code(&u);
@@ -327,7 +328,7 @@ pub fn finish(
                 .map(|p| ParameterDoc { name: p.name.clone(), doc: p.doc.clone() })
                 .collect(),
             law: lines,
-            certificate: checks.iter().map(|c| format!("{}: {} — {}", c.id, c.condition, c.verdict.word())).collect(),
+            certificate: checks.iter().map(Check::line).collect(),
             functions_f64: items(Float::F64),
             functions_f32: items(Float::F32),
         };
@@ -441,7 +442,7 @@ fn summary(plant: &Plant, design: &Design) -> Vec<(String, String)> {
     lines
 }
 
-fn function_doc(program: &codegen::program::Program, f: &codegen::program::Function, cost: OpCount) -> Vec<String> {
+fn function_doc(program: &crate::notation::program::Program, f: &crate::notation::program::Function, cost: OpCount) -> Vec<String> {
     let mut doc = vec![String::new(), "```text".to_string()];
     for (name, &o) in f.output_names.iter().zip(&f.outputs) {
         doc.push(format!("{name} = {}", math::render(program, o)));
@@ -484,7 +485,7 @@ fn faithfulness(results: &[codegen::Faithfulness]) -> Check {
 
 /// `emit.arguments`: every emitted function reads only what its arguments
 /// give it, so the code compiles (structurally; the tests also compile it).
-fn arguments(program: &codegen::program::Program) -> Check {
+fn arguments(program: &crate::notation::program::Program) -> Check {
     let condition = "every emitted function reads only its arguments".to_string();
     let unbound = program.unbound_variables();
     let (verdict, detail, residual) = match unbound.first() {
@@ -507,7 +508,7 @@ fn arguments(program: &codegen::program::Program) -> Check {
 
 /// `emit.constants`: every constant of the program is a finite `f64` and
 /// `f32`, nonzero when it is nonzero (else that precision computes another law).
-fn constants(program: &codegen::program::Program) -> Check {
+fn constants(program: &crate::notation::program::Program) -> Check {
     let condition = "every constant of the emitted code is a finite, nonzero f64 and f32".to_string();
     let lost = program.unrepresentable_constants();
     let (verdict, detail, residual) = match lost.first() {
@@ -518,11 +519,11 @@ fn constants(program: &codegen::program::Program) -> Check {
             Verdict::Fails,
             format!(
                 "the constant {} becomes {rounded} in {float}, so the {float} code would not compute the certified law",
-                codegen::expr::display(c)
+                crate::notation::expr::display(c)
             ),
             Some(
                 lost.iter()
-                    .map(|(c, f, _)| format!("{f}: {}", codegen::expr::display(c)))
+                    .map(|(c, f, _)| format!("{f}: {}", crate::notation::expr::display(c)))
                     .collect::<Vec<_>>()
                     .join(", "),
             ),

@@ -241,6 +241,28 @@ pub fn dot(a: &[Poly], b: &[Poly]) -> Poly {
     a.iter().zip(b).fold(zero, |acc, (x, y)| add(&acc, &mul(x, y)))
 }
 
+/// The `k`-element subsets of `0..n` in lexicographic order.
+pub fn combinations(n: usize, k: usize) -> impl Iterator<Item = Vec<usize>> {
+    let mut next = if k <= n { Some((0..k).collect::<Vec<_>>()) } else { None };
+    std::iter::from_fn(move || {
+        let current = next.take()?;
+        let mut c = current.clone();
+        let mut i = k;
+        while i > 0 {
+            i -= 1;
+            if c[i] < n - k + i {
+                c[i] += 1;
+                for j in i + 1..k {
+                    c[j] = c[j - 1] + 1;
+                }
+                next = Some(c);
+                break;
+            }
+        }
+        Some(current)
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

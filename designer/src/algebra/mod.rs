@@ -8,6 +8,7 @@
 //! sampling and no floating point.
 
 pub mod matrix;
+pub mod sign;
 
 use std::sync::Arc;
 
@@ -239,26 +240,7 @@ pub fn chained_parameters() -> Vec<Parameter> {
 /// around silently, turning `x^(a+b)` into `x^(a+b−65536)`).
 pub const MAX_EXPONENT: u32 = u16::MAX as u32;
 
-/// A polynomial of the design would exceed [`MAX_EXPONENT`] in some variable.
-///
-/// Raised by [`mul`] and [`compose`] as an unwinding payload (with
-/// [`std::panic::resume_unwind`], which does not call the panic hook), and
-/// turned into [`crate::Error::Limit`] by [`crate::engine::try_run`]: the
-/// whole design stops, no partial result survives, and the user sees one line
-/// naming the limit.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct LimitExceeded {
-    /// What would have exceeded the limit, in one line.
-    pub message: String,
-}
-
-impl std::fmt::Display for LimitExceeded {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.message)
-    }
-}
-
-impl std::error::Error for LimitExceeded {}
+pub use crate::error::LimitExceeded;
 
 /// The largest exponent of each variable in `p` (its degree in each variable).
 pub fn degrees(p: &Poly) -> Vec<u32> {

@@ -31,13 +31,13 @@ pub fn polynomial_law(plant: &Plant, design: &Design, law: &ControlLaw) -> Check
     let mut proofs = Vec::new();
     for (name, part) in rational {
         let d = &part.denominator;
-        match super::sign::positive(d, &plant.ring) {
-            super::sign::Sign::Nonnegative(proof) => proofs.push(format!("{name} has denominator {d} > 0: {proof}")),
-            super::sign::Sign::Negative(w) => {
+        match crate::algebra::sign::positive(d, &plant.ring) {
+            crate::algebra::sign::Sign::Nonnegative(proof) => proofs.push(format!("{name} has denominator {d} > 0: {proof}")),
+            crate::algebra::sign::Sign::Negative(w) => {
                 return builder
                     .fails(format!("the denominator {d} of {name} vanishes or changes sign"), format!("{d} = {w}"));
             }
-            super::sign::Sign::Unknown(why) => {
+            crate::algebra::sign::Sign::Unknown(why) => {
                 return builder.not_proven(format!("the denominator {d} of {name} is not proven nonzero: {why}"));
             }
         }
@@ -93,7 +93,7 @@ pub fn claimed_split(plant: &Plant, design: &Design, law: &ControlLaw) -> Vec<Ch
         let residuals: Vec<_> =
             derived.numerators.iter().zip(claimed).map(|(n, c)| sub(n, &mul(&derived.denominator, c))).collect();
         let hs = design.shifted_energy();
-        let shown: Vec<String> = claimed.iter().map(|c| crate::codegen::pretty(&plant.ring, &hs, c)).collect();
+        let shown: Vec<String> = claimed.iter().map(|c| crate::notation::pretty(&plant.ring, &hs, c)).collect();
         let label = |i: usize| {
             if polynomial {
                 format!("derived {name}{} − stated", i + 1)

@@ -42,7 +42,7 @@ impl Derived {
 /// rests on `R_0 ⪰ 0` and C2).
 pub fn checks(plant: &Plant, design: &Design, derived: Option<&Derived>, earlier: &[Check]) -> Vec<Check> {
     let hs = design.shifted_energy();
-    let pretty = |p: &Poly| crate::codegen::pretty(&plant.ring, &hs, p);
+    let pretty = |p: &Poly| crate::notation::pretty(&plant.ring, &hs, p);
     let claims = &design.claims;
     let zero_names: Vec<String> = plant.partition.zero.iter().map(|&i| plant.ring.dot(i)).collect();
     let hs_rate = match &claims.shifted_energy_rate {
@@ -114,10 +114,10 @@ pub fn checks(plant: &Plant, design: &Design, derived: Option<&Derived>, earlier
         )
     } else {
         let hs = design.shifted_energy();
-        match super::sign::nonnegative(&d.dissipation, &plant.ring, &[("Hs", &hs)]) {
-            super::sign::Sign::Nonnegative(proof) => q_sign.holds(proof),
-            super::sign::Sign::Negative(w) => q_sign.fails("Q takes a negative value", format!("Q = {w}")),
-            super::sign::Sign::Unknown(why) => q_sign.not_proven(format!(
+        match crate::algebra::sign::nonnegative(&d.dissipation, &plant.ring, &[("Hs", &hs)]) {
+            crate::algebra::sign::Sign::Nonnegative(proof) => q_sign.holds(proof),
+            crate::algebra::sign::Sign::Negative(w) => q_sign.fails("Q takes a negative value", format!("Q = {w}")),
+            crate::algebra::sign::Sign::Unknown(why) => q_sign.not_proven(format!(
                 "the premises R_0 ⪰ 0, C2 or V̇ = −Q do not hold, and directly: {why}; Q = {}",
                 display(&d.dissipation, RESIDUAL_TERMS)
             )),

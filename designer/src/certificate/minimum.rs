@@ -7,7 +7,7 @@
 //! proper (radially unbounded). For any other `H` nothing is claimed away
 //! from the origin, and the verdict says "local".
 
-use super::sign::constant_positive_definite;
+use crate::algebra::sign::constant_positive_definite;
 use super::{Check, RESIDUAL_TERMS};
 use crate::algebra::display;
 use crate::algebra::matrix::{gradient, hessian};

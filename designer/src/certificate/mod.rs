@@ -12,7 +12,6 @@ pub mod identities;
 pub mod matching;
 pub mod minimum;
 pub mod plant;
-pub mod sign;
 pub mod structure;
 
 use serde::{Deserialize, Serialize};
@@ -68,6 +67,12 @@ pub struct Check {
 }
 
 impl Check {
+    /// The check as one line of a generated file's certificate:
+    /// `C1.matching: <condition> — holds`.
+    pub fn line(&self) -> String {
+        format!("{}: {} — {}", self.id, self.condition, self.verdict.word())
+    }
+
     #[allow(clippy::new_ret_no_self)] // a builder: the check is finished by a verdict
     fn new(id: &'static str, source: &'static str, condition: impl Into<String>) -> CheckBuilder {
         CheckBuilder { id, source, condition: condition.into() }

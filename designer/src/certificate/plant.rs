@@ -4,7 +4,7 @@
 use symbolica::domains::rational::Rational;
 
 use super::Check;
-use super::sign::constant_rank;
+use crate::algebra::sign::constant_rank;
 use crate::algebra::PolyMatrix;
 use crate::plant::Plant;
 
@@ -44,10 +44,10 @@ fn full_column_rank(m: &PolyMatrix, ring: &crate::algebra::Ring) -> Result<Strin
     }
     if k <= 4 {
         let cols: Vec<usize> = (0..k).collect();
-        for rows in crate::spec::combinations(m.rows(), k).take(2_000) {
+        for rows in crate::algebra::matrix::combinations(m.rows(), k).take(2_000) {
             let det = m.submatrix(&rows, &cols).determinant();
             for (sign, d) in [("positive", det.clone()), ("negative", crate::algebra::neg(&det))] {
-                if let super::sign::Sign::Nonnegative(_) = super::sign::positive(&d, ring) {
+                if let crate::algebra::sign::Sign::Nonnegative(_) = crate::algebra::sign::positive(&d, ring) {
                     let names: Vec<String> = rows.iter().map(|i| (i + 1).to_string()).collect();
                     return Ok(format!(
                         "the minor of rows {} has determinant {det}, {sign} everywhere",

@@ -24,11 +24,10 @@
 use serde::Serialize;
 use tera::Context;
 
-use super::expr::{Id, Node, Prec, VarKind};
-use super::math;
-use super::program::{Binding, Function, Program, Schedule, Shape};
+use crate::notation::expr::{Id, Node, Prec, VarKind};
+use crate::notation::math;
+use crate::notation::program::{Binding, Function, Program, Schedule, Shape};
 use super::template::TemplateError;
-use crate::certificate::Check;
 
 /// The skeleton of a header.
 pub const HEADER: &str = include_str!("../../../templates/c_header.h.tera");
@@ -117,7 +116,7 @@ impl Printer<'_> {
     fn inline(&self, id: Id) -> (String, Prec) {
         match self.program.graph.node(id) {
             Node::Var(v) => (self.ident(v).to_string(), Prec::Atom),
-            Node::Const(c) => (self.float.literal(super::expr::to_f64(self.program.graph.value(c))), Prec::Atom),
+            Node::Const(c) => (self.float.literal(crate::notation::expr::to_f64(self.program.graph.value(c))), Prec::Atom),
             Node::Add(a, b) => {
                 (format!("{} + {}", self.operand(a, Prec::Sum, false), self.operand(b, Prec::Sum, true)), Prec::Sum)
             }
@@ -298,6 +297,8 @@ pub struct About {
     pub coordinates: String,
     /// The run-time parameters and their declared signs (`gamma > 0, beta >= 0`).
     pub parameters: String,
+    /// One line per certificate condition, as the Rust file has them.
+    pub certificate: Vec<String>,
 }
 
 #[derive(Serialize)]
@@ -360,7 +361,7 @@ fn balanced(name: &'static str, text: String) -> Result<String, TemplateError> {
 
 /// The four C files of a certified controller: the `double` header and
 /// source, then the `float` ones.
-pub fn files(about: &About, checks: &[Check], program: &Program) -> Result<Vec<CFile>, TemplateError> {
+pub fn files(about: &About, program: &Program) -> Result<Vec<CFile>, TemplateError> {
     let module = about.module.as_str();
     // Free text from a spec file goes into block comments: no way out of them.
     let about = &About {
@@ -380,10 +381,7 @@ pub fn files(about: &About, checks: &[Check], program: &Program) -> Result<Vec<C
     for d in &program.definitions {
         law.push(format!("{} = {}", program.vars[d.var].math, math::render_definition(program, d.root)));
     }
-    let certificate: Vec<String> = checks
-        .iter()
-        .map(|c| format!("{}: {} — {}", c.id, c.condition, c.verdict.word()).replace("*/", "* /"))
-        .collect();
+    let certificate: Vec<String> = about.certificate.iter().map(|line| line.replace("*/", "* /")).collect();
     let mut states: Vec<(usize, &str)> = program
         .vars
         .iter()
@@ -439,7 +437,7 @@ pub fn files(about: &About, checks: &[Check], program: &Program) -> Result<Vec<C
 
 #[cfg(test)]
 mod tests {
-    use super::super::expr::{Graph, Rat, Var};
+    use super::crate::notation::expr::{Graph, Rat, Var};
     use super::*;
 
     fn var(ident: &str, kind: VarKind) -> Var {

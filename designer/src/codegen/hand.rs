@@ -31,7 +31,7 @@
 //! multiplications for `u2`) is caught by the acceptance test
 //! `tests/operation_counts.rs`.
 
-use super::expr::{Graph, Id, OpCount, Rat};
+use crate::notation::expr::{Graph, Id, OpCount, Rat};
 
 /// The hand-factored law of order `n` in a graph: state `x_k` is program
 /// variable `k − 1`, `γ` is `n`, `β` is `n + 1`.
@@ -94,13 +94,13 @@ impl HandLaw {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::codegen::expr::Node;
+    use crate::notation::expr::Node;
 
     /// Evaluates node `id` at `vars` (state, then `γ`, `β`).
     fn eval(g: &Graph, id: Id, vars: &[f64]) -> f64 {
         match g.node(id) {
             Node::Var(v) => vars[v],
-            Node::Const(c) => crate::codegen::expr::to_f64(g.value(c)),
+            Node::Const(c) => crate::notation::expr::to_f64(g.value(c)),
             Node::Add(a, b) => eval(g, a, vars) + eval(g, b, vars),
             Node::Sub(a, b) => eval(g, a, vars) - eval(g, b, vars),
             Node::Mul(a, b) => eval(g, a, vars) * eval(g, b, vars),
@@ -135,7 +135,7 @@ mod tests {
     fn the_expanded_polynomial_is_far_above_the_hand_count() {
         // u as a plain sum of its expanded monomials, each evaluated on its own:
         // the regression the 25 % bound of tests/operation_counts.rs must catch.
-        use crate::codegen::horner::{Term, add_signed, monomial};
+        use crate::notation::horner::{Term, add_signed, monomial};
         for n in 3..=30 {
             let term = |num: i64, den: i64, powers: &[(usize, u16)]| {
                 let mut exps = vec![0u16; n + 2];

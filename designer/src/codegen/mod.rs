@@ -15,12 +15,8 @@
 //! the file is certified to compute exactly the certified law.
 
 pub mod c;
-pub mod expr;
 pub mod hand;
-pub mod horner;
-pub mod math;
 pub mod module;
-pub mod program;
 pub mod template;
 pub mod tokens;
 
@@ -28,15 +24,15 @@ use std::sync::Arc;
 
 use symbolica::domains::rational::{Q, Rational};
 use symbolica::poly::PolyVariable;
-use symbolica::symbol;
 
 use crate::algebra::{Poly, Ring, add, mul, neg, sub};
-use expr::{Graph, OpCount, Var, VarKind};
-use horner::Term;
-use program::{Definition, Function, Program, Shape};
+use crate::notation::expr::{self, OpCount};
+use crate::notation::program::{Function, Program, Shape};
+use crate::notation::{Fraction, Lowering};
 
-/// A component of a law: `numerator / denominator` (denominator 1 for a polynomial).
-pub type Fraction = (Poly, Poly);
+/// The expression layer the generator emits from (re-exported from
+/// [`crate::notation`], where the certificate shares it).
+pub use crate::notation::{Notation, pretty, pretty_expanded};
 
 /// What the generator needs from a certified design, as exact polynomials.
 #[derive(Clone, Debug)]
@@ -90,112 +86,6 @@ pub struct Faithfulness {
 
 /// The shared state of lowering polynomials into one graph: the extended
 /// variable map and the named intermediate `hs = Hs(x)`.
-#[derive(Clone)]
-struct Lowering {
-    ext: Arc<Vec<PolyVariable>>,
-    vars: Vec<Var>,
-    hs_var: usize,
-    first_input: usize,
-    hs: Poly,
-    hs_relation: Poly,
-    hs_root: usize,
-    hs_cost: OpCount,
-    graph: Graph,
-    /// For reports: write in `Hs` whenever that has no more terms.
-    prefer_named: bool,
-}
-
-impl Lowering {
-    fn new(ring: &Ring, shifted_energy: &Poly, inputs: usize) -> Lowering {
-        let n = ring.nstate();
-        let mut vars: Vec<Var> = (0..n)
-            .map(|i| Var { ident: ring.name(i).to_string(), math: ring.name(i).to_string(), kind: VarKind::State(i) })
-            .collect();
-        vars.extend(ring.parameters().iter().map(|p| Var {
-            ident: p.name.clone(),
-            math: p.math.clone(),
-            kind: VarKind::Param,
-        }));
-        let hs_var = vars.len();
-        vars.push(Var { ident: "hs".into(), math: "Hs".into(), kind: VarKind::Named });
-        let first_input = vars.len();
-        vars.extend((1..=inputs).map(|j| Var { ident: format!("u{j}"), math: format!("u{j}"), kind: VarKind::Input }));
-
-        let mut symbols: Vec<PolyVariable> = ring.variables().iter().cloned().collect();
-        symbols.push(PolyVariable::Symbol(symbol!("designer_codegen_hs")));
-        symbols.extend((1..=inputs).map(|j| PolyVariable::Symbol(symbol!(format!("designer_codegen_u{j}")))));
-        let ext = Arc::new(symbols);
-        let hs = extend(shifted_energy, &ext);
-        let hs_relation = &hs - &ext_var(&ext, hs_var);
-        let mut graph = Graph::new();
-        let hs_root = horner::build(&mut graph, &terms(&hs)).resolve(&mut graph);
-        let hs_cost = graph.count(&[hs_root]);
-        Lowering { ext, vars, hs_var, first_input, hs, hs_relation, hs_root, hs_cost, graph, prefer_named: false }
-    }
-
-    fn lift(&self, p: &Poly) -> Poly {
-        extend(p, &self.ext)
-    }
-
-    /// Places `p` in the graph in its cheaper form: as derived, or reduced
-    /// modulo `hs − Hs(x)` (exact multivariate division, lex order).
-    fn place(&mut self, p: &Poly) -> usize {
-        let direct = self.lift(p);
-        let (_, reduced) = direct.quot_rem(&self.hs_relation, false);
-        let chosen = if !reduced.contains(self.hs_var) {
-            direct
-        } else if self.prefer_named && reduced.nterms() < direct.nterms() {
-            reduced
-        } else if direct.nterms() > 4 * self.hs.nterms() && 2 * reduced.nterms() < direct.nterms() {
-            // Far shorter once written in Hs (Q, V): skip costing the expansion.
-            reduced
-        } else if self.cost(&reduced).arithmetic() <= self.cost(&direct).arithmetic() {
-            // Ties go to the form in Hs: the paper's form, at no extra cost.
-            reduced
-        } else {
-            direct
-        };
-        self.place_exact(&chosen)
-    }
-
-    /// Places `num / den`: a division node last, unless `den` is 1.
-    fn place_fraction(&mut self, (num, den): &Fraction) -> usize {
-        let n = self.place(num);
-        if den.is_one() {
-            return n;
-        }
-        let d = self.place(den);
-        self.graph.div(n, d)
-    }
-
-    /// Places an already-lifted polynomial as it is.
-    fn place_exact(&mut self, p: &Poly) -> usize {
-        horner::build(&mut self.graph, &terms(p)).resolve(&mut self.graph)
-    }
-
-    fn cost(&self, q: &Poly) -> OpCount {
-        let mut scratch = Graph::new();
-        let id = horner::build(&mut scratch, &terms(q)).resolve(&mut scratch);
-        let own = scratch.count(&[id]);
-        if q.contains(self.hs_var) { own + self.hs_cost } else { own }
-    }
-
-    fn input(&self, j: usize) -> Poly {
-        ext_var(&self.ext, self.first_input + j)
-    }
-
-    fn program(self, functions: Vec<Function>) -> Program {
-        let definitions = vec![Definition { var: self.hs_var, root: self.hs_root }];
-        Program { vars: self.vars, graph: self.graph, definitions, functions }
-    }
-}
-
-fn ext_var(ext: &Arc<Vec<PolyVariable>>, v: usize) -> Poly {
-    let mut e = vec![0u16; ext.len()];
-    e[v] = 1;
-    Poly::new(&Q, None, ext.clone()).monomial(Rational::one(), e)
-}
-
 /// Builds the straight-line program of a law.
 pub fn lower(law: &Law) -> Emitted {
     let m = law.u.len();
@@ -318,29 +208,6 @@ fn function(
     Function { name, doc: vec![summary.to_string()], takes_params, shape, outputs, output_names, inputs_from: None }
 }
 
-/// `p` over the extended variable map (same leading variables, zeros appended).
-fn extend(p: &Poly, ext: &Arc<Vec<PolyVariable>>) -> Poly {
-    let mut out = Poly::new(&Q, Some(p.nterms()), ext.clone());
-    let pad = ext.len() - p.nvars();
-    for t in p.into_iter() {
-        let mut e = t.exponents.to_vec();
-        e.extend(std::iter::repeat_n(0, pad));
-        out.append_monomial(t.coefficient.clone(), &e);
-    }
-    out
-}
-
-/// The terms of `p` as plain data for the Horner scheme.
-fn terms(p: &Poly) -> Vec<Term> {
-    let mut terms: Vec<Term> = p
-        .into_iter()
-        .map(|t| Term { coef: crate::algebra::to_big(t.coefficient), exps: t.exponents.to_vec() })
-        .collect();
-    // Leading terms first, x1 before x2: the order a reader writes them in.
-    terms.reverse();
-    terms
-}
-
 impl Emitted {
     /// Expands every function back to polynomials (named intermediates and
     /// inputs substituted) and compares with the derived polynomials.
@@ -400,53 +267,3 @@ impl Emitted {
     }
 }
 
-/// The formulas of one design in the paper's notation, for reports and docs.
-///
-/// Rendering a polynomial lowers it into an expression graph that already
-/// holds `Hs`; building that graph is the expensive part (`O(n)` terms of `Hs`
-/// over `n + 2` variables), so it is built once here and each formula starts
-/// from a copy — the same text as a fresh lowering, without the `O(n²)`
-/// rebuild per formula that made reports of high orders cubic.
-#[derive(Clone)]
-pub struct Notation {
-    named: Lowering,
-    expanded: Lowering,
-}
-
-impl Notation {
-    /// The notation of a design over `ring` whose shifted energy is `hs`.
-    pub fn new(ring: &Ring, shifted_energy: &Poly) -> Notation {
-        let mut named = Lowering::new(ring, shifted_energy, 0);
-        named.prefer_named = true;
-        Notation { named, expanded: Lowering::new(ring, &ring.zero(), 0) }
-    }
-
-    /// `p` factored like emitted code and written in terms of `Hs` where
-    /// that is shorter.
-    pub fn pretty(&self, p: &Poly) -> String {
-        let mut l = self.named.clone();
-        let id = l.place(p);
-        math::render(&l.program(vec![]), id)
-    }
-
-    /// `p` factored, not rewritten in `Hs`.
-    pub fn expanded(&self, p: &Poly) -> String {
-        let mut l = self.expanded.clone();
-        let lifted = l.lift(p);
-        let id = l.place_exact(&lifted);
-        math::render(&l.program(vec![]), id)
-    }
-}
-
-/// Renders `p` in the paper's notation, factored but not rewritten in `Hs`
-/// (one formula; for many, build a [`Notation`] once).
-pub fn pretty_expanded(ring: &Ring, p: &Poly) -> String {
-    Notation::new(ring, &ring.zero()).expanded(p)
-}
-
-/// Renders `p` in the paper's notation, factored like emitted code and
-/// written in terms of `Hs` where that is shorter (one formula; for many,
-/// build a [`Notation`] once).
-pub fn pretty(ring: &Ring, shifted_energy: &Poly, p: &Poly) -> String {
-    Notation::new(ring, shifted_energy).pretty(p)
-}

@@ -10,26 +10,7 @@ pub const CONTROLLER: &str = include_str!("../../../templates/controller.rs.tera
 /// The skeleton of the generated crate's `lib.rs`.
 pub const LIBRARY: &str = include_str!("../../../templates/lib.rs.tera");
 
-/// Why a template could not be turned into a Rust file.
-#[derive(Debug, thiserror::Error)]
-pub enum TemplateError {
-    /// tera failed to render.
-    #[error("template {name}: {message}")]
-    Render {
-        /// The template.
-        name: &'static str,
-        /// tera's message, with its causes.
-        message: String,
-    },
-    /// The rendered text is not a Rust file.
-    #[error("template {name} rendered invalid Rust: {message}")]
-    Parse {
-        /// The template.
-        name: &'static str,
-        /// syn's message.
-        message: String,
-    },
-}
+pub use crate::error::TemplateError;
 
 /// What fills the controller skeleton.
 #[derive(Clone, Debug, Serialize)]

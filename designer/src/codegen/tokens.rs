@@ -7,8 +7,8 @@
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
-use super::expr::{Id, Node, Prec, VarKind};
-use super::program::{Binding, Function, Program, Schedule, Shape};
+use crate::notation::expr::{Id, Node, Prec, VarKind};
+use crate::notation::program::{Binding, Function, Program, Schedule, Shape};
 
 /// The floating-point type of an emitted function.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -70,7 +70,7 @@ impl Emitter<'_> {
                 (quote!(#name), Prec::Atom)
             }
             Node::Const(c) => {
-                let lit = self.float.literal(super::expr::to_f64(self.program.graph.value(c)));
+                let lit = self.float.literal(crate::notation::expr::to_f64(self.program.graph.value(c)));
                 (quote!(#lit), Prec::Atom)
             }
             Node::Add(a, b) => {

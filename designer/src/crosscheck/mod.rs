@@ -40,7 +40,7 @@ use num_traits::{Signed, Zero};
 use rand::{Rng, SeedableRng};
 
 use crate::certificate::{Check, Verdict};
-use crate::codegen::program::Program;
+use crate::notation::program::Program;
 use crate::formula::Formula;
 use exact::{Matrix, Q};
 use jet::JetAlgebra;

@@ -6,8 +6,8 @@
 use num_traits::Zero;
 
 use super::exact::Q;
-use crate::codegen::expr::{Id, Node, VarKind};
-use crate::codegen::program::{Function, Program};
+use crate::notation::expr::{Id, Node, VarKind};
+use crate::notation::program::{Function, Program};
 
 /// The outputs of `f` at the state `state` and parameters `params`, or why
 /// they cannot be computed (a division by zero, a variable nothing binds).
@@ -69,6 +69,6 @@ impl Env<'_> {
     }
 }
 
-fn unbound(var: &crate::codegen::expr::Var) -> String {
+fn unbound(var: &crate::notation::expr::Var) -> String {
     format!("the emitted code reads `{}`, which nothing binds", var.ident)
 }

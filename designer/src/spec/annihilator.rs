@@ -5,6 +5,7 @@
 //! `a_kᵀ S = S_k − S_k S_R⁻¹ S_R = 0`; they are independent because row `k` of
 //! `A` is the identity.
 
+use crate::algebra::matrix::combinations;
 use crate::algebra::{Poly, PolyMatrix, Ring, neg};
 
 /// The rows `R` and the annihilator, or `None` when no `m × m` block of `S` has
@@ -33,27 +34,6 @@ pub fn annihilator(ring: &Ring, s: &PolyMatrix) -> Option<PolyMatrix> {
     Some(a)
 }
 
-/// The `k`-element subsets of `0..n` in lexicographic order.
-pub fn combinations(n: usize, k: usize) -> impl Iterator<Item = Vec<usize>> {
-    let mut next = if k <= n { Some((0..k).collect::<Vec<_>>()) } else { None };
-    std::iter::from_fn(move || {
-        let current = next.take()?;
-        let mut c = current.clone();
-        let mut i = k;
-        while i > 0 {
-            i -= 1;
-            if c[i] < n - k + i {
-                c[i] += 1;
-                for j in i + 1..k {
-                    c[j] = c[j - 1] + 1;
-                }
-                next = Some(c);
-                break;
-            }
-        }
-        Some(current)
-    })
-}
 
 #[cfg(test)]
 mod tests {

@@ -8,7 +8,7 @@ use super::SpecError;
 use super::convert::Polynomials;
 use super::file::Matrix;
 use crate::algebra::{Assumption, Parameter, Poly, PolyMatrix, Ring, greek, sub};
-use crate::certificate::sign::{Sign, nonnegative};
+use crate::algebra::sign::{Sign, nonnegative};
 use crate::design::{Claims, Design};
 use crate::formula::Formula;
 use crate::plant::{Coordinates, Partition, Plant};

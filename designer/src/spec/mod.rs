@@ -14,16 +14,14 @@
 //! same machinery.
 
 mod annihilator;
-pub use annihilator::combinations;
 mod build;
 pub mod convert;
-mod error;
 pub mod file;
 mod formulas;
 
 use std::path::{Path, PathBuf};
 
-pub use error::SpecError;
+pub use crate::error::SpecError;
 use file::SpecFile;
 use formulas::Source;
 pub use formulas::{ClaimFormulas, CoordinateFormulas, Formulas};

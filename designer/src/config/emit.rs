@@ -76,15 +76,16 @@
 
 use std::path::{Path, PathBuf};
 
+use crate::certificate::Check;
 use crate::codegen::{self, c};
-use crate::config::{Config, Drift, Emission, Run};
-use crate::error::Error;
+use super::{Config, Drift, Emission, Run};
+use crate::error::{Error, Failure};
 use crate::pipeline::Controller;
 use crate::report::json::Report;
 use designer_sim::output;
 
 /// The language `designer --lang` writes.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Lang {
     /// `orderN.rs`, `no_std`, `f64` and `f32` (module `single`).
     #[default]
@@ -112,7 +113,16 @@ pub fn default_c_dir() -> PathBuf {
 
 fn certified(controller: &Controller) -> Result<Report, Error> {
     let report = Report::new(controller);
-    if controller.holds() { Ok(report) } else { Err(Error::NotCertified { report: Box::new(report) }) }
+    if controller.holds() { Ok(report) } else { Err(not_certified(&report)) }
+}
+
+/// [`Error::NotCertified`] with the conditions of `report` that do not hold.
+fn not_certified(report: &Report) -> Error {
+    let failures = report
+        .failures()
+        .map(|c| Failure { id: c.id.clone(), verdict: c.verdict.word(), detail: c.detail.clone() })
+        .collect();
+    Error::NotCertified { name: report.name.clone(), failures }
 }
 
 impl Config {
@@ -138,7 +148,7 @@ impl Config {
         };
         let Some(code) = controller.code.as_deref() else {
             batch.commit()?;
-            return Err(Error::NotCertified { report: Box::new(certificate) });
+            return Err(not_certified(&certificate));
         };
         let module = codegen::module::wrap(code, &controller.name)?;
         let report: Vec<PathBuf> = batch.paths().map(Path::to_path_buf).collect();
@@ -198,7 +208,7 @@ impl Config {
         let program = controller
             .program
             .as_ref()
-            .ok_or_else(|| Error::NotCertified { report: Box::new(Report::new(controller)) })?;
+            .ok_or_else(|| not_certified(&Report::new(controller)))?;
         let line =
             |key: &str| controller.summary.iter().find(|(k, _)| k == key).map(|(_, v)| v.clone()).unwrap_or_default();
         let about = c::About {
@@ -214,15 +224,16 @@ impl Config {
                 .map(|p| format!("{} {}", p.name, p.assumption.relation()))
                 .collect::<Vec<_>>()
                 .join(", "),
+            certificate: controller.checks.iter().map(Check::line).collect(),
         };
-        Ok(c::files(&about, &controller.checks, program)?)
+        Ok(c::files(&about, program)?)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::certificate::{Check, Verdict};
+    use crate::certificate::Verdict;
 
     fn controller(verdict: Verdict) -> Controller {
         let check = |id, verdict| Check {
@@ -255,9 +266,10 @@ mod tests {
         let text = e.to_string();
         assert_eq!(text.lines().count(), 1, "{text}");
         assert!(text.contains("order5:") && text.contains("C1.matching FAILS: what was found (and 1 more)"), "{text}");
-        let Error::NotCertified { report } = e else { panic!("NotCertified") };
-        assert_eq!(report.failures().map(|c| c.id.as_str()).collect::<Vec<_>>(), ["C1.matching", "C2.epd"]);
-        assert_eq!(report.condition("C1.matching").unwrap().residual.as_deref(), Some("x1·x2"));
+        let Error::NotCertified { name, failures } = e else { panic!("NotCertified") };
+        assert_eq!(name, "order5");
+        assert_eq!(failures.iter().map(|c| c.id.as_str()).collect::<Vec<_>>(), ["C1.matching", "C2.epd"]);
+        assert_eq!(failures[0].verdict, "FAILS");
     }
 
     #[test]

@@ -255,7 +255,7 @@ fn power(g: &mut Graph, base: Id, e: u16) -> Id {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::codegen::expr::Node;
+    use crate::notation::expr::Node;
 
     fn term(num: i64, den: i64, exps: &[u16]) -> Term {
         Term::small(num, den, exps.to_vec())

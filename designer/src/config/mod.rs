@@ -13,6 +13,10 @@
 
 use std::path::{Path, PathBuf};
 
+mod emit;
+
+pub use emit::{Certified, Lang, default_c_dir};
+
 use crate::error::Error;
 use crate::pipeline::{self, Controller};
 use crate::report::json::Report;
@@ -67,7 +71,7 @@ pub(crate) enum Run<'a> {
     /// [`Config::emit_c`]: the four C files in the output directory.
     EmitC,
     /// [`Config::check`] (Rust) or [`Config::check_c`] (C): the files compared.
-    Check(crate::emit::Lang),
+    Check(Lang),
 }
 
 /// The result of [`Config::emit`].
@@ -166,7 +170,7 @@ impl Config {
     /// read goes on to [`Config::design_loaded`], so a spec file is read once
     /// per run.
     pub(crate) fn validate(&self, run: Run) -> Result<Loaded, Error> {
-        use crate::emit::Lang;
+
         let loaded = self.load()?;
         let name = loaded.name();
         let in_dir = |file: String| self.out_dir.join(file);
@@ -283,7 +287,7 @@ impl Config {
     /// the files on disk. Writes no code (the JSON report, if asked for, is
     /// written).
     pub fn check(&self) -> Result<Drift, Error> {
-        let loaded = self.validate(Run::Check(crate::emit::Lang::Rust))?;
+        let loaded = self.validate(Run::Check(Lang::Rust))?;
         let dir = self.existing_out_dir()?;
         let controller = Self::design_loaded(loaded)?;
         self.report_batch(&controller).commit()?;

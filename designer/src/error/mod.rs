@@ -5,14 +5,22 @@
 
 use std::path::PathBuf;
 
+mod limit;
+mod spec;
+mod template;
+
+pub use limit::LimitExceeded;
+pub use spec::SpecError;
+pub use template::TemplateError;
+
 /// Everything that stops the designer before it can give a result.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
     /// The order is outside the supported range.
     #[error(
         "order {order} is outside {}..={} (the chained form needs n >= 3)",
-        crate::config::ORDERS.start(),
-        crate::config::ORDERS.end()
+        designer_sim::ORDERS.start(),
+        designer_sim::ORDERS.end()
     )]
     Order {
         /// The rejected order.
@@ -46,21 +54,23 @@ pub enum Error {
     },
     /// A spec file is malformed (with its line and column).
     #[error(transparent)]
-    Spec(#[from] crate::spec::SpecError),
+    Spec(#[from] SpecError),
     /// The design would exceed a limit of the exact arithmetic (an exponent
-    /// above [`crate::algebra::MAX_EXPONENT`]); the message names it.
+    /// above 65535); the message names it.
     #[error("{0}")]
-    Limit(#[from] crate::algebra::LimitExceeded),
+    Limit(#[from] LimitExceeded),
     /// The certificate does not hold, so no code was written (the JSON report,
     /// if one was asked for, was).
-    #[error("{}: the certificate does not hold, so no code was written: {}", report.name, first_failure(report))]
+    #[error("{name}: the certificate does not hold, so no code was written: {}", first_failure(failures))]
     NotCertified {
-        /// The certificate, with the failing conditions.
-        report: Box<crate::report::json::Report>,
+        /// The design's name (`order6`, a spec's `name`).
+        name: String,
+        /// The conditions that do not hold, in the certificate's order.
+        failures: Vec<Failure>,
     },
     /// The file template failed to produce Rust (a bug: please report it).
     #[error(transparent)]
-    Template(#[from] crate::codegen::template::TemplateError),
+    Template(#[from] TemplateError),
 }
 
 /// The file checks and writes of [`designer_sim::output`], as this crate's
@@ -74,15 +84,23 @@ impl From<designer_sim::output::Error> for Error {
     }
 }
 
-fn first_failure(report: &crate::report::json::Report) -> String {
-    let mut failures = report.failures();
-    match failures.next() {
-        None => "no condition failed (a bug: please report it)".into(),
-        Some(c) => {
-            let more = failures.count();
-            let more = if more > 0 { format!(" (and {more} more)") } else { String::new() };
-            let verdict = crate::certificate::Verdict::word(c.verdict);
-            format!("{} {verdict}: {}{more}", c.id, c.detail)
+/// A condition of the certificate that does not hold, as [`Error::NotCertified`] reports it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Failure {
+    /// The condition's id (`C1.matching`).
+    pub id: String,
+    /// Its verdict in words (`FAILS`, `NOT PROVEN`).
+    pub verdict: &'static str,
+    /// What was found.
+    pub detail: String,
+}
+
+fn first_failure(failures: &[Failure]) -> String {
+    match failures {
+        [] => "no condition failed (a bug: please report it)".into(),
+        [first, rest @ ..] => {
+            let more = if rest.is_empty() { String::new() } else { format!(" (and {} more)", rest.len()) };
+            format!("{} {}: {}{more}", first.id, first.verdict, first.detail)
         }
     }
 }
