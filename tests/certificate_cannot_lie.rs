@@ -12,7 +12,16 @@ use designer::control_law::ControlLaw;
 use designer::design::Design;
 use designer::engine;
 use designer::plant::Plant;
-use proptest::prelude::*;
+use rand::rngs::StdRng;
+use rand::{Rng, SeedableRng};
+
+/// Random cases per property; each is reproducible from its index.
+const CASES: u64 = 48;
+
+/// The generator of case `case` of the property with the given `seed`.
+fn rng(seed: u64, case: u64) -> StdRng {
+    StdRng::seed_from_u64(seed.wrapping_mul(1_000_003).wrapping_add(case))
+}
 
 /// A perturbation `c · x_i · x_j` (`j = None` for `c · x_i`).
 #[derive(Clone, Debug)]
@@ -34,9 +43,13 @@ impl Monomial {
     }
 }
 
-fn monomial() -> impl Strategy<Value = Monomial> {
-    (prop_oneof![-3i64..=-1, 1i64..=3], 1i64..=2, 0usize..6, proptest::option::of(0usize..6))
-        .prop_map(|(num, den, i, j)| Monomial { num, den, i, j })
+/// A random perturbation: `c = ±(1..=3)/(1..=2)`, `i, j < 6`.
+fn monomial(rng: &mut StdRng) -> Monomial {
+    let num = rng.random_range(1i64..=3) * if rng.random_bool(0.5) { 1 } else { -1 };
+    let den = rng.random_range(1i64..=2);
+    let i = rng.random_range(0usize..6);
+    let j = rng.random_bool(0.5).then(|| rng.random_range(0usize..6));
+    Monomial { num, den, i, j }
 }
 
 /// Certifies the design of order `n` after `mutate`; the verdict of `id`.
@@ -56,25 +69,31 @@ fn verdict_after(
     })
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
-
-    /// Adding a monomial to one entry of J_ℓ (and re-deriving the law) breaks skewness.
-    #[test]
-    fn one_sided_change_of_j_ell_is_caught_by_skewness(n in 3usize..=6, a in 0usize..6, b in 0usize..6, m in monomial()) {
+/// Adding a monomial to one entry of J_ℓ (and re-deriving the law) breaks skewness.
+#[test]
+fn one_sided_change_of_j_ell_is_caught_by_skewness() {
+    for case in 0..CASES {
+        let mut rng = rng(1, case);
+        let (n, a, b, m) = (rng.random_range(3usize..=6), rng.random_range(0..6), rng.random_range(0..6), monomial(&mut rng));
+        let what = format!("case {case}: n = {n}, J_ℓ[{a}, {b}] += {m:?}");
         let (verdict, holds) = verdict_after(n, "structure.j_ell_skew", move |plant, design, law| {
             let (a, b) = (a % (n - 1), b % (n - 1));
             let entry = add(design.j_ell.get(a, b), &m.poly(&plant.ring, n));
             design.j_ell.set(a, b, entry);
             *law = ControlLaw::derive(plant, design);
         });
-        prop_assert_eq!(verdict, Verdict::Fails);
-        prop_assert!(!holds);
+        assert_eq!(verdict, Verdict::Fails, "{what}");
+        assert!(!holds, "{what}");
     }
+}
 
-    /// A skew change of J_ℓ outside the actuated row x2 breaks the matching PDE.
-    #[test]
-    fn skew_change_of_j_ell_in_an_unactuated_row_is_caught_by_matching(n in 3usize..=6, b in 0usize..6, m in monomial()) {
+/// A skew change of J_ℓ outside the actuated row x2 breaks the matching PDE.
+#[test]
+fn skew_change_of_j_ell_in_an_unactuated_row_is_caught_by_matching() {
+    for case in 0..CASES {
+        let mut rng = rng(2, case);
+        let (n, b, m) = (rng.random_range(3usize..=6), rng.random_range(0usize..6), monomial(&mut rng));
+        let what = format!("case {case}: n = {n}, J_ℓ[0, {b}] skew += {m:?}");
         let (verdict, _) = verdict_after(n, "C1.matching", move |plant, design, law| {
             // Row a = x1 (position 0 of x_ℓ); column b ≠ a.
             let b = 1 + b % (n - 2);
@@ -83,26 +102,36 @@ proptest! {
             design.j_ell.set(b, 0, sub(design.j_ell.get(b, 0), &p));
             *law = ControlLaw::derive(plant, design);
         });
-        prop_assert_eq!(verdict, Verdict::Fails);
+        assert_eq!(verdict, Verdict::Fails, "{what}");
     }
+}
 
-    /// Subtracting a positive multiple of an even square from R_0 = x2² (so that
-    /// it can go negative) is refuted: R_0 ⪰ 0 fails.
-    #[test]
-    fn indefinite_r_zero_is_refuted(n in 3usize..=6, k in 1usize..=6, c in 1i64..=4) {
+/// Subtracting a positive multiple of an even square from R_0 = x2² (so that
+/// it can go negative) is refuted: R_0 ⪰ 0 fails.
+#[test]
+fn indefinite_r_zero_is_refuted() {
+    for case in 0..CASES {
+        let mut rng = rng(3, case);
+        let (n, k, c) = (rng.random_range(3usize..=6), rng.random_range(1usize..=6), rng.random_range(1i64..=4));
+        let what = format!("case {case}: n = {n}, R_0 -= {}·x{k}²", c + 1);
         let (verdict, holds) = verdict_after(n, "structure.r_zero_psd", move |plant, design, law| {
             let xk = plant.ring.x(k.min(n));
             let entry = sub(design.r_zero.get(0, 0), &scale(&mul(&xk, &xk), &Rational::from(c + 1)));
             design.r_zero.set(0, 0, entry);
             *law = ControlLaw::derive(plant, design);
         });
-        prop_assert_eq!(verdict, Verdict::Fails);
-        prop_assert!(!holds);
+        assert_eq!(verdict, Verdict::Fails, "{what}");
+        assert!(!holds, "{what}");
     }
+}
 
-    /// An off-diagonal term in R_ℓ makes (R_ℓ + R_ℓᵀ)·Hs indefinite: C2 does not hold.
-    #[test]
-    fn off_diagonal_damping_breaks_the_epd_condition(n in 3usize..=6, b in 0usize..6, c in 1i64..=3) {
+/// An off-diagonal term in R_ℓ makes (R_ℓ + R_ℓᵀ)·Hs indefinite: C2 does not hold.
+#[test]
+fn off_diagonal_damping_breaks_the_epd_condition() {
+    for case in 0..CASES {
+        let mut rng = rng(4, case);
+        let (n, b, c) = (rng.random_range(3usize..=6), rng.random_range(0usize..6), rng.random_range(1i64..=3));
+        let what = format!("case {case}: n = {n}, R_ℓ[1, {b}] = {c}·gamma");
         let (verdict, _) = verdict_after(n, "C2.epd", move |plant, design, law| {
             let b = (1 + b % (n - 2)) % (n - 1);
             let b = if b == 1 { 0 } else { b };
@@ -110,17 +139,22 @@ proptest! {
             design.r_ell.set(1, b, scale(&gamma, &Rational::from(c)));
             *law = ControlLaw::derive(plant, design);
         });
-        prop_assert_ne!(verdict, Verdict::Holds);
+        assert_ne!(verdict, Verdict::Holds, "{what}");
     }
+}
 
-    /// Any monomial added to the derived law is caught by the closed-loop identity.
-    #[test]
-    fn perturbed_law_is_caught_by_the_closed_loop_identity(n in 3usize..=6, k in 0usize..2, m in monomial()) {
+/// Any monomial added to the derived law is caught by the closed-loop identity.
+#[test]
+fn perturbed_law_is_caught_by_the_closed_loop_identity() {
+    for case in 0..CASES {
+        let mut rng = rng(5, case);
+        let (n, k, m) = (rng.random_range(3usize..=6), rng.random_range(0usize..2), monomial(&mut rng));
+        let what = format!("case {case}: n = {n}, u{} += {m:?}", k + 1);
         let (verdict, holds) = verdict_after(n, "law.closed_loop", move |plant, _, law| {
             let p = m.poly(&plant.ring, n);
             law.u.numerators[k] = add(&law.u.numerators[k], &p);
         });
-        prop_assert_eq!(verdict, Verdict::Fails);
-        prop_assert!(!holds);
+        assert_eq!(verdict, Verdict::Fails, "{what}");
+        assert!(!holds, "{what}");
     }
 }

@@ -5,7 +5,7 @@
 //! own tests: the expanded `u` costs more than 1.25× the hand count at every
 //! order 3..=30).
 
-use designer::codegen::expr::OpCount;
+use designer::notation::expr::OpCount;
 
 /// `emitted ≤ 1.25 · hand`, in integers.
 fn within_a_quarter(emitted: usize, hand: usize) -> bool {

@@ -10,9 +10,9 @@
 //! build-dependency are built with `--profile test`, the profile `cargo test`
 //! built the workspace's units with: with the same versions, features and
 //! profile (see `[profile.dev.build-override]` in the root `Cargo.toml` and
-//! the build-dependencies of `tests/Cargo.toml`), cargo finds every unit of
+//! the build-dependencies of `designer/Cargo.toml`), cargo finds every unit of
 //! `designer` and Symbolica already compiled instead of compiling Symbolica a
-//! second time.
+//! second time — and the tests fail if it does not.
 //!
 //! This binary does no symbolic work in-process: the designs happen in the
 //! consumers' build scripts, one at a time per user (the engine's file lock).
@@ -114,6 +114,10 @@ fn run(name: &str) -> String {
     if name == "copied-file" {
         std::fs::copy(workspace().join("generated/src/order6.rs"), dir.join("src/order6.rs")).unwrap();
     }
+    let build = cargo(&dir, &["build", "--profile", profile]);
+    let stderr = String::from_utf8_lossy(&build.stderr);
+    assert!(build.status.success(), "{name}: cargo build failed: {stderr}");
+    assert_no_second_symbolica(name, &stderr);
     let mut args = vec!["run".to_string(), "--quiet".into(), "--profile".into(), profile.into(), "--".into()];
     args.extend([GAMMA.to_string(), BETA.to_string()]);
     args.extend(X.iter().map(f64::to_string));
@@ -122,6 +126,20 @@ fn run(name: &str) -> String {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{name}: cargo run failed: {stderr}");
     String::from_utf8(out.stdout).unwrap()
+}
+
+/// A consumer built into the workspace's target directory finds Symbolica
+/// (and the rest of the designer's cone) already compiled by `cargo test`:
+/// compiling it again would cost every newcomer a second Symbolica (README,
+/// "Compile once"; the build-dependencies in `designer/Cargo.toml` say why
+/// the hashes agree).
+fn assert_no_second_symbolica(name: &str, cargo_stderr: &str) {
+    for heavy in ["symbolica", "numerica", "graphica"] {
+        assert!(
+            !cargo_stderr.contains(&format!("Compiling {heavy} v")),
+            "{name} compiled its own {heavy}: the host build of `designer` no longer unifies with the workspace's\n{cargo_stderr}"
+        );
+    }
 }
 
 /// The numbers after `key` on the line that starts with it.
@@ -206,7 +224,7 @@ fn parallel_build_scripts_do_not_crash_the_build() {
     std::fs::write(
         root.join("Cargo.toml"),
         "[workspace]\nresolver = \"3\"\nmembers = [\"a\", \"b\"]\n\n[profile.dev.package.symbolica]\nopt-level = 3\n\n\
-         [profile.dev.build-override]\ndebug = true\n",
+         [profile.dev.build-override]\ndebug = true\n\n[profile.dev.package.num-bigint]\nopt-level = 3\n",
     )
     .unwrap();
     for (crate_name, orders) in [("a", [3, 4, 5]), ("b", [5, 4, 3])] {
@@ -251,6 +269,7 @@ fn parallel_build_scripts_do_not_crash_the_build() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "the build failed: {stderr}");
     assert!(!stderr.contains("Cannot start another restricted Symbolica thread"), "{stderr}");
+    assert_no_second_symbolica("twins", &stderr);
     for crate_name in ["a", "b"] {
         assert!(stderr.contains(&format!("Compiling {crate_name} v0.1.0")), "{crate_name} was built: {stderr}");
     }

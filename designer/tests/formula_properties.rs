@@ -10,36 +10,47 @@ use std::path::{Path, PathBuf};
 use designer::algebra::{Rational, eval};
 use designer::formula::{BigRational, Formula};
 use designer::spec::convert::to_rational;
-use proptest::prelude::*;
+use rand::rngs::StdRng;
+use rand::{Rng, SeedableRng};
+
+/// Random cases per property; each is reproducible from its index.
+const CASES: u64 = 96;
+
+/// The generator of case `case` of the property with the given `seed`.
+fn rng(seed: u64, case: u64) -> StdRng {
+    StdRng::seed_from_u64(seed.wrapping_mul(1_000_003).wrapping_add(case))
+}
 
 /// A random expression in the Brockett spec's names (and `Hs` if `hs`), in
 /// the grammar's every construct: sums, differences, products, powers,
-/// signs, division by constants, fractions.
-fn expression(hs: bool) -> impl Strategy<Value = String> {
+/// signs, division by constants, fractions; at most `depth` levels deep.
+fn expression(rng: &mut StdRng, hs: bool, depth: u32) -> String {
     let mut names = vec!["z1", "z2", "z3", "gamma", "beta"];
     if hs {
         names.push("Hs");
     }
-    let leaf = prop_oneof![
-        3 => prop::sample::select(names).prop_map(String::from),
-        1 => (0i64..20).prop_map(|v| v.to_string()),
-        1 => (1i64..20, 1i64..9).prop_map(|(a, b)| format!("({a}/{b})")),
-    ];
-    leaf.prop_recursive(4, 24, 2, |inner| {
-        prop_oneof![
-            (inner.clone(), inner.clone()).prop_map(|(a, b)| format!("({a} + {b})")),
-            (inner.clone(), inner.clone()).prop_map(|(a, b)| format!("{a} - {b}")),
-            (inner.clone(), inner.clone()).prop_map(|(a, b)| format!("{a}*{b}")),
-            (inner.clone(), 0u32..4).prop_map(|(a, k)| format!("({a})^{k}")),
-            inner.clone().prop_map(|a| format!("-({a})")),
-            (inner, 1i64..7).prop_map(|(a, c)| format!("({a})/{c}")),
-        ]
-    })
+    if depth == 0 || rng.random_ratio(1, 3) {
+        return match rng.random_range(0..5) {
+            0..=2 => names[rng.random_range(0..names.len())].to_string(),
+            3 => rng.random_range(0i64..20).to_string(),
+            _ => format!("({}/{})", rng.random_range(1i64..20), rng.random_range(1i64..9)),
+        };
+    }
+    let choice = rng.random_range(0..6);
+    let a = expression(rng, hs, depth - 1);
+    match choice {
+        0 => format!("({a} + {})", expression(rng, hs, depth - 1)),
+        1 => format!("{a} - {}", expression(rng, hs, depth - 1)),
+        2 => format!("{a}*{}", expression(rng, hs, depth - 1)),
+        3 => format!("({a})^{}", rng.random_range(0u32..4)),
+        4 => format!("-({a})"),
+        _ => format!("({a})/{}", rng.random_range(1i64..7)),
+    }
 }
 
-/// A random rational with a small numerator and denominator.
-fn rational() -> impl Strategy<Value = BigRational> {
-    (-5i64..6, 1i64..4).prop_map(|(n, d)| BigRational::new(n.into(), d.into()))
+/// A random point of 5 rationals with small numerators and denominators.
+fn point(rng: &mut StdRng) -> Vec<BigRational> {
+    (0..5).map(|_| BigRational::new(rng.random_range(-5i64..6).into(), rng.random_range(1i64..4).into())).collect()
 }
 
 /// The Brockett spec with `dissipation = "<expression>"`, loaded.
@@ -52,14 +63,12 @@ fn spec_with_claim(expression: &str) -> designer::spec::Spec {
     designer::spec::parse(Path::new("random.toml"), edited).unwrap_or_else(|e| panic!("{expression}: {e}"))
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
-
-    #[test]
-    fn exact_values_agree_with_the_polynomial_symbolica_builds(
-        text in expression(true),
-        point in prop::collection::vec(rational(), 5),
-    ) {
+#[test]
+fn exact_values_agree_with_the_polynomial_symbolica_builds() {
+    for case in 0..CASES {
+        let mut rng = rng(1, case);
+        let text = expression(&mut rng, true, 4);
+        let point = point(&mut rng);
         let spec = spec_with_claim(&text);
         let formulas = spec.formulas();
         let claim = formulas.claims.dissipation.clone().unwrap();
@@ -72,14 +81,16 @@ proptest! {
             let at: Vec<Rational> = point.iter().map(to_rational).collect();
             eval(design.claims.dissipation.as_ref().unwrap(), &at) == to_rational(&exact)
         });
-        prop_assert!(agrees, "{}", text);
+        assert!(agrees, "case {case}: {text}");
     }
+}
 
-    #[test]
-    fn derivatives_agree_with_symbolicas(
-        text in expression(false),
-        point in prop::collection::vec(rational(), 5),
-    ) {
+#[test]
+fn derivatives_agree_with_symbolicas() {
+    for case in 0..CASES {
+        let mut rng = rng(2, case);
+        let text = expression(&mut rng, false, 4);
+        let point = point(&mut rng);
         let spec = spec_with_claim(&text);
         let claim: Formula = spec.formulas().claims.dissipation.clone().unwrap();
         let exact: Vec<BigRational> = (0..5).map(|v| claim.derivative(v).eval(&point)).collect();
@@ -89,6 +100,6 @@ proptest! {
             let at: Vec<Rational> = point.iter().map(to_rational).collect();
             (0..5).filter(|&v| eval(&p.derivative(v), &at) != to_rational(&exact[v])).collect::<Vec<_>>()
         });
-        prop_assert!(disagreeing.is_empty(), "{}: ∂/∂ of variables {:?}", text, disagreeing);
+        assert!(disagreeing.is_empty(), "case {case}: {text}: ∂/∂ of variables {disagreeing:?}");
     }
 }
