@@ -25,6 +25,7 @@ pub mod pipeline;
 pub mod plant;
 pub mod report;
 pub mod spec;
+pub mod work;
 
 pub use config::{Config, Drift, Emission};
 pub use emit::{Certified, Lang};

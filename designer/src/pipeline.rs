@@ -92,19 +92,26 @@ impl Controller {
 /// Designs, certifies and emits the chained-form controller of order `n`,
 /// with the hand-factored operation counts beside the emitted ones.
 pub fn chained(n: usize) -> Result<Controller, crate::Error> {
+    chained_with_work(n).map(|(controller, _)| controller)
+}
+
+/// [`chained`], with the work its symbolic thread did ([`crate::work`]).
+pub fn chained_with_work(n: usize) -> Result<(Controller, crate::work::Work), crate::Error> {
     let inputs = chained_inputs(n)?;
-    let mut controller = engine::try_run(move || {
+    let (mut controller, work) = engine::try_run(move || {
+        crate::work::take();
         let plant = Plant::chained(n);
         let design = Design::proposition4(&plant);
         let law = ControlLaw::derive(&plant, &design);
         let certificate = Certificate::certify(&plant, &design, &law);
         finish(&format!("order{n}"), &plant, &design, &law, certificate, true, &inputs)
+            .map(|controller| (controller, crate::work::take()))
     })??;
     let hand = codegen::hand::HandLaw::chained(n);
     for cost in &mut controller.costs {
         cost.hand = hand.cost(cost.function);
     }
-    Ok(controller)
+    Ok((controller, work))
 }
 
 /// Designs, certifies and emits the system of a spec file.

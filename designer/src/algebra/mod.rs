@@ -296,6 +296,7 @@ pub fn mul(a: &Poly, b: &Poly) -> Poly {
         return a.zero();
     }
     check_product(a, b);
+    crate::work::add_algebra_terms(a.nterms() * b.nterms());
     a * b
 }
 
@@ -307,6 +308,7 @@ pub fn add(a: &Poly, b: &Poly) -> Poly {
     if a.is_zero() {
         return b.clone();
     }
+    crate::work::add_algebra_terms(a.nterms() + b.nterms());
     a + b
 }
 
@@ -315,6 +317,7 @@ pub fn sub(a: &Poly, b: &Poly) -> Poly {
     if b.is_zero() {
         return a.clone();
     }
+    crate::work::add_algebra_terms(a.nterms() + b.nterms());
     a - b
 }
 

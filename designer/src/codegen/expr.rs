@@ -4,7 +4,7 @@
 //! subexpressions are shared by construction; [`Graph::uses`] finds the ones
 //! used more than once, which the token layer binds to `let` temporaries.
 
-use std::collections::HashMap;
+use rustc_hash::FxHashMap as HashMap;
 
 /// Index of a node in a [`Graph`].
 pub type Id = usize;
@@ -155,6 +155,7 @@ impl Graph {
             Node::Mul(a, b) if b < a => Node::Mul(b, a),
             other => other,
         };
+        crate::work::add_graph_nodes(1);
         if let Some(&id) = self.index.get(&key) {
             return id;
         }

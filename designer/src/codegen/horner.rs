@@ -6,7 +6,7 @@
 //! the chained-form law this turns the expanded `u2` into
 //! `x3·(x1 + x4·(x3 + x5) + …) − γ·x2·Hs`: `O(n)` operations.
 
-use std::collections::HashMap;
+use rustc_hash::FxHashMap as HashMap;
 
 use num_integer::Integer;
 use num_traits::{One, Signed as _, Zero};
@@ -55,6 +55,7 @@ pub fn build(g: &mut Graph, terms: &[Term]) -> Signed {
 }
 
 fn build_sum(g: &mut Graph, terms: &[Term]) -> Signed {
+    crate::work::add_horner_terms(terms.len());
     let nvars = terms[0].exps.len();
     // 1. The largest monomial dividing every term.
     let common: Vec<u16> = (0..nvars).map(|v| terms.iter().map(|t| t.exps[v]).min().unwrap_or(0)).collect();
@@ -140,7 +141,7 @@ fn shared_coefficient(terms: &[Term]) -> Option<(Rat, Vec<Term>, Vec<Term>)> {
     fn key(t: &Term) -> (&num_bigint::BigUint, &num_bigint::BigInt) {
         (t.coef.numer().magnitude(), t.coef.denom())
     }
-    let mut counts: HashMap<_, usize> = HashMap::new();
+    let mut counts: HashMap<_, usize> = HashMap::default();
     for t in terms.iter().filter(|t| !unit(&t.coef)) {
         *counts.entry(key(t)).or_default() += 1;
     }

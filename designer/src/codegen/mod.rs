@@ -21,6 +21,7 @@ pub mod horner;
 pub mod math;
 pub mod module;
 pub mod program;
+mod reduction;
 pub mod template;
 pub mod tokens;
 
@@ -97,6 +98,8 @@ struct Lowering {
     hs_var: usize,
     first_input: usize,
     hs: Poly,
+    /// `Hs` over the ring (the key of [`reduction::remainder`]).
+    shifted: Poly,
     hs_relation: Poly,
     hs_root: usize,
     hs_cost: OpCount,
@@ -130,7 +133,20 @@ impl Lowering {
         let mut graph = Graph::new();
         let hs_root = horner::build(&mut graph, &terms(&hs)).resolve(&mut graph);
         let hs_cost = graph.count(&[hs_root]);
-        Lowering { ext, vars, hs_var, first_input, hs, hs_relation, hs_root, hs_cost, graph, prefer_named: false }
+        let shifted = shifted_energy.clone();
+        Lowering {
+            ext,
+            vars,
+            hs_var,
+            first_input,
+            hs,
+            shifted,
+            hs_relation,
+            hs_root,
+            hs_cost,
+            graph,
+            prefer_named: false,
+        }
     }
 
     fn lift(&self, p: &Poly) -> Poly {
@@ -141,7 +157,7 @@ impl Lowering {
     /// modulo `hs − Hs(x)` (exact multivariate division, lex order).
     fn place(&mut self, p: &Poly) -> usize {
         let direct = self.lift(p);
-        let (_, reduced) = direct.quot_rem(&self.hs_relation, false);
+        let reduced = reduction::remainder(p, &self.shifted, &direct, &self.hs_relation, &self.ext, self.hs_var);
         let chosen = if !reduced.contains(self.hs_var) {
             direct
         } else if self.prefer_named && reduced.nterms() < direct.nterms() {

@@ -404,9 +404,11 @@ impl Run<'_> {
         let d = self.design(point);
         let mut powers = Powers::default();
         self.inputs_as_read(&d, &mut powers);
-        self.plant(&d, &mut powers);
+        // The prover's A at the point, once for the plant checks and C1.
+        let a = eval_sparse_matrix(&self.claimed.a, &d.integers, &mut powers);
+        self.plant(&d, &a);
         self.structure(&d);
-        self.matching(&d, &mut powers);
+        self.matching(&d, &a);
         self.law(&d, &mut powers);
         self.emitted(&d);
     }
@@ -432,17 +434,16 @@ impl Run<'_> {
         }
     }
 
-    fn plant(&mut self, d: &Design, powers: &mut Powers) {
+    fn plant(&mut self, d: &Design, a: &Matrix) {
         let n = self.inputs.n;
         let m = d.s.first().map_or(0, Vec::len);
-        let a = eval_sparse_matrix(&self.claimed.a, &d.integers, powers);
         if self.holds("plant.annihilator") {
             let ats: Vec<Q> =
-                exact::transpose_mul(&a, a.first().map_or(0, Vec::len), &d.s, m).into_iter().flatten().collect();
+                exact::transpose_mul(a, a.first().map_or(0, Vec::len), &d.s, m).into_iter().flatten().collect();
             self.expect("plant.annihilator", ats.iter().all(Zero::is_zero), || format!("AᵀS = {}", show(&ats)));
         }
         if self.holds("plant.rank") {
-            let (rs, ra) = (exact::rank(&d.s), exact::rank(&a));
+            let (rs, ra) = (exact::rank(&d.s), exact::rank(a));
             self.expect("plant.rank", rs == m && ra == n - m, || format!("rank S = {rs}, rank A = {ra}"));
         }
         if self.holds("plant.coordinates")
@@ -488,11 +489,10 @@ impl Run<'_> {
         }
     }
 
-    fn matching(&mut self, d: &Design, powers: &mut Powers) {
+    fn matching(&mut self, d: &Design, a: &Matrix) {
         if !self.holds("C1.matching") {
             return;
         }
-        let a = eval_sparse_matrix(&self.claimed.a, &d.integers, powers);
         let i = self.inputs;
         let k = a.first().map_or(0, Vec::len);
         let ell_field = exact::mul_vec(&sub_matrix(&d.j_ell, &d.r_ell), &d.grad_ell);
@@ -502,7 +502,7 @@ impl Run<'_> {
         for (&r, v) in i.ell.iter().zip(ell_field).chain(i.zero.iter().zip(zero_field)) {
             field[r] = v;
         }
-        let residual: Vec<Q> = exact::transpose(&a, k).iter().map(|column| exact::dot(column, &field)).collect();
+        let residual: Vec<Q> = exact::transpose_mul_vec(a, k, &field);
         self.expect("C1.matching", residual.iter().all(Zero::is_zero), || {
             format!("A_ℓᵀ(J_ℓ − R_ℓ)∇H_ℓ + A_0ᵀ(J_0 − R_0)∇H_0 = {}", show(&residual))
         });

@@ -8,7 +8,7 @@
 //! terms) costs a few milliseconds, not the seconds of term-by-term rational
 //! sums.
 
-use std::collections::HashMap;
+use rustc_hash::FxHashMap as HashMap;
 
 use num_bigint::BigInt;
 use num_integer::Integer;
