@@ -51,7 +51,7 @@ enum Command {
 #[derive(Debug, Args)]
 #[command(group(clap::ArgGroup::new("what").required(true).args(["order", "spec"])))]
 pub struct DesignArgs {
-    /// Order n of the chained form (3 ≤ n ≤ 200).
+    /// Order n of the chained form (3 ≤ n ≤ 400).
     #[arg(long, value_name = "N", value_parser = designer_sim::parse_order, allow_negative_numbers = true)]
     order: Option<usize>,
     /// A spec file describing any polynomial driftless system and its design (see designer/specs/).

@@ -97,7 +97,7 @@ pub fn default_out_dir() -> PathBuf {
 }
 
 impl Config {
-    /// Designs the chained form of order `order` (3 ≤ order ≤ 200), writing to
+    /// Designs the chained form of order `order` (3 ≤ order ≤ 400), writing to
     /// the workspace's `generated/src` unless told otherwise.
     pub fn new(order: usize) -> Config {
         Config { source: Source::Chained(order), out_dir: default_out_dir(), report: None }

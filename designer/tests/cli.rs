@@ -35,12 +35,12 @@ fn bad_orders_get_one_line_and_exit_code_2() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().to_str().unwrap();
     for (order, needle) in [
-        ("2", "outside 3..=200"),
-        ("0", "outside 3..=200"),
-        ("1", "outside 3..=200"),
-        ("201", "outside 3..=200"),
-        ("100000", "outside 3..=200"),
-        ("-3", "outside 3..=200"),
+        ("2", "outside 3..=400"),
+        ("0", "outside 3..=400"),
+        ("1", "outside 3..=400"),
+        ("401", "outside 3..=400"),
+        ("100000", "outside 3..=400"),
+        ("-3", "outside 3..=400"),
         ("six", "not an integer"),
         ("6.5", "not an integer"),
         ("", "not an integer"),

@@ -298,7 +298,7 @@ enum ImplementationArg {
 /// Flags shared by `simulate` and `sweep`: the plant, the law and the integrator.
 #[derive(Debug, Args)]
 struct LoopArgs {
-    /// Order n of the chained form (3 ≤ n ≤ 200).
+    /// Order n of the chained form (3 ≤ n ≤ 400).
     #[arg(long, value_name = "N", value_parser = parse_order, allow_negative_numbers = true)]
     order: usize,
     /// γ > 0, gain of the pumping-and-damping term.
@@ -639,12 +639,12 @@ mod tests {
     #[test]
     fn orders_parse_within_the_one_range() {
         assert_eq!(parse_order(" 6 ").unwrap(), 6);
-        assert_eq!(parse_order("200").unwrap(), *ORDERS.end());
-        assert!(matches!(parse_order("201"), Err(crate::Error::Order { order: 201 })));
+        assert_eq!(parse_order("400").unwrap(), *ORDERS.end());
+        assert!(matches!(parse_order("401"), Err(crate::Error::Order { order: 401 })));
         assert!(matches!(parse_order("-3"), Err(crate::Error::Order { order: -3 })));
         assert_eq!(
             parse_order("six").unwrap_err().to_string(),
-            "`six` is not an integer; the order must be in 3..=200"
+            "`six` is not an integer; the order must be in 3..=400"
         );
     }
 

@@ -66,4 +66,4 @@ pub use sweep::{Axis, Class, Criteria, Grid, Horizon, Line, Point, Range, Verdic
 
 /// The admissible orders `n` of the chained form, for the design (`designer
 /// --order`) and the simulation alike.
-pub const ORDERS: std::ops::RangeInclusive<usize> = 3..=200;
+pub const ORDERS: std::ops::RangeInclusive<usize> = 3..=400;

@@ -160,7 +160,7 @@ mod tests {
     #[test]
     fn integrator_law_matches_proposition_2() {
         assert!(matches!(Chained::new(2), Err(Error::Order { order: 2 })));
-        assert!(matches!(Chained::new(201), Err(Error::Order { order: 201 })));
+        assert!(matches!(Chained::new(401), Err(Error::Order { order: 401 })));
         let c = Chained::new(3).unwrap();
         let (x, gamma, beta) = ([3.0, 2.0, 2.0], 5.0, 0.5);
         let u = c.control(&x, gamma, beta);

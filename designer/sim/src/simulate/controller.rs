@@ -204,7 +204,7 @@ mod tests {
         assert!(matches!(Law::new(Kind::Epd, far, 1.0, 0.0, Implementation::Auto), Ok(Law::Reference { .. })));
         let generated = Law::new(Kind::Epd, far, 1.0, 0.0, Implementation::Generated);
         assert!(matches!(generated, Err(Error::NotCompiledIn { order }) if order == far), "{generated:?}");
-        for n in [2, 201] {
+        for n in [2, 401] {
             assert!(matches!(Law::new(Kind::Epd, n, 1.0, 0.0, Implementation::Auto), Err(Error::Order { .. })));
         }
     }
