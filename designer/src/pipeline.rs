@@ -92,14 +92,16 @@ impl Controller {
 /// Designs, certifies and emits the chained-form controller of order `n`,
 /// with the hand-factored operation counts beside the emitted ones.
 pub fn chained(n: usize) -> Result<Controller, crate::Error> {
-    chained_with_work(n).map(|(controller, _)| controller)
+    chained_with_work(n, None).map(|(controller, _)| controller)
 }
 
-/// [`chained`], with the work its symbolic thread did ([`crate::work`]).
-pub fn chained_with_work(n: usize) -> Result<(Controller, crate::work::Work), crate::Error> {
+/// [`chained`], with the work its symbolic thread did ([`crate::work`]);
+/// `seed` fixes the cross-check's random points (else they are drawn afresh).
+pub fn chained_with_work(n: usize, seed: Option<u64>) -> Result<(Controller, crate::work::Work), crate::Error> {
     let inputs = chained_inputs(n)?;
     let (mut controller, work) = engine::try_run(move || {
         crate::work::take();
+        crate::work::fix_seed(seed);
         let plant = Plant::chained(n);
         let design = Design::proposition4(&plant);
         let law = ControlLaw::derive(&plant, &design);

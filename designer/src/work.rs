@@ -81,18 +81,37 @@ pub(crate) fn add_crosscheck_entries(k: usize) {
     bump(|w| w.crosscheck_entries += k as u64);
 }
 
+thread_local! {
+    static FIXED_SEED: Cell<Option<u64>> = const { Cell::new(None) };
+}
+
+/// Fixes the seed of the cross-checks run on this thread (`None`: drawn afresh).
+pub(crate) fn fix_seed(seed: Option<u64>) {
+    FIXED_SEED.with(|s| s.set(seed));
+}
+
+/// The seed fixed on this thread, if any.
+pub(crate) fn fixed_seed() -> Option<u64> {
+    FIXED_SEED.with(Cell::get)
+}
+
 /// The counts of this thread since the last call, and a fresh start.
 pub(crate) fn take() -> Work {
     COUNTS.with(|c| c.replace(Work::default()))
 }
 
+/// The seed of the cross-check's random points in [`chained`]: the points
+/// decide which entries of the eliminations are zero, so with a fixed seed
+/// every count is reproducible.
+pub const SEED: u64 = 12;
+
 /// Designs the chained form of order `n` as `designer --order n` does
-/// ([`crate::pipeline::chained`]) and returns the work its symbolic thread
-/// did. Orders outside [`crate::config::ORDERS`] are refused like the CLI
-/// refuses them.
+/// ([`crate::pipeline::chained`], the cross-check at the points of [`SEED`])
+/// and returns the work its symbolic thread did. Orders outside
+/// [`crate::config::ORDERS`] are refused like the CLI refuses them.
 pub fn chained(n: usize) -> Result<Work, crate::Error> {
     if !crate::config::ORDERS.contains(&n) {
         return Err(crate::Error::Order { order: n });
     }
-    crate::pipeline::chained_with_work(n).map(|(_, work)| work)
+    crate::pipeline::chained_with_work(n, Some(SEED)).map(|(_, work)| work)
 }
