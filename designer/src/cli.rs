@@ -101,6 +101,16 @@ pub fn parse_only(args: impl IntoIterator<Item = OsString>) -> Result<(), String
 
 /// Parses `args` and runs; every error is one line on stderr.
 pub fn main_with(args: impl IntoIterator<Item = OsString>) -> ExitCode {
+    // Not `stdout().lock()`: Symbolica prints its licence box from the
+    // symbolic thread, which must not wait for this one.
+    main_to(args, &mut std::io::stdout())
+}
+
+/// [`main_with`], with what the design step prints on stdout (the report,
+/// the files written) written to `out` instead — the whole path of
+/// `designer --order N`, for the benchmarks. Errors still go to stderr, and
+/// the subcommands of designer-sim print on stdout as they do.
+pub fn main_to(args: impl IntoIterator<Item = OsString>, out: &mut dyn std::io::Write) -> ExitCode {
     let cli = match Cli::try_parse_from(args) {
         Ok(cli) => cli,
         Err(e) if !e.use_stderr() => {
@@ -113,7 +123,7 @@ pub fn main_with(args: impl IntoIterator<Item = OsString>) -> ExitCode {
         }
     };
     let result = match cli.command {
-        None => run(cli.design),
+        None => run(cli.design, out),
         Some(command) => return numeric(command),
     };
     match result {
@@ -142,7 +152,11 @@ fn numeric(command: Command) -> ExitCode {
     })
 }
 
-fn run(args: DesignArgs) -> Result<ExitCode, Error> {
+fn run(args: DesignArgs, out: &mut dyn std::io::Write) -> Result<ExitCode, Error> {
+    // What cannot be written to stdout is not worth an error of the design.
+    macro_rules! say {
+        ($($t:tt)*) => {{ let _ = write!(out, $($t)*); }};
+    }
     let mut config = match (args.order, args.spec) {
         (Some(order), _) => Config::new(order),
         (None, Some(spec)) => Config::from_spec(spec),
@@ -161,18 +175,18 @@ fn run(args: DesignArgs) -> Result<ExitCode, Error> {
             Lang::Rust => config.check()?,
             Lang::C => config.check_c()?,
         };
-        print!("{}", report::text(&drift.controller));
+        say!("{}", report::text(&drift.controller));
         if !drift.controller.holds() {
             return Ok(certificate_failed(&drift.controller));
         }
         if drift.differences.is_empty() {
             match args.lang {
-                Lang::Rust => println!(
-                    "check: {} matches the certified design",
+                Lang::Rust => say!(
+                    "check: {} matches the certified design\n",
                     config.output_dir().join(format!("{}.rs", drift.controller.name)).display()
                 ),
-                Lang::C => println!(
-                    "check: {} in {} match the certified design",
+                Lang::C => say!(
+                    "check: {} in {} match the certified design\n",
                     crate::codegen::c::file_names(&drift.controller.name).join(", "),
                     config.output_dir().display()
                 ),
@@ -180,7 +194,7 @@ fn run(args: DesignArgs) -> Result<ExitCode, Error> {
             return Ok(ExitCode::SUCCESS);
         }
         for d in &drift.differences {
-            println!("check: {} {}", d.path.display(), d.summary);
+            say!("check: {} {}\n", d.path.display(), d.summary);
         }
         eprintln!(
             "error: {} file(s) differ from the certified design; run without --check to regenerate",
@@ -192,12 +206,12 @@ fn run(args: DesignArgs) -> Result<ExitCode, Error> {
         Lang::Rust => config.emit()?,
         Lang::C => config.emit_c()?,
     };
-    print!("{}", report::text(&emission.controller));
+    say!("{}", report::text(&emission.controller));
     for path in &emission.written {
-        println!("wrote {}", path.display());
+        say!("wrote {}\n", path.display());
     }
     if let Some(why) = &emission.library_skipped {
-        println!("note: {why}; declare `pub mod {};` yourself", emission.controller.name);
+        say!("note: {why}; declare `pub mod {};` yourself\n", emission.controller.name);
     }
     if !emission.controller.holds() {
         return Ok(certificate_failed(&emission.controller));
