@@ -278,6 +278,7 @@ pub fn mul(a: &Poly, b: &Poly) -> Poly {
         return a.zero();
     }
     check_product(a, b);
+    crate::work::add_algebra_terms(a.nterms() * b.nterms());
     a * b
 }
 
@@ -289,6 +290,7 @@ pub fn add(a: &Poly, b: &Poly) -> Poly {
     if a.is_zero() {
         return b.clone();
     }
+    crate::work::add_algebra_terms(a.nterms() + b.nterms());
     a + b
 }
 
@@ -297,6 +299,7 @@ pub fn sub(a: &Poly, b: &Poly) -> Poly {
     if b.is_zero() {
         return a.clone();
     }
+    crate::work::add_algebra_terms(a.nterms() + b.nterms());
     a - b
 }
 

@@ -19,6 +19,7 @@ pub mod expr;
 pub mod horner;
 pub mod math;
 pub mod program;
+mod reduction;
 
 use std::sync::Arc;
 
@@ -41,6 +42,8 @@ pub(crate) struct Lowering {
     pub(crate) hs_var: usize,
     pub(crate) first_input: usize,
     pub(crate) hs: Poly,
+    /// `Hs` over the ring (the key of [`reduction::remainder`]).
+    pub(crate) shifted: Poly,
     pub(crate) hs_relation: Poly,
     pub(crate) hs_root: usize,
     pub(crate) hs_cost: OpCount,
@@ -74,7 +77,20 @@ impl Lowering {
         let mut graph = Graph::new();
         let hs_root = horner::build(&mut graph, &terms(&hs)).resolve(&mut graph);
         let hs_cost = graph.count(&[hs_root]);
-        Lowering { ext, vars, hs_var, first_input, hs, hs_relation, hs_root, hs_cost, graph, prefer_named: false }
+        let shifted = shifted_energy.clone();
+        Lowering {
+            ext,
+            vars,
+            hs_var,
+            first_input,
+            hs,
+            shifted,
+            hs_relation,
+            hs_root,
+            hs_cost,
+            graph,
+            prefer_named: false,
+        }
     }
 
     pub(crate) fn lift(&self, p: &Poly) -> Poly {
@@ -85,7 +101,7 @@ impl Lowering {
     /// modulo `hs − Hs(x)` (exact multivariate division, lex order).
     pub(crate) fn place(&mut self, p: &Poly) -> usize {
         let direct = self.lift(p);
-        let (_, reduced) = direct.quot_rem(&self.hs_relation, false);
+        let reduced = reduction::remainder(p, &self.shifted, &direct, &self.hs_relation, &self.ext, self.hs_var);
         let chosen = if !reduced.contains(self.hs_var) {
             direct
         } else if self.prefer_named && reduced.nterms() < direct.nterms() {
