@@ -4,21 +4,21 @@
 //! (`designer/tests/work.rs`).
 //!
 //! Each counter is tallied where the work is done, on the symbolic thread of
-//! the design ([`crate::engine`]), and [`chained`] returns the counts of one
+//! the design (`engine`), and `pipeline::work_of_chained` returns the counts of one
 //! design of the chained form: everything `designer --order N` does on that
 //! thread (design, certificate, code generation, cross-check, the file text).
 //!
 //! The units are the ones whose growth made high orders slow:
 //!
 //! - **algebra terms**: for every product of polynomials through
-//!   [`crate::algebra::mul`], the number of term products formed
+//!   `algebra::mul`, the number of term products formed
 //!   (`|a|·|b|`), and for every sum or difference through
-//!   [`crate::algebra::add`]/[`crate::algebra::sub`], the terms merged;
+//!   `algebra::add`/`algebra::sub`, the terms merged;
 //! - **reduced terms**: the terms of every polynomial divided by `Hs(x) − hs`
 //!   to write it in terms of `Hs` (see `codegen`; a division repeated for
 //!   the same polynomial is counted once, since it is done once);
 //! - **Horner terms**: the terms handled by each step of the Horner scheme
-//!   ([`crate::codegen::horner::build`]), summed over its recursion;
+//!   (`notation::horner::build`), summed over its recursion;
 //! - **graph nodes**: the nodes looked up or interned in expression graphs;
 //! - **cross-check entries**: the matrix entries written by the exact
 //!   eliminations of the cross-check (rank, solve, definiteness).
@@ -100,18 +100,7 @@ pub(crate) fn take() -> Work {
     COUNTS.with(|c| c.replace(Work::default()))
 }
 
-/// The seed of the cross-check's random points in [`chained`]: the points
+/// The seed of the cross-check's random points in `pipeline::work_of_chained`: the points
 /// decide which entries of the eliminations are zero, so with a fixed seed
 /// every count is reproducible.
 pub const SEED: u64 = 12;
-
-/// Designs the chained form of order `n` as `designer --order n` does
-/// ([`crate::pipeline::chained`], the cross-check at the points of [`SEED`])
-/// and returns the work its symbolic thread did. Orders outside
-/// [`crate::config::ORDERS`] are refused like the CLI refuses them.
-pub fn chained(n: usize) -> Result<Work, crate::Error> {
-    if !crate::config::ORDERS.contains(&n) {
-        return Err(crate::Error::Order { order: n });
-    }
-    crate::pipeline::chained_with_work(n, Some(SEED)).map(|(_, work)| work)
-}

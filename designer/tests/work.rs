@@ -10,7 +10,8 @@
 //! benchmarks in `generated/bench`). One test, no `designer` process: the
 //! designs run in this process through the library, one after another.
 
-use designer::work::{self, Work};
+use designer::pipeline::work_of_chained;
+use designer::work::Work;
 
 /// The growth allowed per doubling of the order.
 const MAX_RATIO: f64 = 4.5;
@@ -29,7 +30,7 @@ fn counters(w: &Work) -> [(&'static str, u64); 6] {
 #[test]
 fn work_grows_at_most_quadratically_with_the_order() {
     let orders = [10usize, 20, 40, 80];
-    let works: Vec<Work> = orders.iter().map(|&n| work::chained(n).expect("design")).collect();
+    let works: Vec<Work> = orders.iter().map(|&n| work_of_chained(n).expect("design")).collect();
     for (n, w) in orders.iter().zip(&works) {
         eprintln!("order {n}: {w:?}, total {}", w.total());
         for (name, count) in counters(w) {
@@ -51,7 +52,7 @@ fn work_grows_at_most_quadratically_with_the_order() {
 
 #[test]
 fn the_counts_are_deterministic_and_orders_outside_the_range_are_refused() {
-    assert_eq!(work::chained(12).unwrap(), work::chained(12).unwrap(), "the same design counts the same work");
-    assert!(matches!(work::chained(2), Err(designer::Error::Order { order: 2 })));
-    assert!(matches!(work::chained(*designer::config::ORDERS.end() + 1), Err(designer::Error::Order { .. })));
+    assert_eq!(work_of_chained(12).unwrap(), work_of_chained(12).unwrap(), "the same design counts the same work");
+    assert!(matches!(work_of_chained(2), Err(designer::Error::Order { order: 2 })));
+    assert!(matches!(work_of_chained(*designer::config::ORDERS.end() + 1), Err(designer::Error::Order { .. })));
 }

@@ -437,7 +437,7 @@ pub fn files(about: &About, program: &Program) -> Result<Vec<CFile>, TemplateErr
 
 #[cfg(test)]
 mod tests {
-    use super::crate::notation::expr::{Graph, Rat, Var};
+    use crate::notation::expr::{Graph, Rat, Var};
     use super::*;
 
     fn var(ident: &str, kind: VarKind) -> Var {
