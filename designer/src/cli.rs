@@ -19,6 +19,7 @@ use crate::config::Config;
 use crate::config::{self, Lang};
 use crate::error::Error;
 use crate::report;
+use designer_sim::cli::one_line;
 
 /// Designs, certifies and emits energy pumping-and-damping IDA-PBC controllers
 /// for nonholonomic systems in chained form.
@@ -88,19 +89,6 @@ pub struct DesignArgs {
     /// Write the certificate as JSON to FILE.
     #[arg(long, value_name = "FILE")]
     report: Option<PathBuf>,
-}
-
-/// A clap error as the one line `designer` prints (after `error: `).
-fn one_line(e: &clap::Error) -> String {
-    let text = e.to_string();
-    let mut lines = text.lines().map(str::trim).filter(|l| !l.is_empty());
-    let mut first = lines.next().unwrap_or("invalid arguments").to_string();
-    if first.ends_with(':')
-        && let Some(next) = lines.next()
-    {
-        first = format!("{first} {next}");
-    }
-    first.strip_prefix("error: ").unwrap_or(&first).to_string()
 }
 
 /// Parses a command line (`args[0]` is the program name) exactly as

@@ -231,8 +231,10 @@ pub fn parse_order(s: &str) -> Result<usize, crate::Error> {
     }
 }
 
-/// A clap error as the one line `designer-sim` prints (after `error: `).
-fn one_line(e: &clap::Error) -> String {
+/// A clap error as the one line `designer-sim` and `designer` print (after
+/// `error: `): the first line of clap's message, joined with the next when it
+/// ends in a colon.
+pub fn one_line(e: &clap::Error) -> String {
     let text = e.to_string();
     let mut lines = text.lines().map(str::trim).filter(|l| !l.is_empty());
     let mut first = lines.next().unwrap_or("invalid arguments").to_string();
@@ -242,6 +244,23 @@ fn one_line(e: &clap::Error) -> String {
         first = format!("{first} {next}");
     }
     first.strip_prefix("error: ").unwrap_or(&first).to_string()
+}
+
+/// Runs a binary's `main`: a panic (a bug) is reported in one line on stderr,
+/// without a backtrace, and the exit code is 3. `designer` and `designer-sim`
+/// both start here.
+pub fn run_reporting_panics(main: impl FnOnce() -> ExitCode + std::panic::UnwindSafe) -> ExitCode {
+    std::panic::set_hook(Box::new(|info| {
+        let message = info
+            .payload()
+            .downcast_ref::<&str>()
+            .map(|s| (*s).to_string())
+            .or_else(|| info.payload().downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "unknown panic".into());
+        let at = info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
+        eprintln!("error: internal error (please report): {message}{at}");
+    }));
+    std::panic::catch_unwind(main).unwrap_or(ExitCode::from(3))
 }
 
 /// Parses `args` (`args[0]` is the program name) and runs; every error is
