@@ -19,7 +19,7 @@ fn checked_in_c_files_are_identical_to_a_fresh_design() {
     for &n in generated::ORDERS {
         let emission = designer::Config::new(n).out_dir(scratch.path()).emit_c().expect("emit C");
         assert!(emission.controller.holds(), "order {n}");
-        for name in designer::codegen::c::file_names(&format!("order{n}")) {
+        for name in designer::internal::codegen::c::file_names(&format!("order{n}")) {
             let fresh = std::fs::read(scratch.path().join(&name)).unwrap();
             let checked_in =
                 std::fs::read(generated_c().join(&name)).unwrap_or_else(|e| panic!("generated/c/{name}: {e}"));
@@ -60,7 +60,7 @@ fn the_c_api_is_the_rust_api() {
         "{single}"
     );
     for n in c::ORDERS {
-        for name in designer::codegen::c::file_names(&format!("order{n}")) {
+        for name in designer::internal::codegen::c::file_names(&format!("order{n}")) {
             let text = std::fs::read_to_string(generated_c().join(&name)).unwrap();
             let includes: Vec<&str> = text.lines().filter(|l| l.trim_start().starts_with("#include")).collect();
             let own = format!("#include \"{}.h\"", name.trim_end_matches(".c").trim_end_matches(".h"));
@@ -87,7 +87,7 @@ fn c_links_without_any_library() {
     let sources: Vec<std::path::PathBuf> = c::ORDERS
         .iter()
         .flat_map(|n| {
-            designer::codegen::c::file_names(&format!("order{n}"))
+            designer::internal::codegen::c::file_names(&format!("order{n}"))
                 .into_iter()
                 .filter(|f| f.ends_with(".c"))
                 .map(|f| generated_c().join(f))

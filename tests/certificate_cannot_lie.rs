@@ -5,13 +5,13 @@
 //! random monomial `c·x_i·x_j` (c a nonzero small rational) and certifies it
 //! exactly (on the symbolic thread).
 
-use designer::algebra::Rational;
-use designer::algebra::{Poly, Ring, add, mul, scale, sub};
-use designer::certificate::{Certificate, Verdict};
-use designer::control_law::ControlLaw;
-use designer::design::Design;
-use designer::engine;
-use designer::plant::Plant;
+use designer::internal::algebra::Rational;
+use designer::internal::algebra::{Poly, Ring, add, mul, scale, sub};
+use designer::internal::certificate::{Certificate, Verdict};
+use designer::internal::control_law::ControlLaw;
+use designer::internal::design::Design;
+use designer::internal::engine;
+use designer::internal::plant::Plant;
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 

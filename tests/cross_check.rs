@@ -7,7 +7,7 @@
 //! are drawn afresh in every run).
 
 use acceptance::specgen::{self, Generated, Kind};
-use designer::certificate::Verdict;
+use designer::Verdict;
 use designer::{Config, Controller, Error};
 use rand::SeedableRng;
 

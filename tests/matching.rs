@@ -1,10 +1,10 @@
 //! The matching PDE (C1) expands to the zero polynomial for every order 3..=30,
 //! and the whole certificate holds there.
 
-use designer::certificate::matching;
-use designer::design::Design;
-use designer::engine;
-use designer::plant::Plant;
+use designer::internal::certificate::matching;
+use designer::internal::design::Design;
+use designer::internal::engine;
+use designer::internal::plant::Plant;
 
 #[test]
 fn matching_residual_is_the_zero_polynomial_for_orders_3_to_30() {
@@ -38,7 +38,7 @@ fn a_perturbed_interconnection_leaves_a_nonzero_residual() {
     let nonzero = engine::run(|| {
         let plant = Plant::chained(5);
         let mut design = Design::proposition4(&plant);
-        let doubled = designer::algebra::scale(design.j_ell.get(2, 1), &2.into());
+        let doubled = designer::internal::algebra::scale(design.j_ell.get(2, 1), &2.into());
         design.j_ell.set(2, 1, doubled);
         matching::residual(&plant, &design).iter().filter(|p| !p.is_zero()).count()
     });

@@ -1,13 +1,13 @@
 //! Mutation tests: a wrong design or a wrong law must make the certificate
 //! fail, naming the condition and the residual term.
 
-use designer::algebra::{mul, neg, sub};
-use designer::certificate::{Certificate, Check, Verdict};
-use designer::control_law::ControlLaw;
-use designer::design::Design;
-use designer::engine;
-use designer::pipeline;
-use designer::plant::Plant;
+use designer::internal::algebra::{mul, neg, sub};
+use designer::internal::certificate::{Certificate, Check, Verdict};
+use designer::internal::control_law::ControlLaw;
+use designer::internal::design::Design;
+use designer::internal::engine;
+use designer::internal::pipeline;
+use designer::internal::plant::Plant;
 
 /// Certifies the Proposition-4 design of order `n` after `mutate`, and returns
 /// the failing checks and whether code would still be emitted.

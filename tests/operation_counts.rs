@@ -1,11 +1,11 @@
 //! The emitted `control` stays within 25 % of the law factored by hand
-//! (`designer::codegen::hand`: `2n + 1` multiplications, `2n − 3` additions)
+//! (`designer::internal::codegen::hand`: `2n + 1` multiplications, `2n − 3` additions)
 //! for every order 3..=30, so a regression of the code generator to the
 //! expanded polynomial fails here (that it would is shown in `codegen::hand`'s
 //! own tests: the expanded `u` costs more than 1.25× the hand count at every
 //! order 3..=30).
 
-use designer::notation::expr::OpCount;
+use designer::internal::notation::expr::OpCount;
 
 /// `emitted ≤ 1.25 · hand`, in integers.
 fn within_a_quarter(emitted: usize, hand: usize) -> bool {

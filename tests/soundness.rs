@@ -4,7 +4,7 @@
 
 use std::path::PathBuf;
 
-use designer::certificate::Verdict;
+use designer::Verdict;
 use designer::{Config, Controller, Error};
 
 /// Writes `text` as a spec file in a fresh directory and designs it in memory.

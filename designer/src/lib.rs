@@ -1,32 +1,131 @@
 //! Designs, certifies and emits energy pumping-and-damping IDA-PBC controllers
 //! for nonholonomic systems in chained form (Yi, Ortega, Zhang).
 //!
-//! The numeric half — the reference, the closed-loop simulation, the sweeps,
-//! the paper's experiments and the file writes — is the Symbolica-free crate
-//! `designer_sim`, which this crate depends on (`designer simulate|sweep|experiments`
-//! run its command line).
+//! One entry, [`Config`]: what to design (an order of the chained form, or a
+//! spec file), where the outputs go. [`Config::design`] returns a
+//! [`Controller`] — the certificate as typed [`Check`]s, the derived formulas,
+//! the code — and [`Controller::files`] its code in a [`Lang`], as [`Files`]
+//! that [`Files::write_to`] writes and [`Files::diff`] compares. The terminal
+//! calls [`Config::emit`] (the CLI's `designer --order N`), [`Config::emit_to`]
+//! and [`Config::emit_c_to`] (build scripts) and [`Config::check`] (`--check`)
+//! are those steps in one call, with the input and every output path checked
+//! before the design and the files written all or none.
+//!
+//! # Example: a build script
+//!
+//! The build script of the `build-script` consumer crate
+//! (`designer/examples/consumers/build-script/`, built and run by
+//! `designer/tests/consumers.rs`): it designs order 6 into `OUT_DIR`, and the
+//! crate `include!`s it.
+//!
+//! `no_run`: Symbolica without a licence key allows one Symbolica thread per
+//! user at a time, so doctests (which may run in parallel processes) must not
+//! call it; the consumer test runs this file.
+//!
+#![doc = concat!("```no_run\n", include_str!("../examples/consumers/build-script/build.rs"), "```")]
+//!
+//! # Layers
+//!
+//! The modules are private and point down only (`designer/tests/layers.rs`):
+//! `error` at the bottom; `formula` and `spec` read input; `algebra` is the
+//! exact arithmetic (Symbolica, ℚ[x, γ, β]); `notation` prints and factors
+//! polynomials; `plant`, `design`, `control_law`, `certificate` are the
+//! paper's ideas; `crosscheck` re-proves the certificate independently;
+//! `codegen` emits; `pipeline` runs them on the symbolic thread; `config`
+//! and `report` face the user. The numeric half — the reference, the
+//! closed-loop simulation, sweeps, the paper's experiments, the file writes —
+//! is the Symbolica-free crate [`designer_sim`].
+#![warn(missing_docs)]
 
-pub mod algebra;
-pub mod certificate;
-pub mod cli;
-pub mod codegen;
-pub mod config;
-pub mod control_law;
-pub mod crosscheck;
-pub mod design;
-pub mod engine;
-pub mod error;
-pub mod formula;
-pub mod fuzzing;
-pub mod library;
-pub mod notation;
-pub mod paper;
-pub mod pipeline;
-pub mod plant;
+mod algebra;
+mod certificate;
+mod cli;
+mod codegen;
+mod config;
+mod control_law;
+mod crosscheck;
+mod design;
+mod engine;
+mod error;
+mod formula;
+mod fuzzing;
+mod library;
+mod notation;
+mod paper;
+mod pipeline;
+mod plant;
 pub mod report;
-pub mod spec;
-pub mod work;
+mod spec;
+mod work;
 
-pub use config::{Certified, Config, Drift, Emission, Lang};
-pub use error::Error;
-pub use pipeline::Controller;
+pub use algebra::{Assumption, Parameter};
+pub use certificate::{Check, Verdict};
+pub use config::{Certified, Config, Drift, Emission, File, Files, Lang, ORDERS, Source, default_c_dir, default_out_dir};
+pub use engine::lock_path;
+pub use error::{Error, Failure, LimitExceeded, SpecError, TemplateError};
+pub use notation::expr::OpCount;
+pub use paper::Erratum;
+pub use pipeline::{Controller, Formulas, FunctionCost, Summary};
+
+/// Not API: the modules as this workspace's acceptance tests, fuzz targets,
+/// benchmarks and the `designer` binary reach into them. May change at any
+/// commit.
+#[doc(hidden)]
+pub mod internal {
+    /// `algebra`.
+    pub mod algebra {
+        pub use crate::algebra::*;
+    }
+    /// `certificate`.
+    pub mod certificate {
+        pub use crate::certificate::*;
+    }
+    /// `cli`.
+    pub mod cli {
+        pub use crate::cli::*;
+    }
+    /// `codegen`.
+    pub mod codegen {
+        pub use crate::codegen::*;
+    }
+    /// `control_law`.
+    pub mod control_law {
+        pub use crate::control_law::*;
+    }
+    /// `design`.
+    pub mod design {
+        pub use crate::design::*;
+    }
+    /// `engine`.
+    pub mod engine {
+        pub use crate::engine::*;
+    }
+    /// `formula`.
+    pub mod formula {
+        pub use crate::formula::*;
+    }
+    /// `fuzzing`.
+    pub mod fuzzing {
+        pub use crate::fuzzing::*;
+    }
+    /// `notation`.
+    pub mod notation {
+        pub use crate::notation::*;
+    }
+    /// `pipeline`.
+    pub mod pipeline {
+        pub use crate::pipeline::*;
+    }
+    /// `plant`.
+    pub mod plant {
+        pub use crate::plant::*;
+    }
+    /// `spec`.
+    pub mod spec {
+        pub use crate::spec::*;
+    }
+    /// `work`.
+    pub mod work {
+        pub use crate::work::*;
+    }
+}

@@ -4,7 +4,7 @@
 
 use std::path::PathBuf;
 
-use designer::certificate::Verdict;
+use designer::Verdict;
 use designer::{Config, Error};
 
 fn checked_in(name: &str) -> String {
@@ -88,4 +88,52 @@ fn emit_to_refuses_a_report_on_the_controller_and_a_fifo() {
     let e = Config::new(3).report(&fifo).emit_c_to(dir.path()).unwrap_err();
     assert!(e.to_string().contains("--report") && e.to_string().contains("a FIFO"), "{e}");
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1, "nothing written but the FIFO");
+}
+
+/// `Controller::files` → `Files::write_to` / `Files::diff`: the value API
+/// writes exactly the files the one-call forms write, and compares them.
+#[test]
+fn files_of_a_controller_are_written_and_compared_as_a_value() {
+    use designer::Lang;
+    let controller = Config::new(5).design().expect("design");
+    let rust = controller.files(Lang::Rust).expect("certified");
+    assert_eq!(rust.iter().map(|f| f.name.as_str()).collect::<Vec<_>>(), ["order5.rs"]);
+    assert_eq!(rust.get("order5.rs").map(|f| f.text.as_str()), Some(checked_in("order5.rs").as_str()));
+    let c = controller.files(Lang::C).expect("certified");
+    assert_eq!(
+        c.iter().map(|f| f.name.as_str()).collect::<Vec<_>>(),
+        ["epd_order5.h", "epd_order5.c", "epd_order5f.h", "epd_order5f.c"]
+    );
+    let checked_in_c = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..").join("generated").join("c");
+    assert!(c.diff(&checked_in_c).is_empty(), "the C files are the checked-in ones");
+
+    let dir = tempfile::tempdir().unwrap();
+    assert_eq!(c.diff(dir.path()).len(), 4, "all four missing");
+    let written = c.write_to(dir.path()).expect("write");
+    assert_eq!(written.len(), 4);
+    assert!(c.diff(dir.path()).is_empty(), "what was written is what diff compares");
+    std::fs::write(dir.path().join("epd_order5.c"), "/* edited */\n").unwrap();
+    let differences = c.diff(dir.path());
+    assert_eq!(differences.len(), 1);
+    assert!(differences[0].path.ends_with("epd_order5.c"));
+    // An output directory that does not exist is an error naming it, and nothing is written.
+    let missing = dir.path().join("absent");
+    let Err(e) = rust.write_to(&missing) else { panic!("no directory") };
+    assert!(e.to_string().contains("absent"), "{e}");
+    assert!(!missing.exists());
+}
+
+/// No code exists for a design that is not proven: `files` is
+/// `Error::NotCertified`, naming the conditions that fail.
+#[test]
+fn files_of_an_uncertified_controller_are_refused() {
+    let spec = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("specs").join("brockett-wrong.toml");
+    let controller = Config::from_spec(spec).design().expect("design");
+    assert!(!controller.holds());
+    let Err(Error::NotCertified { name, failures }) = controller.files(designer::Lang::Rust) else {
+        panic!("not certified")
+    };
+    assert_eq!(name, controller.name);
+    assert_eq!(failures.len(), controller.failures().count());
+    assert!(!failures.is_empty());
 }

@@ -46,7 +46,7 @@ fn json_report_parses_back_with_its_schema() {
     assert!(back.holds);
     assert_eq!(back.conditions.len(), c.checks.len());
     let c1 = back.conditions.iter().find(|k| k.id == "C1.matching").unwrap();
-    assert_eq!(c1.verdict, designer::certificate::Verdict::Holds);
+    assert_eq!(c1.verdict, designer::Verdict::Holds);
     assert_eq!(c1.residual, None);
 }
 
@@ -72,7 +72,7 @@ fn json_schema_documentation_names_every_field() {
 
 #[test]
 fn json_report_is_typed_and_refuses_other_schema_versions() {
-    use designer::certificate::Verdict;
+    use designer::Verdict;
     use designer::report::json::{ReadError, SCHEMA_VERSION};
     let text = std::fs::read_to_string(fixture("order6.certificate.json")).unwrap();
     let report = Report::from_json(&text).expect("the golden order-6 certificate parses");

@@ -1,15 +1,15 @@
 //! Properties of the spec-expression parser against Symbolica: for random
 //! polynomial expressions, the exact value [`Formula::eval`] computes (big
 //! rationals, no Symbolica) equals the value of the polynomial
-//! [`Spec::build`](designer::spec::Spec::build) makes of the same text, at
+//! [`Spec::build`](designer::internal::spec::Spec::build) makes of the same text, at
 //! random rational points; and [`Formula::derivative`] agrees with Symbolica's
 //! derivative of that polynomial.
 
 use std::path::{Path, PathBuf};
 
-use designer::algebra::{Rational, eval};
-use designer::formula::{BigRational, Formula};
-use designer::spec::convert::to_rational;
+use designer::internal::algebra::{Rational, eval};
+use designer::internal::formula::{BigRational, Formula};
+use designer::internal::spec::convert::to_rational;
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
@@ -54,13 +54,13 @@ fn point(rng: &mut StdRng) -> Vec<BigRational> {
 }
 
 /// The Brockett spec with `dissipation = "<expression>"`, loaded.
-fn spec_with_claim(expression: &str) -> designer::spec::Spec {
+fn spec_with_claim(expression: &str) -> designer::internal::spec::Spec {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("specs").join("brockett.toml");
     let text = std::fs::read_to_string(path).unwrap();
     let from = "dissipation = \"(z1^2 + z2^2)*(z3^2 + gamma*Hs^2)\"";
     assert!(text.contains(from));
     let edited = text.replacen(from, &format!("dissipation = \"{expression}\""), 1);
-    designer::spec::parse(Path::new("random.toml"), edited).unwrap_or_else(|e| panic!("{expression}: {e}"))
+    designer::internal::spec::parse(Path::new("random.toml"), edited).unwrap_or_else(|e| panic!("{expression}: {e}"))
 }
 
 #[test]
@@ -76,7 +76,7 @@ fn exact_values_agree_with_the_polynomial_symbolica_builds() {
         let mut values = point.clone();
         values.push(formulas.shifted_energy().eval(&point));
         let exact = claim.eval(&values);
-        let agrees = designer::engine::run(move || {
+        let agrees = designer::internal::engine::run(move || {
             let (_, design) = spec.build().unwrap();
             let at: Vec<Rational> = point.iter().map(to_rational).collect();
             eval(design.claims.dissipation.as_ref().unwrap(), &at) == to_rational(&exact)
@@ -94,7 +94,7 @@ fn derivatives_agree_with_symbolicas() {
         let spec = spec_with_claim(&text);
         let claim: Formula = spec.formulas().claims.dissipation.clone().unwrap();
         let exact: Vec<BigRational> = (0..5).map(|v| claim.derivative(v).eval(&point)).collect();
-        let disagreeing = designer::engine::run(move || {
+        let disagreeing = designer::internal::engine::run(move || {
             let (_, design) = spec.build().unwrap();
             let p = design.claims.dissipation.unwrap();
             let at: Vec<Rational> = point.iter().map(to_rational).collect();

@@ -1,7 +1,7 @@
 //! The `cli_args` fuzz corpus of `designer/fuzz` as regression tests: every
 //! input the fuzzer kept (seeds, and any finding added to the corpus) is
 //! replayed through the same property the fuzz target checks
-//! (`designer::fuzzing`). No design runs, so no Symbolica. (The `x0` corpus is
+//! (`designer::internal::fuzzing`). No design runs, so no Symbolica. (The `x0` corpus is
 //! replayed by designer-sim's `tests/fuzz_corpus.rs`.)
 
 use std::path::{Path, PathBuf};
@@ -29,7 +29,7 @@ fn replay(target: &str, property: fn(&[u8])) {
 
 #[test]
 fn cli_args_corpus_parses_or_gets_one_line() {
-    replay("cli_args", designer::fuzzing::cli_args);
+    replay("cli_args", designer::internal::fuzzing::cli_args);
 }
 
 /// The parser behaves as the property assumes, on inputs chosen to break a
@@ -37,11 +37,11 @@ fn cli_args_corpus_parses_or_gets_one_line() {
 /// inside a subcommand's value (which must not make a two-line message).
 #[test]
 fn the_property_is_not_vacuous() {
-    assert_eq!(designer::fuzzing::arguments(b"--order\x006").len(), 3);
-    let err = designer::cli::parse_only(designer::fuzzing::arguments(b"--order\x00six")).unwrap_err();
+    assert_eq!(designer::internal::fuzzing::arguments(b"--order\x006").len(), 3);
+    let err = designer::internal::cli::parse_only(designer::internal::fuzzing::arguments(b"--order\x00six")).unwrap_err();
     assert!(err.contains("--order") && err.contains("not an integer"), "{err}");
-    assert!(designer::cli::parse_only(designer::fuzzing::arguments(b"--order\x006")).is_ok());
-    let err = designer::cli::parse_only(designer::fuzzing::arguments(b"simulate\x00--order\x003\x00--x0\x001\n2,3"))
+    assert!(designer::internal::cli::parse_only(designer::internal::fuzzing::arguments(b"--order\x006")).is_ok());
+    let err = designer::internal::cli::parse_only(designer::internal::fuzzing::arguments(b"simulate\x00--order\x003\x00--x0\x001\n2,3"))
         .unwrap_err();
     assert_eq!(err.lines().count(), 1, "a subcommand's value parser too: {err:?}");
 }

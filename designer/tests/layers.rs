@@ -149,3 +149,23 @@ fn the_scan_sees_edges_and_cycles() {
     g.get_mut("b").unwrap().clear();
     assert!(cycle(&g).is_none());
 }
+
+/// The public surface is deliberate: `lib.rs` declares every module private
+/// except `report` (the certificate for a reader and a program) and the
+/// hidden `internal` (what the workspace's own tests reach into); the rest is
+/// a `pub use` list.
+#[test]
+fn the_modules_are_private_behind_a_pub_use_list() {
+    let lib = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("src").join("lib.rs")).unwrap();
+    let public: Vec<&str> = lib
+        .lines()
+        .filter_map(|l| l.strip_prefix("pub mod "))
+        .map(|rest| rest.trim_end_matches([';', ' ', '{']))
+        .collect();
+    assert_eq!(public, ["report", "internal"], "public modules of designer");
+    let private = lib.lines().filter(|l| l.starts_with("mod ")).count();
+    assert!(private >= 15, "the modules are declared privately ({private})");
+    assert!(lib.contains("#![warn(missing_docs)]"));
+    let hidden = lib.find("#[doc(hidden)]\npub mod internal").is_some();
+    assert!(hidden, "internal is hidden from the docs");
+}

@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 
 use designer::Config;
-use designer::certificate::Verdict;
+use designer::Verdict;
 
 fn spec(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("specs").join(name)
@@ -66,7 +66,7 @@ fn change_of_coordinates_is_certified_and_the_code_takes_the_plants_state() {
     assert!(c.holds(), "{:?}", c.failures().collect::<Vec<_>>());
     let inverse = c.checks.iter().find(|k| k.id == "plant.coordinates").expect("the coordinates are checked");
     assert_eq!(inverse.verdict, Verdict::Holds);
-    let plant_in_x = c.summary.iter().find(|(k, _)| k == "plant in x").map(|(_, v)| v.as_str());
+    let plant_in_x = c.summary.plant_in_x.as_deref();
     assert_eq!(plant_in_x, Some("ẋ1 = u1, ẋ2 = u2, ẋ3 = x2·u1"), "S in x is the chained form");
     let code = c.code.unwrap();
     assert!(code.contains("let [z1, z2, z3] = *x;"), "the code takes z");
@@ -202,12 +202,12 @@ fn bad_expressions_exit_2_through_the_binary() {
 
 /// The Brockett spec with `from` replaced by `to`, parsed and built (on the
 /// symbolic thread) without going on to the certificate.
-fn build(from: &str, to: &str) -> Result<(designer::plant::Plant, designer::design::Design), String> {
+fn build(from: &str, to: &str) -> Result<(designer::internal::plant::Plant, designer::internal::design::Design), String> {
     let text = std::fs::read_to_string(spec("brockett.toml")).unwrap();
     assert!(text.contains(from), "the edit applies: {from}");
     let spec =
-        designer::spec::parse(Path::new("edited.toml"), text.replacen(from, to, 1)).map_err(|e| e.to_string())?;
-    designer::engine::run(move || spec.build().map_err(|e| e.to_string()))
+        designer::internal::spec::parse(Path::new("edited.toml"), text.replacen(from, to, 1)).map_err(|e| e.to_string())?;
+    designer::internal::engine::run(move || spec.build().map_err(|e| e.to_string()))
 }
 
 /// Issue 10, row 6: a 54-digit coefficient is read exactly (it used to be an
@@ -216,7 +216,7 @@ fn build(from: &str, to: &str) -> Result<(designer::plant::Plant, designer::desi
 fn a_54_digit_coefficient_is_read_exactly() {
     let digits = "123456789012345678901234567890123456789012345678901234";
     let (_, design) = build("H_zero = \"z3^2/2\"", &format!("H_zero = \"{digits}*z3^2 - 1/{digits}\"")).unwrap();
-    let shown = designer::engine::run(move || design.h_zero.to_string());
+    let shown = designer::internal::engine::run(move || design.h_zero.to_string());
     assert!(shown.contains(&format!("{digits}*z3^2")) && shown.contains(&format!("1/{digits}")), "{shown}");
 }
 
@@ -256,7 +256,7 @@ fn the_target_must_be_a_nonnegative_constant() {
 fn shipped_specs_are_far_below_the_expression_limits() {
     let (mut degree, mut terms, mut count) = (0, 0, 0);
     for entry in std::fs::read_dir(spec("")).unwrap() {
-        let spec = designer::spec::load(&entry.unwrap().path()).unwrap();
+        let spec = designer::internal::spec::load(&entry.unwrap().path()).unwrap();
         for (_, f) in spec.formulas().fields() {
             degree = degree.max(f.degree());
             terms = terms.max(f.terms());
@@ -339,9 +339,9 @@ fn chained_spec(n: usize) -> String {
 /// expressions for n = 6).
 #[test]
 fn a_chained_spec_of_order_200_is_far_below_the_expression_limits() {
-    let six = designer::spec::parse(Path::new("six.toml"), chained_spec(6)).unwrap();
-    let shipped = designer::spec::load(&spec("chained-6.toml")).unwrap();
-    let same = |s: &designer::spec::Spec| {
+    let six = designer::internal::spec::parse(Path::new("six.toml"), chained_spec(6)).unwrap();
+    let shipped = designer::internal::spec::load(&spec("chained-6.toml")).unwrap();
+    let same = |s: &designer::internal::spec::Spec| {
         s.formulas()
             .fields()
             .into_iter()
@@ -349,14 +349,14 @@ fn a_chained_spec_of_order_200_is_far_below_the_expression_limits() {
                 (
                     k,
                     f.eval(
-                        &[1, 2, 3, 4, 5, 6, 7, 8, 9].map(|v| designer::formula::BigRational::from_integer(v.into())),
+                        &[1, 2, 3, 4, 5, 6, 7, 8, 9].map(|v| designer::internal::formula::BigRational::from_integer(v.into())),
                     ),
                 )
             })
             .collect::<Vec<_>>()
     };
     assert_eq!(same(&six), same(&shipped));
-    let big = designer::spec::parse(Path::new("order200.toml"), chained_spec(200)).unwrap();
+    let big = designer::internal::spec::parse(Path::new("order200.toml"), chained_spec(200)).unwrap();
     let fields = big.formulas().fields();
     assert!(fields.len() > 199 * 199);
     let degree = fields.iter().map(|(_, f)| f.degree()).max().unwrap();

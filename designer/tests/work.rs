@@ -1,5 +1,5 @@
 //! The regression guard of issue 12 that cannot be noisy: the deterministic
-//! work counters of one design ([`designer::work`]) grow at most
+//! work counters of one design ([`designer::internal::work`]) grow at most
 //! quadratically with the order. Each doubling of the order, 10 → 20 → 40 →
 //! 80, may multiply every counter (and their total) by at most 4.5; a step
 //! of the designer that is `O(n³)` in these units (a Horner scheme, a
@@ -10,8 +10,8 @@
 //! benchmarks in `generated/bench`). One test, no `designer` process: the
 //! designs run in this process through the library, one after another.
 
-use designer::pipeline::work_of_chained;
-use designer::work::Work;
+use designer::internal::pipeline::work_of_chained;
+use designer::internal::work::Work;
 
 /// The growth allowed per doubling of the order.
 const MAX_RATIO: f64 = 4.5;
@@ -54,5 +54,5 @@ fn work_grows_at_most_quadratically_with_the_order() {
 fn the_counts_are_deterministic_and_orders_outside_the_range_are_refused() {
     assert_eq!(work_of_chained(12).unwrap(), work_of_chained(12).unwrap(), "the same design counts the same work");
     assert!(matches!(work_of_chained(2), Err(designer::Error::Order { order: 2 })));
-    assert!(matches!(work_of_chained(*designer::config::ORDERS.end() + 1), Err(designer::Error::Order { .. })));
+    assert!(matches!(work_of_chained(*designer::ORDERS.end() + 1), Err(designer::Error::Order { .. })));
 }

@@ -246,6 +246,23 @@ pub fn one_line(e: &clap::Error) -> String {
     first.strip_prefix("error: ").unwrap_or(&first).to_string()
 }
 
+/// Parses a command line (`args[0]` is the program name) as both binaries
+/// do: `Ok` with the parsed flags, or the exit code after printing — `--help`
+/// and `--version` on stdout (exit 0), an error as one line on stderr (exit 2).
+pub fn parse_or_exit<C: clap::Parser>(args: impl IntoIterator<Item = OsString>) -> Result<C, ExitCode> {
+    match C::try_parse_from(args) {
+        Ok(cli) => Ok(cli),
+        Err(e) if !e.use_stderr() => {
+            let _ = e.print();
+            Err(ExitCode::SUCCESS)
+        }
+        Err(e) => {
+            eprintln!("error: {}", one_line(&e));
+            Err(ExitCode::from(2))
+        }
+    }
+}
+
 /// Runs a binary's `main`: a panic (a bug) is reported in one line on stderr,
 /// without a backtrace, and the exit code is 3. `designer` and `designer-sim`
 /// both start here.
@@ -266,16 +283,9 @@ pub fn run_reporting_panics(main: impl FnOnce() -> ExitCode + std::panic::Unwind
 /// Parses `args` (`args[0]` is the program name) and runs; every error is
 /// one line on stderr.
 pub fn main_with(args: impl IntoIterator<Item = OsString>) -> ExitCode {
-    let cli = match Cli::try_parse_from(args) {
+    let cli: Cli = match parse_or_exit(args) {
         Ok(cli) => cli,
-        Err(e) if !e.use_stderr() => {
-            let _ = e.print();
-            return ExitCode::SUCCESS;
-        }
-        Err(e) => {
-            eprintln!("error: {}", one_line(&e));
-            return ExitCode::from(2);
-        }
+        Err(code) => return code,
     };
     run(cli.command).unwrap_or_else(|e| {
         eprintln!("error: {e}");

@@ -10,7 +10,7 @@
 //!         Ok(certified) => {
 //!             // The certificate as a typed value: every condition, each with its verdict.
 //!             let c1 = certified.certificate.condition("C1.matching").unwrap();
-//!             assert_eq!(c1.verdict, designer::certificate::Verdict::Holds);
+//!             assert_eq!(c1.verdict, designer::Verdict::Holds);
 //!         }
 //!         Err(e) => {
 //!             // Bad input, an unusable path, or a certificate that does not hold:
@@ -36,7 +36,7 @@
 //!
 //! C, for firmware: [`Config::emit_c_to`] writes `epd_<module>.h`/`.c`
 //! (`double`) and `epd_<module>f.h`/`.c` (`float`) into a directory (see
-//! [`crate::codegen::c`]); compile them with the `cc` crate, or copy them into
+//! [`Controller::files`]); compile them with the `cc` crate, or copy them into
 //! your firmware tree.
 //!
 //! The parameters (`γ` and `β` of the chained form, a spec's declared ones)
@@ -52,7 +52,7 @@
 //! one aborts its process. Cargo runs build scripts in parallel, so two crates
 //! of one build (or two builds of the same user) whose build scripts design at
 //! the same time would crash. They do not: every design holds a per-user
-//! advisory file lock (`designer::engine::lock_path()`), so the second build
+//! advisory file lock (`designer::lock_path()`), so the second build
 //! script *waits* for the first (printing `designer: waiting for another design
 //! to finish` once on its stderr, which cargo shows with `-vv`) and then runs.
 //! The price is that designs of one user never run in parallel; each takes a
@@ -76,13 +76,11 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::certificate::Check;
-use crate::codegen::{self, c};
 use super::{Config, Drift, Emission, Run};
-use crate::error::{Error, Failure};
+use crate::codegen;
+use crate::error::Error;
 use crate::pipeline::Controller;
 use crate::report::json::Report;
-use designer_sim::output;
 
 /// The language `designer --lang` writes.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -111,18 +109,9 @@ pub fn default_c_dir() -> PathBuf {
     manifest.parent().unwrap_or(manifest).join("generated").join("c")
 }
 
+/// The typed certificate of `controller`, or [`Error::NotCertified`].
 fn certified(controller: &Controller) -> Result<Report, Error> {
-    let report = Report::new(controller);
-    if controller.holds() { Ok(report) } else { Err(not_certified(&report)) }
-}
-
-/// [`Error::NotCertified`] with the conditions of `report` that do not hold.
-fn not_certified(report: &Report) -> Error {
-    let failures = report
-        .failures()
-        .map(|c| Failure { id: c.id.clone(), verdict: c.verdict.word(), detail: c.detail.clone() })
-        .collect();
-    Error::NotCertified { name: report.name.clone(), failures }
+    if controller.holds() { Ok(Report::new(controller)) } else { Err(controller.not_certified()) }
 }
 
 impl Config {
@@ -138,43 +127,30 @@ impl Config {
         let loaded = self.validate(Run::EmitTo(path))?;
         let controller = Self::design_loaded(loaded)?;
         let mut batch = self.report_batch(&controller);
-        // Not certified: the report (if asked for) is written, the code is not.
-        let certificate = match certified(&controller) {
-            Ok(certificate) => certificate,
+        let code = match controller.files(Lang::Rust) {
+            Ok(files) => files.into_iter().next().map(|f| f.text).unwrap_or_default(),
             Err(e) => {
+                // Not certified: the report (if asked for) is written, the code is not.
                 batch.commit()?;
                 return Err(e);
             }
         };
-        let Some(code) = controller.code.as_deref() else {
-            batch.commit()?;
-            return Err(not_certified(&certificate));
-        };
-        let module = codegen::module::wrap(code, &controller.name)?;
+        let module = codegen::module::wrap(&code, &controller.name)?;
         let report: Vec<PathBuf> = batch.paths().map(Path::to_path_buf).collect();
         batch.add("emit_to", path, module);
         batch.commit()?;
         let mut files = vec![path.to_path_buf()];
         files.extend(report);
-        Ok(Certified { files, certificate })
+        Ok(Certified { files, certificate: Report::new(&controller) })
     }
 
     /// Designs, certifies and — only if every condition holds — writes the C
-    /// files of [`crate::codegen::c`] into the output directory (set it with
+    /// files of [`Controller::files`] into the output directory (set it with
     /// [`Config::out_dir`]; `designer --lang c` defaults to `generated/c`).
     /// The JSON report is written either way. The files of the run are
     /// written all or none (see [`designer_sim::output`]).
     pub fn emit_c(&self) -> Result<Emission, Error> {
-        let loaded = self.validate(Run::EmitC)?;
-        let controller = Self::design_loaded(loaded)?;
-        let mut batch = self.report_batch(&controller);
-        if controller.holds() {
-            for file in self.c_files(&controller)? {
-                batch.add("--out-dir", self.output_dir().join(&file.name), file.text);
-            }
-        }
-        let written = batch.commit()?;
-        Ok(Emission { controller, written, library_skipped: None })
+        self.write(Lang::C)
     }
 
     /// [`Config::emit_c`] into `dir`, for build scripts: a certificate that does
@@ -191,49 +167,14 @@ impl Config {
     /// Designs and certifies, then compares the C files with those in the
     /// output directory. Writes no code.
     pub fn check_c(&self) -> Result<Drift, Error> {
-        let loaded = self.validate(Run::Check(Lang::C))?;
-        let dir = self.existing_out_dir()?;
-        let controller = Self::design_loaded(loaded)?;
-        self.report_batch(&controller).commit()?;
-        let mut differences = Vec::new();
-        if controller.holds() {
-            for file in self.c_files(&controller)? {
-                differences.extend(output::compare(&dir.join(&file.name), &file.text));
-            }
-        }
-        Ok(Drift { controller, differences })
-    }
-
-    fn c_files(&self, controller: &Controller) -> Result<Vec<c::CFile>, Error> {
-        let program = controller
-            .program
-            .as_ref()
-            .ok_or_else(|| not_certified(&Report::new(controller)))?;
-        let line =
-            |key: &str| controller.summary.iter().find(|(k, _)| k == key).map(|(_, v)| v.clone()).unwrap_or_default();
-        let about = c::About {
-            module: controller.name.clone(),
-            title: controller.title.clone(),
-            source: controller.source.clone(),
-            plant: line("plant"),
-            partition: line("partition"),
-            coordinates: line("coordinates"),
-            parameters: controller
-                .parameters
-                .iter()
-                .map(|p| format!("{} {}", p.name, p.assumption.relation()))
-                .collect::<Vec<_>>()
-                .join(", "),
-            certificate: controller.checks.iter().map(Check::line).collect(),
-        };
-        Ok(c::files(&about, program)?)
+        self.compare(Lang::C)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::certificate::Verdict;
+    use crate::certificate::{Check, Verdict};
 
     fn controller(verdict: Verdict) -> Controller {
         let check = |id, verdict| Check {
@@ -253,7 +194,7 @@ mod tests {
             formulas: Default::default(),
             errata: vec![],
             parameters: vec![],
-            summary: vec![],
+            summary: Default::default(),
             code: None,
             costs: vec![],
             program: None,

@@ -159,8 +159,6 @@ pub struct Claimed {
     pub j_zero: Vec<Vec<Sparse>>,
     /// `R_0`.
     pub r_zero: Vec<Vec<Sparse>>,
-    /// The claims as the prover read them.
-    pub claims: Claims<Sparse>,
     /// `u`.
     pub u: Fraction,
     /// `u_ES`.

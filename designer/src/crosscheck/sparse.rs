@@ -40,6 +40,7 @@ impl Sparse {
     }
 
     /// Whether the polynomial is the constant `c`.
+    #[cfg(test)]
     pub fn is_constant(&self, c: &Q) -> bool {
         match self.terms.as_slice() {
             [] => c.is_zero(),

@@ -61,9 +61,19 @@ pub struct Program {
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Binding {
     /// `let <name> = <definition>;` for a named intermediate.
-    Named { var: usize, root: Id },
+    Named {
+        /// The intermediate's index in [`Program::vars`].
+        var: usize,
+        /// The root of its definition.
+        root: Id,
+    },
     /// `let t<k> = <node>;` for a shared subexpression.
-    Temp { id: Id, index: usize },
+    Temp {
+        /// The shared node.
+        id: Id,
+        /// `k` of its name `t<k>`.
+        index: usize,
+    },
 }
 
 /// The straight-line schedule of one function: bindings in dependency order.

@@ -32,7 +32,7 @@
 //!
 //! ```
 //! use designer::report::json::Report;
-//! use designer::certificate::Verdict;
+//! use designer::Verdict;
 //!
 //! let text = r#"{"schema_version": 1, "generator": "designer 0.1.0", "name": "order3", "order": 3,
 //!   "source": "Proposition 2", "holds": true, "parameters": [],

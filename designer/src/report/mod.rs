@@ -13,8 +13,9 @@ pub fn text(c: &Controller) -> String {
     let w = &mut out;
     let _ = writeln!(w, "EPD IDA-PBC design for {} ({})", c.title, c.source);
     let _ = writeln!(w);
-    let width = c.summary.iter().map(|(k, _)| k.chars().count()).max().unwrap_or(0);
-    for (key, value) in &c.summary {
+    let rows = c.summary.rows();
+    let width = rows.iter().map(|(k, _)| k.chars().count()).max().unwrap_or(0);
+    for (key, value) in rows {
         let _ = writeln!(w, "  {key:<width$}  {value}");
     }
     let _ = writeln!(w);

@@ -1,7 +1,7 @@
 //! The designer end to end, the whole path of `designer --order N --out-dir
 //! DIR`: argument parsing, design, certificate, cross-check, code
 //! generation, the report text and the atomic writes of `orderN.rs` and
-//! `lib.rs` into a temporary directory — through `designer::cli::main_to`,
+//! `lib.rs` into a temporary directory — through `designer::internal::cli::main_to`,
 //! the library entry the binary's `main` calls (its stdout text goes to a
 //! buffer) — for the orders 6, 50, 100, 200, 400, and the exponent `p` of
 //! `time ∝ nᵖ` fitted by least squares on `ln t` against `ln n`. The same
@@ -11,7 +11,7 @@
 //! `cargo bench --manifest-path generated/bench/Cargo.toml --bench designer`
 //! writes the table to `target/criterion/designer.md`.
 //!
-//! Symbolica runs one design at a time per user (see `designer::engine`): a
+//! Symbolica runs one design at a time per user (see `designer::internal::engine`): a
 //! design started by another process meanwhile makes these wait, and the
 //! designer says so on stderr; run the benchmark on an otherwise idle machine.
 
@@ -41,7 +41,7 @@ fn target(n: usize) -> Option<f64> {
 fn designer(n: usize, dir: &std::path::Path, sink: &mut Vec<u8>) {
     sink.clear();
     let args = ["designer".into(), "--order".into(), n.to_string().into(), "--out-dir".into(), dir.as_os_str().to_owned()];
-    let code = designer::cli::main_to(args, sink);
+    let code = designer::internal::cli::main_to(args, sink);
     assert_eq!(format!("{code:?}"), format!("{:?}", std::process::ExitCode::SUCCESS), "order {n}: designer failed");
 }
 

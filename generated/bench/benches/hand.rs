@@ -3,7 +3,7 @@
 //! loop is unrolled, and four independent accumulators per sum so that the
 //! additions of a long sum do not each wait for the previous one (floating
 //! point addition is not reassociated by the compiler). Its operations are
-//! those `designer` reports as "factored by hand" (`designer::codegen::hand`:
+//! those `designer` reports as "factored by hand" (`designer::internal::codegen::hand`:
 //! `2n + 1` multiplications, `2n − 3` additions) plus the few additions that
 //! combine the accumulators.
 //!

@@ -1,4 +1,4 @@
-//! Designs, certifies and emits the order-6 controller into `OUT_DIR` at build time.
+// Designs, certifies and emits the order-6 controller into `OUT_DIR` at build time.
 
 use std::path::PathBuf;
 
@@ -7,7 +7,7 @@ fn main() {
     match designer::Config::new(6).emit_to(out.join("order6.rs")) {
         Ok(certified) => {
             let c = &certified.certificate;
-            let held = c.conditions.iter().filter(|k| k.verdict == designer::certificate::Verdict::Holds).count();
+            let held = c.conditions.iter().filter(|k| k.verdict == designer::Verdict::Holds).count();
             println!("cargo::rustc-env=ORDER6_CERTIFICATE={held} of {} conditions hold", c.conditions.len());
         }
         Err(e) => {

@@ -15,14 +15,12 @@ use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
 
-use crate::config::Config;
-use crate::config::{self, Lang};
+mod design;
+
+use crate::config::Lang;
 use crate::error::Error;
-use crate::report;
 use designer_sim::cli::one_line;
 
-/// Designs, certifies and emits energy pumping-and-damping IDA-PBC controllers
-/// for nonholonomic systems in chained form.
 /// `--lang`: the command line's spelling of [`Lang`] (the library's enum
 /// knows nothing of clap).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -42,6 +40,7 @@ impl From<LangArg> for Lang {
     }
 }
 
+/// The command line of `designer`: the design step's flags, or a subcommand.
 #[derive(Debug, Parser)]
 #[command(
     name = "designer",
@@ -118,19 +117,12 @@ pub fn main_with(args: impl IntoIterator<Item = OsString>) -> ExitCode {
 /// `designer --order N`, for the benchmarks. Errors still go to stderr, and
 /// the subcommands of designer-sim print on stdout as they do.
 pub fn main_to(args: impl IntoIterator<Item = OsString>, out: &mut dyn std::io::Write) -> ExitCode {
-    let cli = match Cli::try_parse_from(args) {
+    let cli: Cli = match designer_sim::cli::parse_or_exit(args) {
         Ok(cli) => cli,
-        Err(e) if !e.use_stderr() => {
-            let _ = e.print();
-            return ExitCode::SUCCESS;
-        }
-        Err(e) => {
-            eprintln!("error: {}", one_line(&e));
-            return ExitCode::from(2);
-        }
+        Err(code) => return code,
     };
     let result = match cli.command {
-        None => run(cli.design, out),
+        None => design::run(cli.design, out),
         Some(command) => return numeric(command),
     };
     match result {
@@ -159,77 +151,3 @@ fn numeric(command: Command) -> ExitCode {
     })
 }
 
-fn run(args: DesignArgs, out: &mut dyn std::io::Write) -> Result<ExitCode, Error> {
-    // What cannot be written to stdout is not worth an error of the design.
-    macro_rules! say {
-        ($($t:tt)*) => {{ let _ = write!(out, $($t)*); }};
-    }
-    let mut config = match (args.order, args.spec) {
-        (Some(order), _) => Config::new(order),
-        (None, Some(spec)) => Config::from_spec(spec),
-        (None, None) => unreachable!("clap requires --order or --spec"),
-    };
-    match (args.out_dir, Lang::from(args.lang)) {
-        (Some(dir), _) => config = config.out_dir(dir),
-        (None, Lang::C) => config = config.out_dir(config::default_c_dir()),
-        (None, Lang::Rust) => {}
-    }
-    if let Some(path) = args.report {
-        config = config.report(path);
-    }
-    if args.check {
-        let drift = match Lang::from(args.lang) {
-            Lang::Rust => config.check()?,
-            Lang::C => config.check_c()?,
-        };
-        say!("{}", report::text(&drift.controller));
-        if !drift.controller.holds() {
-            return Ok(certificate_failed(&drift.controller));
-        }
-        if drift.differences.is_empty() {
-            match Lang::from(args.lang) {
-                Lang::Rust => say!(
-                    "check: {} matches the certified design\n",
-                    config.output_dir().join(format!("{}.rs", drift.controller.name)).display()
-                ),
-                Lang::C => say!(
-                    "check: {} in {} match the certified design\n",
-                    crate::codegen::c::file_names(&drift.controller.name).join(", "),
-                    config.output_dir().display()
-                ),
-            }
-            return Ok(ExitCode::SUCCESS);
-        }
-        for d in &drift.differences {
-            say!("check: {} {}\n", d.path.display(), d.summary);
-        }
-        eprintln!(
-            "error: {} file(s) differ from the certified design; run without --check to regenerate",
-            drift.differences.len()
-        );
-        return Ok(ExitCode::from(1));
-    }
-    let emission = match Lang::from(args.lang) {
-        Lang::Rust => config.emit()?,
-        Lang::C => config.emit_c()?,
-    };
-    say!("{}", report::text(&emission.controller));
-    for path in &emission.written {
-        say!("wrote {}\n", path.display());
-    }
-    if let Some(why) = &emission.library_skipped {
-        say!("note: {why}; declare `pub mod {};` yourself\n", emission.controller.name);
-    }
-    if !emission.controller.holds() {
-        return Ok(certificate_failed(&emission.controller));
-    }
-    Ok(ExitCode::SUCCESS)
-}
-
-fn certificate_failed(c: &crate::pipeline::Controller) -> ExitCode {
-    for check in c.checks.iter().filter(|k| k.verdict != crate::certificate::Verdict::Holds) {
-        let residual = check.residual.as_deref().map(|r| format!("; {r}")).unwrap_or_default();
-        eprintln!("error: {} {} — {}{residual}", check.id, check.verdict.word(), check.detail);
-    }
-    ExitCode::from(1)
-}

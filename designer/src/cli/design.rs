@@ -1,0 +1,89 @@
+//! The design step of the command line: [`crate::Config`] from the flags,
+//! then the report and the files written (or compared, with `--check`).
+
+use std::process::ExitCode;
+
+use super::DesignArgs;
+use crate::config::{self, Config, Lang};
+use crate::error::Error;
+use crate::pipeline::Controller;
+use crate::report;
+
+/// Runs the design step; the exit code says whether the certificate holds
+/// (and, with `--check`, whether the files on disk match).
+pub(super) fn run(args: DesignArgs, out: &mut dyn std::io::Write) -> Result<ExitCode, Error> {
+    // What cannot be written to stdout is not worth an error of the design.
+    macro_rules! say {
+        ($($t:tt)*) => {{ let _ = write!(out, $($t)*); }};
+    }
+    let lang = Lang::from(args.lang);
+    let mut config = match (args.order, args.spec) {
+        (Some(order), _) => Config::new(order),
+        (None, Some(spec)) => Config::from_spec(spec),
+        (None, None) => unreachable!("clap requires --order or --spec"),
+    };
+    match (args.out_dir, lang) {
+        (Some(dir), _) => config = config.out_dir(dir),
+        (None, Lang::C) => config = config.out_dir(config::default_c_dir()),
+        (None, Lang::Rust) => {}
+    }
+    if let Some(path) = args.report {
+        config = config.report(path);
+    }
+    if args.check {
+        let drift = match lang {
+            Lang::Rust => config.check()?,
+            Lang::C => config.check_c()?,
+        };
+        say!("{}", report::text(&drift.controller));
+        if !drift.controller.holds() {
+            return Ok(certificate_failed(&drift.controller));
+        }
+        if drift.differences.is_empty() {
+            match lang {
+                Lang::Rust => say!(
+                    "check: {} matches the certified design\n",
+                    config.output_dir().join(format!("{}.rs", drift.controller.name)).display()
+                ),
+                Lang::C => say!(
+                    "check: {} in {} match the certified design\n",
+                    crate::codegen::c::file_names(&drift.controller.name).join(", "),
+                    config.output_dir().display()
+                ),
+            }
+            return Ok(ExitCode::SUCCESS);
+        }
+        for d in &drift.differences {
+            say!("check: {} {}\n", d.path.display(), d.summary);
+        }
+        eprintln!(
+            "error: {} file(s) differ from the certified design; run without --check to regenerate",
+            drift.differences.len()
+        );
+        return Ok(ExitCode::from(1));
+    }
+    let emission = match lang {
+        Lang::Rust => config.emit()?,
+        Lang::C => config.emit_c()?,
+    };
+    say!("{}", report::text(&emission.controller));
+    for path in &emission.written {
+        say!("wrote {}\n", path.display());
+    }
+    if let Some(why) = &emission.library_skipped {
+        say!("note: {why}; declare `pub mod {};` yourself\n", emission.controller.name);
+    }
+    if !emission.controller.holds() {
+        return Ok(certificate_failed(&emission.controller));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Each condition that does not hold, one line on stderr; exit code 1.
+fn certificate_failed(c: &Controller) -> ExitCode {
+    for check in c.failures() {
+        let residual = check.residual.as_deref().map(|r| format!("; {r}")).unwrap_or_default();
+        eprintln!("error: {} {} — {}{residual}", check.id, check.verdict.word(), check.detail);
+    }
+    ExitCode::from(1)
+}
