@@ -18,7 +18,8 @@
 //!   to write it in terms of `Hs` (see `codegen`; a division repeated for
 //!   the same polynomial is counted once, since it is done once);
 //! - **Horner terms**: the terms handled by each step of the Horner scheme
-//!   (`notation::horner::build`), summed over its recursion;
+//!   (`notation::horner::build`), summed over its recursion, and the
+//!   coefficients compared by its search for a shared coefficient;
 //! - **graph nodes**: the nodes looked up or interned in expression graphs;
 //! - **cross-check entries**: the matrix entries written by the exact
 //!   eliminations of the cross-check (rank, solve, definiteness).

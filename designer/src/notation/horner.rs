@@ -136,7 +136,8 @@ fn unit(c: &Rat) -> bool {
 /// The most frequent coefficient magnitude other than 1, when at least two
 /// terms share it (the first such magnitude in term order among the most
 /// frequent): those terms divided by it, and the others. Counted in one pass
-/// with a hash map, so the cost is linear in the number of terms.
+/// with a hash map, so the cost is linear in the number of terms (and
+/// counted in [`crate::work`]'s Horner terms).
 fn shared_coefficient(terms: &[Term]) -> Option<(Rat, Vec<Term>, Vec<Term>)> {
     fn key(t: &Term) -> (&num_bigint::BigUint, &num_bigint::BigInt) {
         (t.coef.numer().magnitude(), t.coef.denom())
@@ -145,6 +146,9 @@ fn shared_coefficient(terms: &[Term]) -> Option<(Rat, Vec<Term>, Vec<Term>)> {
     for t in terms.iter().filter(|t| !unit(&t.coef)) {
         *counts.entry(key(t)).or_default() += 1;
     }
+    // One look-up per term and pass: the work of the search (a search that
+    // compared every pair of terms would count `T²` here).
+    crate::work::add_horner_terms(2 * counts.values().sum::<usize>());
     let mut best: Option<(&Term, usize)> = None;
     for t in terms.iter().filter(|t| !unit(&t.coef)) {
         let k = counts[&key(t)];
