@@ -56,6 +56,7 @@ mod pipeline;
 mod plant;
 pub mod report;
 mod spec;
+mod synthesis;
 mod work;
 
 pub use algebra::{Assumption, Parameter};
@@ -123,6 +124,10 @@ pub mod internal {
     /// `spec`.
     pub mod spec {
         pub use crate::spec::*;
+    }
+    /// `synthesis`.
+    pub mod synthesis {
+        pub use crate::synthesis::*;
     }
     /// `work`.
     pub mod work {

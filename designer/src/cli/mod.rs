@@ -16,6 +16,7 @@ use std::process::ExitCode;
 use clap::{Args, Parser, Subcommand};
 
 mod design;
+mod synthesize;
 
 use crate::config::Lang;
 use crate::error::Error;
@@ -57,10 +58,12 @@ pub struct Cli {
     design: DesignArgs,
 }
 
-/// The subcommands, designer-sim's (their help text comes with their flags);
-/// without one, `designer` runs the design step.
+/// The subcommands: `synthesize` (this crate's), and designer-sim's (their
+/// help text comes with their flags); without one, `designer` runs the
+/// design step.
 #[derive(Debug, Subcommand)]
 enum Command {
+    Synthesize(synthesize::SynthesizeArgs),
     Simulate(designer_sim::cli::SimulateArgs),
     Sweep(designer_sim::cli::SweepArgs),
     Experiments(designer_sim::cli::ExperimentsArgs),
@@ -123,6 +126,7 @@ pub fn main_to(args: impl IntoIterator<Item = OsString>, out: &mut dyn std::io::
     };
     let result = match cli.command {
         None => design::run(cli.design, out),
+        Some(Command::Synthesize(args)) => synthesize::run(args, out),
         Some(command) => return numeric(command),
     };
     match result {
@@ -144,6 +148,7 @@ fn numeric(command: Command) -> ExitCode {
         Command::Simulate(args) => designer_sim::cli::simulate(args),
         Command::Sweep(args) => designer_sim::cli::sweep(args),
         Command::Experiments(args) => designer_sim::cli::experiments(args),
+        Command::Synthesize(_) => unreachable!("synthesize is run by main_to"),
     };
     result.unwrap_or_else(|e| {
         eprintln!("error: {e}");

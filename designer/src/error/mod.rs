@@ -68,6 +68,9 @@ pub enum Error {
         /// The conditions that do not hold, in the certificate's order.
         failures: Vec<Failure>,
     },
+    /// A synthesis request that cannot be run (its message names the problem).
+    #[error("{0}")]
+    Synthesis(String),
     /// The file template failed to produce Rust (a bug: please report it).
     #[error(transparent)]
     Template(#[from] TemplateError),

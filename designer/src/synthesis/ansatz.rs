@@ -1,0 +1,234 @@
+//! The ansatz and the linear system C1 gives (`READING.md`, Proposition 1):
+//!
+//! - `J_ℓ`, `J_0` skew, each entry above the diagonal `Σ_α a_α x^α` over the
+//!   monomials of the state of degree `≤ D`;
+//! - `R_ℓ = γ·Hs·R̃` and `R_0` diagonal, each diagonal entry `Σ_α r_α x^{2α}`
+//!   over the squares of the monomials of degree `≤ ⌊D/2⌋`, with `r_α ≥ 0` —
+//!   so both are `⪰ 0` by construction, and the sign certificates prove it.
+//!
+//! C1, `A_ℓᵀ(J_ℓ − R_ℓ)∇H_ℓ + A_0ᵀ(J_0 − R_0)∇H_0 = 0`, is linear in the
+//! unknown coefficients: each unknown contributes a known polynomial vector,
+//! and every monomial (in the state and the parameters) of every component
+//! gives one equation over ℚ.
+
+use std::collections::BTreeMap;
+
+use num_rational::BigRational;
+use serde::Serialize;
+
+use super::linear::Row;
+use crate::algebra::{Poly, mul, neg, to_big};
+use crate::design::Design;
+use crate::plant::Plant;
+
+/// Which matrix an unknown coefficient belongs to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+pub enum Block {
+    /// `J_ℓ`, above the diagonal.
+    JEll,
+    /// `J_0`, above the diagonal.
+    JZero,
+    /// `R̃` of `R_ℓ = γ·Hs·R̃`, on the diagonal.
+    RTilde,
+    /// `R_0`, on the diagonal.
+    RZero,
+}
+
+impl Block {
+    /// Whether the block's unknowns are coefficients of squares, required `≥ 0`.
+    pub fn is_damping(self) -> bool {
+        matches!(self, Block::RTilde | Block::RZero)
+    }
+}
+
+/// One unknown coefficient: of the monomial `x^monomial` in entry
+/// `[row][col]` of `block` (`row < col` for `J`, `row == col` for `R`).
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+pub struct Unknown {
+    /// The matrix.
+    pub block: Block,
+    /// The entry's row, in the order of `x_ℓ` (or `x_0`).
+    pub row: usize,
+    /// The entry's column.
+    pub col: usize,
+    /// The exponents of the monomial over the state coordinates (for `R`, an
+    /// even monomial `x^{2α}`).
+    pub monomial: Vec<u32>,
+}
+
+/// The exponent vectors over `n` variables of total degree `d`, the highest
+/// power of the first variable first.
+pub fn monomials(n: usize, d: u32) -> Vec<Vec<u32>> {
+    if n == 0 {
+        return if d == 0 { vec![vec![]] } else { vec![] };
+    }
+    let mut out = Vec::new();
+    for first in (0..=d).rev() {
+        for mut rest in monomials(n - 1, d - first) {
+            rest.insert(0, first);
+            out.push(rest);
+        }
+    }
+    out
+}
+
+/// The unknowns of the ansatz of degree `degree`, in the order of preference
+/// (lower degree first, then by entry and monomial): the reduced row echelon
+/// form makes the leftmost independent unknowns its pivots.
+pub fn unknowns(n: usize, n_ell: usize, n_zero: usize, degree: u32) -> Vec<Unknown> {
+    let mut out = Vec::new();
+    for (block, size) in [(Block::JEll, n_ell), (Block::JZero, n_zero)] {
+        for d in 0..=degree {
+            for row in 0..size {
+                for col in row + 1..size {
+                    out.extend(monomials(n, d).into_iter().map(|monomial| Unknown { block, row, col, monomial: monomial.clone() }));
+                }
+            }
+        }
+    }
+    for (block, size) in [(Block::RTilde, n_ell), (Block::RZero, n_zero)] {
+        for d in 0..=degree / 2 {
+            for i in 0..size {
+                out.extend(monomials(n, d).into_iter().map(|alpha| Unknown {
+                    block,
+                    row: i,
+                    col: i,
+                    monomial: alpha.iter().map(|e| 2 * e).collect(),
+                }));
+            }
+        }
+    }
+    out
+}
+
+/// `x^monomial` over the plant's ring.
+fn monomial(plant: &Plant, exps: &[u32]) -> Poly {
+    let mut p = plant.ring.constant(1.into());
+    for (v, &e) in exps.iter().enumerate() {
+        for _ in 0..e {
+            p = mul(&p, &plant.ring.var(v));
+        }
+    }
+    p
+}
+
+/// What one unknown adds to the `n − m` components of C1's left-hand side.
+fn contribution(plant: &Plant, design: &Design, u: &Unknown) -> Vec<Poly> {
+    let (at, grad) = match u.block {
+        Block::JEll | Block::RTilde => (plant.a_ell().transpose(), design.grad_ell(plant)),
+        Block::JZero | Block::RZero => (plant.a_zero().transpose(), design.grad_zero(plant)),
+    };
+    let m = monomial(plant, &u.monomial);
+    (0..at.rows())
+        .map(|c| match u.block {
+            // J[row][col] = m, J[col][row] = −m: (J∇H)_row += m·g_col, (J∇H)_col −= m·g_row.
+            Block::JEll | Block::JZero => {
+                let a = mul(&mul(at.get(c, u.row), &m), &grad[u.col]);
+                let b = mul(&mul(at.get(c, u.col), &m), &grad[u.row]);
+                crate::algebra::sub(&a, &b)
+            }
+            // −R∇H with R[i][i] = m (times γ·Hs for R_ℓ).
+            Block::RTilde => {
+                let gain = mul(&plant.ring.param(super::GAIN), &design.shifted_energy());
+                neg(&mul(&mul(&mul(at.get(c, u.row), &m), &grad[u.row]), &gain))
+            }
+            Block::RZero => neg(&mul(&mul(at.get(c, u.row), &m), &grad[u.row])),
+        })
+        .collect()
+}
+
+/// The rows of the linear system: one per (component of C1, monomial in the
+/// state and parameters), over the columns `unknowns`.
+pub fn equations(plant: &Plant, design: &Design, unknowns: &[Unknown]) -> Vec<Row> {
+    let mut rows: BTreeMap<(usize, Vec<u16>), Row> = BTreeMap::new();
+    for (k, u) in unknowns.iter().enumerate() {
+        for (c, p) in contribution(plant, design, u).iter().enumerate() {
+            for t in p {
+                let coefficient: BigRational = to_big(&t.coefficient);
+                rows.entry((c, t.exponents.to_vec())).or_default().insert(k, coefficient);
+            }
+        }
+    }
+    rows.into_values().collect()
+}
+
+/// The coordinates of `design`'s `J`, `R` over `unknowns`, or `None` when
+/// some term lies outside the ansatz.
+pub fn coordinates(plant: &Plant, design: &Design, unknowns: &[Unknown]) -> Option<Vec<BigRational>> {
+    let n = plant.ring.nstate();
+    let index: std::collections::HashMap<(Block, usize, usize, Vec<u32>), usize> =
+        unknowns.iter().enumerate().map(|(k, u)| ((u.block, u.row, u.col, u.monomial.clone()), k)).collect();
+    let mut c = vec![num_traits::Zero::zero(); unknowns.len()];
+    let mut place = |block: Block, row: usize, col: usize, p: &Poly| -> Option<()> {
+        for t in p {
+            if t.exponents[n..].iter().any(|&e| e > 0) {
+                return None;
+            }
+            let monomial: Vec<u32> = t.exponents[..n].iter().map(|&e| u32::from(e)).collect();
+            c[*index.get(&(block, row, col, monomial))?] = to_big(&t.coefficient);
+        }
+        Some(())
+    };
+    let gain = mul(&plant.ring.param(super::GAIN), &design.shifted_energy());
+    let blocks = [
+        (Block::JEll, &design.j_ell, None),
+        (Block::JZero, &design.j_zero, None),
+        (Block::RTilde, &design.r_ell, Some(&gain)),
+        (Block::RZero, &design.r_zero, None),
+    ];
+    for (block, m, divisor) in blocks {
+        for i in 0..m.rows() {
+            for j in 0..m.cols() {
+                let entry = m.get(i, j);
+                let wanted = if block.is_damping() { i == j } else { i < j };
+                if !wanted {
+                    // Below the diagonal of J (skew, checked by the spec), off the diagonal of R.
+                    if block.is_damping() && !entry.is_zero() {
+                        return None;
+                    }
+                    continue;
+                }
+                let entry = match divisor {
+                    None => entry.clone(),
+                    Some(d) => {
+                        let (q, r) = entry.quot_rem(d, false);
+                        if !r.is_zero() {
+                            return None;
+                        }
+                        q
+                    }
+                };
+                place(block, i, j, &entry)?;
+            }
+        }
+    }
+    Some(c)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn monomials_are_all_of_one_degree_without_repetition() {
+        let m = monomials(3, 2);
+        assert_eq!(m.len(), 6);
+        assert_eq!(m[0], vec![2, 0, 0]);
+        assert!(m.iter().all(|e| e.iter().sum::<u32>() == 2));
+        let unique: std::collections::BTreeSet<_> = m.iter().collect();
+        assert_eq!(unique.len(), 6);
+        assert_eq!(monomials(4, 0), vec![vec![0, 0, 0, 0]]);
+    }
+
+    #[test]
+    fn the_ansatz_counts_skew_entries_and_even_diagonals() {
+        // n = 4, x_ℓ of 3, x_0 of 1, degree 2: J_ℓ 3 entries × 15 monomials,
+        // J_0 none, R̃ 3 × 5 squares, R_0 1 × 5.
+        let u = unknowns(4, 3, 1, 2);
+        assert_eq!(u.iter().filter(|k| k.block == Block::JEll).count(), 45);
+        assert_eq!(u.iter().filter(|k| k.block == Block::JZero).count(), 0);
+        assert_eq!(u.iter().filter(|k| k.block == Block::RTilde).count(), 15);
+        assert_eq!(u.iter().filter(|k| k.block == Block::RZero).count(), 5);
+        assert!(u.iter().filter(|k| k.block.is_damping()).all(|k| k.monomial.iter().all(|e| e % 2 == 0)));
+    }
+}

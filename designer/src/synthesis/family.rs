@@ -1,0 +1,145 @@
+//! The family of all solutions of the ansatz, and the one member chosen.
+//!
+//! The solutions of `M c = 0` form a linear space; its basis comes from the
+//! reduced row echelon form of `M` ([`super::linear::Echelon`]). A member is
+//! *admissible* when its damping coefficients (those of `R̃` and `R_0`) are
+//! `≥ 0` and normalised: the coefficients of `R̃` sum to 1 and those of
+//! `R_0` sum to 1 — so `R̃ ≠ 0` and `R_0 ≠ 0`, and the trivial `J = R = 0`
+//! is excluded (`R̃` and `R_0` are fixed up to a positive factor anyway:
+//! `γ` scales `R̃`, and `R_0` only rescales the damping of the zero dynamics).
+//!
+//! The choice, deterministic: the echelon rows whose pivot is a damping
+//! unknown constrain the damping coefficients alone; an exact linear program
+//! ([`super::simplex`]) minimises `Σ (1 + deg m)·r_m` over them (prefer
+//! damping of low degree; Bland's rule breaks ties towards the first
+//! unknown). Then every free `J` coordinate is 0 and each pivot `J`
+//! coefficient follows from its row: the basic solution, which uses the
+//! leftmost — lowest-degree — unknowns that can match.
+
+use num_rational::BigRational;
+use num_traits::{One, Signed, Zero};
+
+use super::ansatz::Unknown;
+use super::linear::{Echelon, Row, apply};
+use super::simplex::{self, Lp};
+
+/// All solutions of the ansatz.
+#[derive(Clone, Debug)]
+pub struct Family {
+    /// The unknown coefficients, in column order.
+    pub unknowns: Vec<Unknown>,
+    /// The equations `M` (one row per monomial of a component of C1).
+    pub equations: Vec<Row>,
+    /// `M` reduced.
+    pub echelon: Echelon,
+    /// A basis of the solutions.
+    pub basis: Vec<Row>,
+}
+
+/// The chosen member, or why there is none.
+#[derive(Clone, Debug)]
+pub enum Choice {
+    /// The coefficients of the chosen member (one per unknown).
+    Member(Vec<BigRational>),
+    /// No admissible member: the damping rows, the normalisation and a
+    /// Farkas vector `y` over them, re-checked exactly.
+    Infeasible {
+        /// Why, in a sentence.
+        reason: String,
+        /// `y` (one entry per damping row, then the two normalisations).
+        farkas: Vec<BigRational>,
+    },
+}
+
+impl Family {
+    /// The family of `equations` over `unknowns`.
+    pub fn new(unknowns: Vec<Unknown>, equations: Vec<Row>) -> Family {
+        let echelon = Echelon::reduce(unknowns.len(), equations.clone());
+        let basis = echelon.kernel();
+        Family { unknowns, equations, echelon, basis }
+    }
+
+    /// The dimension of the family.
+    pub fn dimension(&self) -> usize {
+        self.basis.len()
+    }
+
+    /// Whether `c` (one coefficient per unknown) solves every equation: exact.
+    pub fn contains(&self, c: &[BigRational]) -> bool {
+        c.len() == self.unknowns.len() && apply(&self.equations, c).iter().all(Zero::is_zero)
+    }
+
+    /// Whether `c` is admissible: in the family, damping coefficients `≥ 0`,
+    /// both damping blocks nonzero.
+    pub fn admissible(&self, c: &[BigRational]) -> bool {
+        let damping = |block| self.unknowns.iter().zip(c).filter(move |(u, _)| u.block == block).map(|(_, v)| v);
+        let nonzero = |block| damping(block).any(|v| !v.is_zero());
+        self.contains(c)
+            && self.unknowns.iter().zip(c).all(|(u, v)| !u.block.is_damping() || !v.is_negative())
+            && nonzero(super::ansatz::Block::RTilde)
+            && nonzero(super::ansatz::Block::RZero)
+    }
+
+    /// The deterministic choice of the module docs.
+    pub fn choose(&self) -> Choice {
+        let damping: Vec<usize> = (0..self.unknowns.len()).filter(|&k| self.unknowns[k].block.is_damping()).collect();
+        let local = |k: usize| damping.iter().position(|&d| d == k);
+        // Rows with a damping pivot involve damping unknowns only (their
+        // entries left of the pivot are 0, and the damping unknowns are last).
+        let mut e: Vec<Vec<BigRational>> = self
+            .echelon
+            .rows
+            .iter()
+            .filter(|(p, _)| self.unknowns[*p].block.is_damping())
+            .map(|(_, row)| {
+                let mut dense = vec![BigRational::zero(); damping.len()];
+                for (k, v) in row {
+                    dense[local(*k).expect("damping column")] = v.clone();
+                }
+                dense
+            })
+            .collect();
+        let mut b = vec![BigRational::zero(); e.len()];
+        for block in [super::ansatz::Block::RTilde, super::ansatz::Block::RZero] {
+            e.push(damping.iter().map(|&k| indicator(self.unknowns[k].block == block)).collect());
+            b.push(BigRational::one());
+        }
+        let w: Vec<BigRational> = damping
+            .iter()
+            .map(|&k| BigRational::from_integer((1 + self.unknowns[k].monomial.iter().sum::<u32>()).into()))
+            .collect();
+        match simplex::minimize(&e, &b, &w) {
+            Lp::Optimal(z) => {
+                let mut c = vec![BigRational::zero(); self.unknowns.len()];
+                for (&k, v) in damping.iter().zip(z) {
+                    c[k] = v;
+                }
+                for (p, row) in &self.echelon.rows {
+                    if !self.unknowns[*p].block.is_damping() {
+                        let rest = row.iter().filter(|(k, _)| *k != p).map(|(k, a)| a * &c[*k]);
+                        c[*p] = -rest.fold(BigRational::zero(), |s, t| s + t);
+                    }
+                }
+                Choice::Member(c)
+            }
+            Lp::Infeasible(y) if simplex::farkas_holds(&e, &b, &y) => Choice::Infeasible {
+                reason: format!(
+                    "no member of the family has R̃ ⪰ 0 and R_0 ⪰ 0 (nonnegative coefficients of squares) with both nonzero: \
+                     a Farkas certificate over the {} damping equations and the two normalisations, re-checked exactly",
+                    e.len() - 2
+                ),
+                farkas: y,
+            },
+            Lp::Infeasible(_) => Choice::Infeasible {
+                reason: "the linear program found no admissible member, but its Farkas certificate did not re-check (a bug: please report it)".into(),
+                farkas: vec![],
+            },
+            // w ≥ 0 and z ≥ 0: bounded below; kept for completeness.
+            Lp::Unbounded => Choice::Infeasible { reason: "the linear program is unbounded (a bug: please report it)".into(), farkas: vec![] },
+        }
+    }
+}
+
+fn indicator(on: bool) -> BigRational {
+    if on { BigRational::one() } else { BigRational::zero() }
+}

@@ -1,0 +1,139 @@
+//! Exact linear algebra over ℚ for the ansatz: the reduced row echelon form
+//! of a sparse system `M c = 0` and the basis of its solutions.
+
+use std::collections::BTreeMap;
+
+use num_rational::BigRational;
+use num_traits::{One, Zero};
+
+/// A sparse row: column → nonzero coefficient.
+pub type Row = BTreeMap<usize, BigRational>;
+
+/// `M` in reduced row echelon form: each row has a leading 1 in its pivot
+/// column, and no other row has an entry there.
+#[derive(Clone, Debug)]
+pub struct Echelon {
+    /// The number of columns (unknowns).
+    pub cols: usize,
+    /// The nonzero rows, each with its pivot column.
+    pub rows: Vec<(usize, Row)>,
+}
+
+impl Echelon {
+    /// Reduces `rows` (over `cols` unknowns) by Gauss–Jordan elimination,
+    /// the pivot of each column taken from the shortest row that has it, so
+    /// that the leftmost independent columns are the pivots.
+    pub fn reduce(cols: usize, rows: Vec<Row>) -> Echelon {
+        let mut pending: Vec<Row> = rows.into_iter().filter(|r| !r.is_empty()).collect();
+        let mut done: Vec<(usize, Row)> = Vec::new();
+        for col in 0..cols {
+            let Some(at) = pending
+                .iter()
+                .enumerate()
+                .filter(|(_, r)| r.contains_key(&col))
+                .min_by_key(|(_, r)| r.len())
+                .map(|(i, _)| i)
+            else {
+                continue;
+            };
+            let mut pivot = pending.swap_remove(at);
+            let lead = pivot[&col].clone();
+            if !lead.is_one() {
+                for v in pivot.values_mut() {
+                    *v = &*v / &lead;
+                }
+            }
+            for row in pending.iter_mut().chain(done.iter_mut().map(|(_, r)| r)) {
+                if let Some(f) = row.get(&col).cloned() {
+                    eliminate(row, &pivot, &f);
+                }
+            }
+            pending.retain(|r| !r.is_empty());
+            done.push((col, pivot));
+        }
+        done.sort_by_key(|(c, _)| *c);
+        Echelon { cols, rows: done }
+    }
+
+    /// The rank of `M`.
+    pub fn rank(&self) -> usize {
+        self.rows.len()
+    }
+
+    /// The columns without a pivot: the coordinates of the solution space.
+    pub fn free(&self) -> Vec<usize> {
+        let pivots: std::collections::BTreeSet<usize> = self.rows.iter().map(|(c, _)| *c).collect();
+        (0..self.cols).filter(|c| !pivots.contains(c)).collect()
+    }
+
+    /// A basis of `{c : M c = 0}`: for each free column `f`, `c_f = 1`, the
+    /// other free columns 0, and each pivot column set by its row.
+    pub fn kernel(&self) -> Vec<Row> {
+        self.free()
+            .into_iter()
+            .map(|f| {
+                let mut v = Row::new();
+                v.insert(f, BigRational::one());
+                for (p, row) in &self.rows {
+                    if let Some(a) = row.get(&f) {
+                        v.insert(*p, -a.clone());
+                    }
+                }
+                v
+            })
+            .collect()
+    }
+}
+
+/// `row −= f · pivot`, dropping entries that cancel.
+fn eliminate(row: &mut Row, pivot: &Row, f: &BigRational) {
+    for (c, a) in pivot {
+        let next = row.get(c).cloned().unwrap_or_else(BigRational::zero) - f * a;
+        if next.is_zero() {
+            row.remove(c);
+        } else {
+            row.insert(*c, next);
+        }
+    }
+}
+
+/// `M c`, one entry per row of `rows`.
+pub fn apply(rows: &[Row], c: &[BigRational]) -> Vec<BigRational> {
+    rows.iter().map(|r| r.iter().map(|(k, a)| a * &c[*k]).fold(BigRational::zero(), |s, t| s + t)).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q(n: i64) -> BigRational {
+        BigRational::from_integer(n.into())
+    }
+
+    fn row(entries: &[(usize, i64)]) -> Row {
+        entries.iter().map(|&(c, v)| (c, q(v))).collect()
+    }
+
+    #[test]
+    fn the_kernel_solves_the_system_and_has_the_right_dimension() {
+        // x0 + x1 + x2 = 0, 2x0 + 2x1 + 2x2 = 0 (dependent), x1 − x3 = 0.
+        let rows = vec![row(&[(0, 1), (1, 1), (2, 1)]), row(&[(0, 2), (1, 2), (2, 2)]), row(&[(1, 1), (3, -1)])];
+        let e = Echelon::reduce(4, rows.clone());
+        assert_eq!(e.rank(), 2);
+        assert_eq!(e.free(), vec![2, 3]);
+        let kernel = e.kernel();
+        assert_eq!(kernel.len(), 2);
+        for v in &kernel {
+            let dense: Vec<BigRational> = (0..4).map(|k| v.get(&k).cloned().unwrap_or_else(BigRational::zero)).collect();
+            assert!(apply(&rows, &dense).iter().all(Zero::is_zero), "{dense:?}");
+        }
+    }
+
+    #[test]
+    fn a_full_rank_system_has_only_the_zero_solution() {
+        let rows = vec![row(&[(0, 1), (1, 2)]), row(&[(0, 3), (1, 4)])];
+        let e = Echelon::reduce(2, rows);
+        assert_eq!(e.rank(), 2);
+        assert!(e.kernel().is_empty());
+    }
+}

@@ -1,0 +1,263 @@
+//! Synthesis: *finding* `J` and `R` that solve the matching PDE, for any
+//! polynomial driftless system of a spec file whose `[design]` gives only
+//! `H_ell`, `H_zero` and `target` (and the spec its partition).
+//!
+//! 1. [`ansatz`]: `J_ℓ`, `J_0` skew with polynomial entries of degree `≤ D`,
+//!    `R_ℓ = γ·Hs·R̃` and `R_0` diagonal with nonnegative combinations of
+//!    squares of monomials; C1 becomes an exact linear system over ℚ.
+//! 2. [`linear`]: its reduced row echelon form and the basis of its
+//!    solutions — the whole family, with its dimension.
+//! 3. [`family`]: the admissible members (`R̃ ≠ 0`, `R_0 ≠ 0`, damping
+//!    coefficients `≥ 0`), and one chosen deterministically by an exact
+//!    linear program ([`simplex`]); or, when there is none, a Farkas
+//!    certificate re-checked exactly.
+//! 4. [`text`]: the chosen `J`, `R` written into the spec, which the ordinary
+//!    certificate then decides — synthesis proposes, the certificate (and its
+//!    independent cross-check) proves.
+//!
+//! What is searched: the ansatz above, for the `H`, partition and `A(x)` the
+//! spec gives. What is not: other energies, non-diagonal damping, other
+//! partitions; the LaSalle argument (the largest invariant set in `Q = 0`)
+//! is not proven — check it by simulation.
+
+mod ansatz;
+mod family;
+mod linear;
+mod simplex;
+mod text;
+
+use std::path::{Path, PathBuf};
+
+use num_rational::BigRational;
+
+pub use ansatz::{Block, Unknown};
+pub use family::{Choice, Family};
+pub use linear::Row;
+
+use crate::error::Error;
+use crate::pipeline::Controller;
+
+/// The parameter of `R_ℓ = γ·Hs·R̃`: a spec for synthesis declares it `> 0`.
+pub const GAIN: &str = "gamma";
+
+/// The degrees `--degree` accepts.
+pub const DEGREES: std::ops::RangeInclusive<u32> = 1..=6;
+
+/// The fields of `[design]` that synthesis finds (and the input must leave out).
+const FOUND: [&str; 4] = ["J_ell", "R_ell", "J_zero", "R_zero"];
+
+/// What one synthesis found.
+#[derive(Clone, Debug)]
+pub struct Synthesis {
+    /// The spec's name.
+    pub name: String,
+    /// The degree of the ansatz.
+    pub degree: u32,
+    /// The state coordinates (the names of the unknowns' monomials).
+    pub states: Vec<String>,
+    /// All solutions of the ansatz.
+    pub family: Family,
+    /// The chosen member and its certificate, or why there is none.
+    pub outcome: Outcome,
+}
+
+/// The end of a synthesis.
+#[derive(Clone, Debug)]
+pub enum Outcome {
+    /// A member was chosen and written into a complete spec; `controller` is
+    /// the ordinary certificate of that spec (it may not hold).
+    Chosen {
+        /// The member's coefficients.
+        member: Vec<BigRational>,
+        /// The complete spec text.
+        spec: String,
+        /// Its design and certificate.
+        controller: Box<Controller>,
+    },
+    /// No admissible member at this degree.
+    Infeasible {
+        /// Why, with the certificate.
+        reason: String,
+        /// The Farkas vector.
+        farkas: Vec<BigRational>,
+    },
+}
+
+impl Synthesis {
+    /// Whether the chosen member's certificate holds and its law is not
+    /// identically zero: `designer --spec OUT` would certify it.
+    pub fn certified(&self) -> bool {
+        match &self.outcome {
+            Outcome::Chosen { controller, .. } => controller.holds() && !law_is_zero(controller),
+            Outcome::Infeasible { .. } => false,
+        }
+    }
+
+    /// A readable name of unknown `k` (`J_ℓ[x1,x2]·x3²`).
+    pub fn unknown_name(&self, k: usize) -> String {
+        let u = &self.family.unknowns[k];
+        let block = match u.block {
+            Block::JEll => "J_ℓ",
+            Block::JZero => "J_0",
+            Block::RTilde => "R̃",
+            Block::RZero => "R_0",
+        };
+        let monomial: Vec<String> = u
+            .monomial
+            .iter()
+            .enumerate()
+            .filter(|(_, e)| **e > 0)
+            .map(|(v, &e)| if e == 1 { self.states[v].clone() } else { format!("{}^{e}", self.states[v]) })
+            .collect();
+        format!("{block}[{},{}]·{}", u.row + 1, u.col + 1, if monomial.is_empty() { "1".into() } else { monomial.join("·") })
+    }
+}
+
+/// Whether every `u` of the controller's law is 0 (the trivial closed loop).
+pub fn law_is_zero(controller: &Controller) -> bool {
+    !controller.formulas.u.is_empty() && controller.formulas.u.iter().all(|u| u == "0")
+}
+
+/// Reads the spec at `path` (J and R left out), finds the family of degree
+/// `degree`, chooses a member and certifies it. Bad input is an error; an
+/// empty family or a member whose certificate fails is a result.
+pub fn synthesize(path: &Path, degree: u32) -> Result<Synthesis, Error> {
+    if !DEGREES.contains(&degree) {
+        return Err(Error::Synthesis(format!(
+            "--degree {degree} is outside {}..={} (the degree of the polynomial entries of J)",
+            DEGREES.start(),
+            DEGREES.end()
+        )));
+    }
+    let source = std::fs::read_to_string(path).map_err(|e| Error::Read { path: path.to_path_buf(), source: e })?;
+    let (n_ell, n_zero) = input_shape(path, &source)?;
+    let zeros = |n: usize| vec![vec!["0".to_string(); n]; n];
+    let placeholders = [("J_ell", n_ell), ("R_ell", n_ell), ("J_zero", n_zero), ("R_zero", n_zero)]
+        .map(|(key, n)| text::toml_matrix(key, &zeros(n)))
+        .concat();
+    let spec = parse_with(path, &source, &placeholders)?;
+    if !spec.file.parameters.iter().any(|p| p.name.get_ref() == GAIN && p.sign.get_ref().trim() == "> 0") {
+        return Err(Error::Synthesis(format!(
+            "{}: synthesis needs a parameter `{GAIN}` declared \"> 0\" (R_ℓ = γ·Hs·R̃)",
+            path.display()
+        )));
+    }
+    let name = spec.name().to_string();
+    let states: Vec<String> = spec.file.state.get_ref().iter().map(|s| s.get_ref().clone()).collect();
+    let n = states.len();
+    let (unknowns, equations) = crate::engine::try_run(move || -> Result<_, Error> {
+        let (plant, design) = spec.build()?;
+        let unknowns = ansatz::unknowns(n, n_ell, n_zero, degree);
+        let equations = ansatz::equations(&plant, &design, &unknowns);
+        Ok((unknowns, equations))
+    })??;
+    let family = Family::new(unknowns, equations);
+    let outcome = match family.choose() {
+        Choice::Infeasible { reason, farkas } => Outcome::Infeasible { reason, farkas },
+        Choice::Member(member) => {
+            let spec_text = complete(&source, &family, &member, &states, n_ell, n_zero, degree)
+                .ok_or_else(|| Error::Synthesis(format!("{}: no [design] table header", path.display())))?;
+            let spec = crate::spec::parse(path, spec_text.clone())?;
+            let controller = crate::pipeline::from_spec(spec)?;
+            Outcome::Chosen { member, spec: spec_text, controller: Box::new(controller) }
+        }
+    };
+    Ok(Synthesis { name, degree, states, family, outcome })
+}
+
+/// The sizes of `x_ℓ` and `x_0`, after checking that `[design]` leaves `J`
+/// and `R` out (a TOML error is reported as the spec parser reports it).
+fn input_shape(path: &Path, source: &str) -> Result<(usize, usize), Error> {
+    let table: toml::Table = match toml::from_str(source) {
+        Ok(t) => t,
+        Err(_) => return Err(crate::spec::parse(path, source.to_string()).err().map_or_else(
+            || Error::Synthesis(format!("{}: not a TOML file", path.display())),
+            Error::from,
+        )),
+    };
+    let design = table.get("design").and_then(toml::Value::as_table);
+    if let Some(key) = design.and_then(|d| FOUND.iter().find(|k| d.contains_key(**k))) {
+        return Err(Error::Synthesis(format!(
+            "{}: [design] gives {key}: synthesize finds J and R itself; leave them out (or certify the given ones with `designer --spec`)",
+            path.display()
+        )));
+    }
+    let count = |key: &str| {
+        table.get("partition").and_then(|p| p.get(key)).and_then(toml::Value::as_array).map_or(0, Vec::len)
+    };
+    Ok((count("ell"), count("zero")))
+}
+
+/// The spec `source` with `lines` in its `[design]` table, parsed and
+/// checked; an error's line is that of `source`.
+fn parse_with(path: &Path, source: &str, lines: &str) -> Result<crate::spec::Spec, Error> {
+    let Some((text, at)) = text::into_design(source, lines) else {
+        return Err(crate::spec::parse(path, source.to_string()).err().map_or_else(
+            || Error::Synthesis(format!("{}: synthesis needs a [design] table (with H_ell, H_zero)", path.display())),
+            Error::from,
+        ));
+    };
+    let added = lines.matches('\n').count();
+    crate::spec::parse(path, text).map_err(|mut e| {
+        if let Some((line, column)) = e.at
+            && line >= at + added
+        {
+            e.at = Some((line - added, column));
+        }
+        Error::from(e)
+    })
+}
+
+/// The complete spec: `source` with the member's `J`, `R` in `[design]`.
+fn complete(
+    source: &str,
+    family: &Family,
+    c: &[BigRational],
+    states: &[String],
+    n_ell: usize,
+    n_zero: usize,
+    degree: u32,
+) -> Option<String> {
+    let m = |block, size| text::matrix(&family.unknowns, c, block, size, states);
+    let lines = [
+        format!(
+            "# Found by `designer synthesize --degree {degree}`: the ansatz has {} unknowns, C1 gives {} equations of rank {},\n\
+             # so the family of solutions has dimension {}. The member below minimises Σ(1 + deg m)·r_m over the\n\
+             # damping coefficients (R̃ and R_0 each normalised to coefficients summing to 1), with every free J\n\
+             # coordinate 0. The certificate of `designer --spec` decides it.\n",
+            family.unknowns.len(),
+            family.equations.len(),
+            family.echelon.rank(),
+            family.dimension()
+        ),
+        text::toml_matrix("J_ell", &m(Block::JEll, n_ell)),
+        text::toml_matrix("R_ell", &text::with_gain(m(Block::RTilde, n_ell), GAIN)),
+        text::toml_matrix("J_zero", &m(Block::JZero, n_zero)),
+        text::toml_matrix("R_zero", &m(Block::RZero, n_zero)),
+    ]
+    .concat();
+    text::into_design(source, &lines).map(|(text, _)| text)
+}
+
+/// The coordinates in `family` of the `J`, `R` of the complete spec at
+/// `path` (the same system), or `None` when they are outside the ansatz
+/// (a `J` entry of higher degree, an `R_ℓ` that is not `γ·Hs` times a
+/// diagonal of squares, …). With [`Family::contains`] this decides whether a
+/// known design is a member.
+pub fn coordinates_of(family: &Family, path: &Path) -> Result<Option<Vec<BigRational>>, Error> {
+    let spec = crate::spec::load(path)?;
+    let unknowns = family.unknowns.clone();
+    Ok(crate::engine::try_run(move || -> Result<_, Error> {
+        let (plant, design) = spec.build()?;
+        Ok(ansatz::coordinates(&plant, &design, &unknowns))
+    })??)
+}
+
+/// Where `designer synthesize` writes: the complete spec and, optionally, the family.
+#[derive(Clone, Debug)]
+pub struct Outputs {
+    /// `--out`.
+    pub spec: PathBuf,
+    /// `--family`.
+    pub family: Option<PathBuf>,
+}
