@@ -25,6 +25,7 @@ fn checked_in_spec_controllers_are_identical_to_a_fresh_design() {
         ("brockett.toml", "brockett"),
         ("brockett-remark.toml", "brockett_remark"),
         ("scaled-integrator.toml", "scaled_integrator"),
+        ("synth/found/swapped-3.toml", "swapped3"),
     ] {
         let emission = designer::Config::from_spec(specs.join(spec)).out_dir(scratch.path()).emit().expect("emit");
         assert!(emission.controller.holds(), "{spec}");

@@ -400,3 +400,74 @@ fn the_numeric_subcommands_are_designer_sims() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(stdout(&o).contains("Usage: designer experiments --out <DIR>"), "{}", stdout(&o));
 }
+
+/// `designer synthesize`: exit 0 and the complete spec (which `designer
+/// --spec` then certifies) when the chosen member certifies; exit 1 and no
+/// spec when the family has no admissible member (the family JSON is
+/// written); exit 2, one line and nothing written for bad input.
+#[test]
+fn synthesize_writes_a_spec_only_when_it_certifies() {
+    let dir = tempfile::tempdir().unwrap();
+    let synth = Path::new(env!("CARGO_MANIFEST_DIR")).join("specs").join("synth").join("chained-4.toml");
+    let synth = synth.to_str().unwrap();
+    let out = dir.path().join("c4.toml");
+    let family = dir.path().join("c4.json");
+    let o = designer(&[
+        "synthesize",
+        "--spec",
+        synth,
+        "--out",
+        out.to_str().unwrap(),
+        "--family",
+        family.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stdout(&o).contains("a family of dimension 11"), "{}", stdout(&o));
+    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&family).unwrap()).unwrap();
+    assert_eq!(json["dimension"], 11);
+    assert_eq!(json["basis"].as_array().map(Vec::len), Some(11));
+    assert_eq!(json["outcome"]["chosen"]["certified"], true);
+    let code = dir.path().join("code");
+    std::fs::create_dir(&code).unwrap();
+    let certified = designer(&["--spec", out.to_str().unwrap(), "--out-dir", code.to_str().unwrap()]);
+    assert_eq!(certified.status.code(), Some(0), "designer --spec OUT certifies: {}", stderr(&certified));
+
+    // Degree 1: no admissible member, exit 1, the family but no spec.
+    let (out1, family1) = (dir.path().join("d1.toml"), dir.path().join("d1.json"));
+    let o = designer(&[
+        "synthesize",
+        "--spec",
+        synth,
+        "--out",
+        out1.to_str().unwrap(),
+        "--degree",
+        "1",
+        "--family",
+        family1.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("no admissible J, R at degree 1") && stderr(&o).contains("--degree 2"), "{}", stderr(&o));
+    assert!(!out1.exists() && family1.exists());
+
+    // Bad input: exit 2, one line, nothing written.
+    let given = Path::new(env!("CARGO_MANIFEST_DIR")).join("specs").join("chained-4.toml");
+    for (args, needle) in [
+        (vec!["--spec", given.to_str().unwrap()], "J_ell"),
+        (vec!["--spec", synth, "--degree", "0"], "--degree 0"),
+        (vec!["--spec", synth, "--degree", "7"], "--degree 7"),
+        (vec!["--spec", "/nonexistent/spec.toml"], "cannot read"),
+    ] {
+        let bad = dir.path().join("bad.toml");
+        let mut all = vec!["synthesize", "--out", bad.to_str().unwrap()];
+        all.extend(args);
+        let o = designer(&all);
+        assert_eq!(o.status.code(), Some(2), "{all:?}: {}", stderr(&o));
+        assert_eq!(stderr(&o).lines().count(), 1, "{}", stderr(&o));
+        assert!(stderr(&o).contains(needle), "{needle}: {}", stderr(&o));
+        assert!(!bad.exists(), "nothing written");
+    }
+    // --out onto the input spec is refused before any work.
+    let o = designer(&["synthesize", "--spec", synth, "--out", synth]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("same file"), "{}", stderr(&o));
+}

@@ -29,6 +29,8 @@ pub mod brockett;
 pub mod brockett_remark;
 #[rustfmt::skip]
 pub mod scaled_integrator;
+#[rustfmt::skip]
+pub mod swapped3;
 /// The orders compiled into this crate, ascending.
 #[rustfmt::skip]
 pub const ORDERS: &[usize] = &[3, 4, 5, 6, 7, 8];

@@ -70,6 +70,7 @@ fn generated_functions_return_for_nan_infinite_subnormal_and_huge_inputs() {
     check_module!("brockett", generated::brockett);
     check_module!("brockett_remark", generated::brockett_remark);
     check_module!("scaled_integrator", generated::scaled_integrator);
+    check_module!("swapped3", generated::swapped3);
     assert_eq!(checked, generated::ORDERS.len());
 }
 

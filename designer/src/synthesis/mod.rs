@@ -155,7 +155,8 @@ pub fn synthesize(path: &Path, degree: u32) -> Result<Synthesis, Error> {
     let outcome = match family.choose() {
         Choice::Infeasible { reason, farkas } => Outcome::Infeasible { reason, farkas },
         Choice::Member(member) => {
-            let spec_text = complete(&source, &family, &member, &states, n_ell, n_zero, degree)
+            let input = path.file_name().map_or_else(String::new, |f| f.to_string_lossy().into_owned());
+            let spec_text = complete(&input, &source, &family, &member, &states, n_ell, n_zero, degree)
                 .ok_or_else(|| Error::Synthesis(format!("{}: no [design] table header", path.display())))?;
             let spec = crate::spec::parse(path, spec_text.clone())?;
             let controller = crate::pipeline::from_spec(spec)?;
@@ -210,6 +211,7 @@ fn parse_with(path: &Path, source: &str, lines: &str) -> Result<crate::spec::Spe
 
 /// The complete spec: `source` with the member's `J`, `R` in `[design]`.
 fn complete(
+    input: &str,
     source: &str,
     family: &Family,
     c: &[BigRational],
@@ -221,14 +223,15 @@ fn complete(
     let m = |block, size| text::matrix(&family.unknowns, c, block, size, states);
     let lines = [
         format!(
-            "# Found by `designer synthesize --degree {degree}`: the ansatz has {} unknowns, C1 gives {} equations of rank {},\n\
+            "# J and R found by `designer synthesize --degree {degree}` (from {input}): the ansatz has {} unknowns, C1 gives {} equations of rank {},\n\
              # so the family of solutions has dimension {}. The member below minimises Σ(1 + deg m)·r_m over the\n\
              # damping coefficients (R̃ and R_0 each normalised to coefficients summing to 1), with every free J\n\
              # coordinate 0. The certificate of `designer --spec` decides it.\n",
             family.unknowns.len(),
             family.equations.len(),
             family.echelon.rank(),
-            family.dimension()
+            family.dimension(),
+            input = input,
         ),
         text::toml_matrix("J_ell", &m(Block::JEll, n_ell)),
         text::toml_matrix("R_ell", &text::with_gain(m(Block::RTilde, n_ell), GAIN)),

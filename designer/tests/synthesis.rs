@@ -1,0 +1,128 @@
+//! `designer synthesize` through the library: the family contains the
+//! paper's designs (exact membership), the chosen member certifies (with the
+//! independent cross-check), an empty family comes with a Farkas certificate
+//! that re-checks, the checked-in outputs are what synthesis writes today,
+//! and bad input is a one-line error.
+
+use std::path::{Path, PathBuf};
+
+use designer::internal::synthesis::{self, Family, Outcome, synthesize};
+use designer::{Error, Verdict};
+
+fn specs() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("specs")
+}
+
+fn member(family: &Family, design: &Path) -> Vec<num_rational::BigRational> {
+    synthesis::coordinates_of(family, design).expect("load").expect("inside the ansatz")
+}
+
+#[test]
+fn the_family_contains_the_papers_designs_and_the_choice_certifies() {
+    for (input, known) in [
+        ("chained-3.toml", "chained-3.toml"),
+        ("chained-4.toml", "chained-4.toml"),
+        ("chained-5.toml", "chained-5.toml"),
+        ("chained-6.toml", "chained-6.toml"),
+        ("brockett.toml", "brockett.toml"),
+    ] {
+        let s = synthesize(&specs().join("synth").join(input), 2).expect("synthesize");
+        assert!(s.certified(), "{input}: the chosen member certifies");
+        let Outcome::Chosen { member: chosen, controller, .. } = &s.outcome else { panic!("{input}: chosen") };
+        assert!(s.family.admissible(chosen), "{input}: the choice is admissible");
+        let cross = controller.checks.iter().find(|c| c.id == "crosscheck.independent").expect("cross-check");
+        assert_eq!(cross.verdict, Verdict::Holds, "{input}: {}", cross.detail);
+        // Proposition 2/4 (and the hand design of the Brockett integrator) is a member.
+        let paper = member(&s.family, &specs().join(known));
+        assert!(s.family.contains(&paper), "{input}: {known}'s J, R solve the system");
+        assert!(s.family.admissible(&paper), "{input}: {known}'s J, R are admissible");
+        // A perturbed design is not.
+        let mut wrong = paper.clone();
+        let k = wrong.iter().position(|v| *v != num_rational::BigRational::from_integer(0.into())).unwrap();
+        wrong[k] = &wrong[k] * num_rational::BigRational::from_integer(2.into());
+        assert!(!s.family.contains(&wrong), "{input}: a perturbed design is refused");
+    }
+}
+
+#[test]
+fn the_chosen_member_of_the_chained_form_is_the_papers() {
+    // Orders 3..6: the deterministic choice is exactly Proposition 2/4.
+    for n in 3..=6 {
+        let s = synthesize(&specs().join("synth").join(format!("chained-{n}.toml")), 2).unwrap();
+        let Outcome::Chosen { member: chosen, .. } = &s.outcome else { panic!("chosen") };
+        assert_eq!(chosen, &member(&s.family, &specs().join(format!("chained-{n}.toml"))), "order {n}");
+    }
+}
+
+#[test]
+fn no_admissible_member_comes_with_a_farkas_certificate() {
+    let s = synthesize(&specs().join("synth").join("chained-4.toml"), 1).expect("synthesize");
+    assert!(!s.certified());
+    let Outcome::Infeasible { reason, farkas } = &s.outcome else { panic!("degree 1 has no admissible member") };
+    assert!(!farkas.is_empty() && reason.contains("Farkas"), "{reason}");
+    // The family itself is not empty (free J directions), only inadmissible.
+    assert!(s.family.dimension() > 0);
+    assert!(s.family.basis.iter().all(|v| {
+        let dense: Vec<_> = (0..s.family.unknowns.len())
+            .map(|k| v.get(&k).cloned().unwrap_or_else(|| num_rational::BigRational::from_integer(0.into())))
+            .collect();
+        !s.family.admissible(&dense)
+    }));
+}
+
+#[test]
+fn the_checked_in_outputs_are_what_synthesis_writes() {
+    let found = specs().join("synth").join("found");
+    for input in ["chained-3.toml", "chained-4.toml", "chained-5.toml", "chained-6.toml", "brockett.toml", "swapped-3.toml"] {
+        let s = synthesize(&specs().join("synth").join(input), 2).unwrap();
+        let Outcome::Chosen { spec, .. } = &s.outcome else { panic!("{input}") };
+        let checked_in = std::fs::read_to_string(found.join(input)).unwrap();
+        assert!(
+            *spec == checked_in,
+            "designer/specs/synth/found/{input} drifted: run `cargo run -p designer -- synthesize --spec designer/specs/synth/{input} --out designer/specs/synth/found/{input}`"
+        );
+    }
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn bad_input_is_one_line_naming_the_problem() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = std::fs::read_to_string(specs().join("synth").join("chained-4.toml")).unwrap();
+    let one_line = |e: Error, needle: &str| {
+        let text = e.to_string();
+        assert_eq!(text.lines().count(), 1, "{text}");
+        assert!(text.contains(needle), "{needle}: {text}");
+    };
+    // J and R given.
+    one_line(synthesize(&specs().join("chained-4.toml"), 2).unwrap_err(), "J_ell");
+    // Degrees outside 1..=6.
+    for d in [0, 7] {
+        one_line(synthesize(&specs().join("synth").join("chained-4.toml"), d).unwrap_err(), &format!("--degree {d}"));
+    }
+    // No gain parameter.
+    let no_gain = input.replace("name = \"gamma\"", "name = \"kappa\"");
+    one_line(synthesize(&write(dir.path(), "a.toml", &no_gain), 2).unwrap_err(), "gamma");
+    // A partition that is not a permutation: the spec's own error, at its line in the input.
+    let bad_partition = input.replace("zero = [\"x3\"]", "zero = [\"x4\"]");
+    let e = synthesize(&write(dir.path(), "b.toml", &bad_partition), 2).unwrap_err();
+    let line = bad_partition.lines().position(|l| l.starts_with("ell")).unwrap() + 1;
+    assert!(matches!(&e, Error::Spec(s) if s.at.map(|a| a.0) == Some(line)), "{e}");
+    // A non-polynomial energy, reported at its line in the input (not in the text synthesis parses).
+    let bad_h = input.replace("H_zero = \"x3^2/2\"", "H_zero = \"x3^2/x1\"");
+    let e = synthesize(&write(dir.path(), "c.toml", &bad_h), 2).unwrap_err();
+    let line = bad_h.lines().position(|l| l.starts_with("H_zero")).unwrap() + 1;
+    assert!(matches!(&e, Error::Spec(s) if s.at.map(|a| a.0) == Some(line)), "{e}");
+    // An error after [design] (where synthesis adds its lines) is still at its line in the input.
+    let bad_claim = format!("{input}\n[claims]\ndissipation = \"x9\"\n");
+    let e = synthesize(&write(dir.path(), "e.toml", &bad_claim), 2).unwrap_err();
+    let line = bad_claim.lines().position(|l| l.starts_with("dissipation")).unwrap() + 1;
+    assert!(matches!(&e, Error::Spec(s) if s.at.map(|a| a.0) == Some(line)), "{e}");
+    // Not TOML.
+    one_line(synthesize(&write(dir.path(), "d.toml", "name = \n"), 2).unwrap_err(), "d.toml");
+}
