@@ -32,7 +32,7 @@ use num_rational::BigRational;
 
 pub use ansatz::{Block, Unknown};
 pub use family::{Choice, Family};
-pub use linear::Row;
+pub use linear::{Echelon, Row};
 
 use crate::error::Error;
 use crate::pipeline::Controller;
