@@ -66,3 +66,26 @@ fn the_synthesized_controller_is_the_law_of_the_found_matrices() {
     }
     assert!(worst < 1e-12);
 }
+
+/// The f64 evaluation of a certified program (what `designer synthesize
+/// --compare` simulates) computes exactly what the emitted Rust computes:
+/// the same operations in the same order, so the same bits.
+#[test]
+fn the_programs_f64_evaluation_is_the_emitted_code_bit_for_bit() {
+    let path = acceptance::workspace().join("designer/specs/synth/found/swapped-3.toml");
+    let controller = designer::Config::from_spec(&path).design().expect("design");
+    let program = controller.program.as_ref().expect("certified");
+    let mut rng = rand::rngs::StdRng::seed_from_u64(5);
+    for _ in 0..500 {
+        let x: [f64; 3] = std::array::from_fn(|_| rng.random_range(-3.0..3.0));
+        let (gamma, beta) = (rng.random_range(0.1..10.0), rng.random_range(0.0..2.0));
+        let p = generated::swapped3::Params { gamma, beta };
+        let params = [("gamma", gamma), ("beta", beta)];
+        let u = program.evaluate("control", &x, &params).expect("control");
+        assert_eq!(u.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), generated::swapped3::control(&x, &p).map(f64::to_bits));
+        let xdot = program.evaluate("closed_loop", &x, &params).expect("closed_loop");
+        assert_eq!(xdot.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), generated::swapped3::closed_loop(&x, &p).map(f64::to_bits));
+        let v = program.evaluate("lyapunov", &x, &params).expect("lyapunov");
+        assert_eq!(v[0].to_bits(), generated::swapped3::lyapunov(&x, &p).to_bits());
+    }
+}

@@ -466,6 +466,31 @@ fn synthesize_writes_a_spec_only_when_it_certifies() {
         assert!(stderr(&o).contains(needle), "{needle}: {}", stderr(&o));
         assert!(!bad.exists(), "nothing written");
     }
+    // --compare: a CSV row per distinct certified member, the figure; bad settings are exit 2.
+    let cmp = dir.path().join("cmp");
+    std::fs::create_dir(&cmp).unwrap();
+    let o = designer(&[
+        "synthesize", "--spec", synth, "--out", out.to_str().unwrap(), "--compare", "3", "--compare-out",
+        cmp.to_str().unwrap(), "--samples", "4", "--t-end", "20",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let csv = std::fs::read_to_string(cmp.join("compare.csv")).unwrap();
+    assert_eq!(csv.lines().next(), Some("member,runs,reached,fraction,median_time,peak_u"));
+    assert_eq!(csv.lines().count(), 4, "{csv}");
+    assert!(csv.lines().nth(1).unwrap().starts_with("chosen,4,"), "{csv}");
+    assert!(cmp.join("compare.svg").exists() && cmp.join("compare.png").exists());
+    for (flag, value, needle) in [("--x0-box", "1,0", "--x0-box"), ("--compare", "0", "--compare 0"), ("--gamma", "-1", "--gamma")] {
+        let bad = dir.path().join("bad.toml");
+        let mut args = vec!["synthesize", "--spec", synth, "--out", bad.to_str().unwrap(), "--compare-out", cmp.to_str().unwrap()];
+        if flag != "--compare" {
+            args.extend(["--compare", "2"]);
+        }
+        args.extend([flag, value]);
+        let o = designer(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains(needle), "{needle}: {}", stderr(&o));
+        assert!(!bad.exists());
+    }
     // --out onto the input spec is refused before any work.
     let o = designer(&["synthesize", "--spec", synth, "--out", synth]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));

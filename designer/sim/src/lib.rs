@@ -44,6 +44,7 @@
 #![warn(missing_docs)]
 
 pub mod cli;
+pub mod compare;
 mod error;
 pub mod experiments;
 pub mod fuzzing;

@@ -30,6 +30,63 @@ pub struct SynthesizeArgs {
     /// Also write the whole family (basis, dimension, which members are admissible) as JSON.
     #[arg(long, value_name = "FILE.json")]
     family: Option<PathBuf>,
+    /// Simulate K certified members of the family (1..=20) and compare them (needs --compare-out).
+    #[arg(long, value_name = "K")]
+    compare: Option<usize>,
+    /// Where the comparison goes: compare.csv, compare.svg, compare.png.
+    #[arg(long, value_name = "DIR", requires = "compare")]
+    compare_out: Option<PathBuf>,
+    /// The box of initial states of the comparison, every coordinate in [LO, HI].
+    #[arg(long, value_name = "LO,HI", default_value = "-1,1", allow_hyphen_values = true)]
+    x0_box: String,
+    /// The number of seeded initial states of the comparison (1..=1000).
+    #[arg(long, value_name = "M", default_value_t = 20)]
+    samples: usize,
+    /// γ > 0 of the comparison's runs.
+    #[arg(long, value_name = "G", allow_negative_numbers = true, default_value_t = 1.0)]
+    gamma: f64,
+    /// β ≥ 0 of the comparison's runs.
+    #[arg(long, value_name = "B", allow_negative_numbers = true, default_value_t = 0.5)]
+    beta: f64,
+    /// The horizon of the comparison's runs (0 < T ≤ 10000).
+    #[arg(long, value_name = "T", allow_negative_numbers = true, default_value_t = 50.0)]
+    t_end: f64,
+}
+
+/// The comparison's settings, checked before any work.
+struct Comparison {
+    k: usize,
+    dir: PathBuf,
+    lo: f64,
+    hi: f64,
+}
+
+fn comparison(args: &SynthesizeArgs) -> Result<Option<Comparison>, Error> {
+    let Some(k) = args.compare else { return Ok(None) };
+    let bad = |what: String| Err(Error::Synthesis(what));
+    let Some(dir) = args.compare_out.clone() else { return bad("--compare needs --compare-out DIR".into()) };
+    if !(1..=20).contains(&k) {
+        return bad(format!("--compare {k} is outside 1..=20"));
+    }
+    if !(1..=1000).contains(&args.samples) {
+        return bad(format!("--samples {} is outside 1..=1000", args.samples));
+    }
+    let parsed: Vec<Option<f64>> = args.x0_box.split(',').map(|v| v.trim().parse::<f64>().ok()).collect();
+    let (lo, hi) = match parsed[..] {
+        [Some(lo), Some(hi)] if lo.is_finite() && hi.is_finite() && lo < hi => (lo, hi),
+        _ => return bad(format!("--x0-box {}: expected LO,HI with finite LO < HI", args.x0_box)),
+    };
+    if !(args.gamma.is_finite() && args.gamma > 0.0) {
+        return bad(format!("--gamma {} must be a finite number > 0", args.gamma));
+    }
+    if !(args.beta.is_finite() && args.beta >= 0.0) {
+        return bad(format!("--beta {} must be a finite number >= 0", args.beta));
+    }
+    if !(args.t_end.is_finite() && args.t_end > 0.0 && args.t_end <= 1e4) {
+        return bad(format!("--t-end {} must be in (0, 10000]", args.t_end));
+    }
+    output::writable_dir("--compare-out", &dir)?;
+    Ok(Some(Comparison { k, dir, lo, hi }))
 }
 
 /// Runs the synthesis: exit 0 when the complete spec certifies, 1 when there
@@ -47,6 +104,7 @@ pub(super) fn run(args: SynthesizeArgs, out: &mut dyn std::io::Write) -> Result<
         targets.push(("--family", "the family", f));
     }
     output::distinct(&targets)?;
+    let comparison = comparison(&args)?;
     let s = synthesis::synthesize(&args.spec, args.degree)?;
     say!("{}", summary(&s));
     let mut batch = Batch::new();
@@ -75,6 +133,9 @@ pub(super) fn run(args: SynthesizeArgs, out: &mut dyn std::io::Write) -> Result<
             }
         }
     };
+    if let (Some(c), true) = (&comparison, s.certified()) {
+        compare(&s, &args, c, &mut batch, out)?;
+    }
     for path in batch.commit()? {
         say!("wrote {}\n", path.display());
     }
@@ -158,4 +219,51 @@ fn family_json(s: &Synthesis) -> Value {
         "basis": basis,
         "outcome": outcome,
     })
+}
+
+/// Simulates up to `c.k` certified members and adds the table and figure to `batch`.
+fn compare(
+    s: &Synthesis,
+    args: &SynthesizeArgs,
+    c: &Comparison,
+    batch: &mut Batch<'_>,
+    out: &mut dyn std::io::Write,
+) -> Result<(), Error> {
+    use designer_sim::compare as cmp;
+    let (members, (same, refused)) = synthesis::compare::members(s, &args.spec, c.k)?;
+    let loops: Vec<cmp::Loop> =
+        members.iter().filter_map(|m| synthesis::compare::closed_loop(m, args.gamma, args.beta)).collect();
+    let x0s = cmp::initial_states(s.states.len(), c.lo, c.hi, args.samples, 1);
+    let settings = cmp::Settings { t_end: args.t_end, dt: (args.t_end / 2000.0).max(1e-3), band: 0.05 };
+    let rows = cmp::compare(&loops, &x0s, &settings);
+    let _ = writeln!(
+        out,
+        "\ncomparison: {} members, {} initial states in [{}, {}]^{}, γ = {}, β = {}, t ≤ {}, band √(2V) ≤ {}",
+        rows.len(),
+        args.samples,
+        c.lo,
+        c.hi,
+        s.states.len(),
+        args.gamma,
+        args.beta,
+        args.t_end,
+        settings.band
+    );
+    let width = rows.iter().map(|r| r.name.chars().count()).max().unwrap_or(0);
+    for r in &rows {
+        let median = r.median_time.map_or_else(|| "—".to_string(), |t| format!("{t:.3}"));
+        let _ = writeln!(out, "  {:<width$}  reached {:>4}/{:<4} median time {median:>9}  peak |u| {:.3}", r.name, r.reached, r.runs, r.peak_u);
+    }
+    if same + refused > 0 {
+        let _ = writeln!(
+            out,
+            "  skipped: {same} candidate(s) with the law of a member above (a J with J∇H = 0 changes nothing), {refused} whose certificate does not hold"
+        );
+    }
+    let figure = cmp::figure(&rows, &settings, &format!("{}: members of the synthesized family", s.name))
+        .map_err(|e| Error::Synthesis(format!("the comparison figure: {e}")))?;
+    batch.add("--compare-out", c.dir.join("compare.csv"), cmp::csv(&rows));
+    batch.add("--compare-out", c.dir.join("compare.svg"), figure.svg);
+    batch.add("--compare-out", c.dir.join("compare.png"), figure.png);
+    Ok(())
 }

@@ -248,3 +248,50 @@ impl Program {
         }
     }
 }
+
+impl Program {
+    /// Evaluates function `name` in `f64` at the state `x` with the parameters
+    /// `params` (by identifier), the way the emitted code computes it: named
+    /// intermediates from their definitions, `Input` variables from the
+    /// outputs of [`Function::inputs_from`]. `None` when there is no such
+    /// function or a variable is missing. For simulating laws that are not
+    /// compiled in (`designer synthesize --compare`).
+    pub fn evaluate(&self, name: &str, x: &[f64], params: &[(&str, f64)]) -> Option<Vec<f64>> {
+        let f = self.function(name)?;
+        let inputs = match f.inputs_from {
+            Some(from) => self.evaluate(from, x, params)?,
+            None => Vec::new(),
+        };
+        let mut memo: Vec<Option<f64>> = vec![None; self.graph.len()];
+        f.outputs.iter().map(|&o| self.value(o, x, params, &inputs, &mut memo)).collect()
+    }
+
+    fn value(&self, id: Id, x: &[f64], params: &[(&str, f64)], inputs: &[f64], memo: &mut Vec<Option<f64>>) -> Option<f64> {
+        if let Some(v) = memo[id] {
+            return Some(v);
+        }
+        let get = |a: Id, memo: &mut Vec<Option<f64>>| self.value(a, x, params, inputs, memo);
+        let v = match self.graph.node(id) {
+            Node::Var(k) => {
+                let var = &self.vars[k];
+                match var.kind {
+                    VarKind::State(i) => *x.get(i)?,
+                    VarKind::Param => params.iter().find(|(n, _)| *n == var.ident)?.1,
+                    VarKind::Named => get(self.definition(k)?.root, memo)?,
+                    VarKind::Input => {
+                        let j: usize = var.ident.strip_prefix('u')?.parse().ok()?;
+                        *inputs.get(j.checked_sub(1)?)?
+                    }
+                }
+            }
+            Node::Const(c) => super::expr::to_f64(self.graph.value(c)),
+            Node::Add(a, b) => get(a, memo)? + get(b, memo)?,
+            Node::Sub(a, b) => get(a, memo)? - get(b, memo)?,
+            Node::Mul(a, b) => get(a, memo)? * get(b, memo)?,
+            Node::Div(a, b) => get(a, memo)? / get(b, memo)?,
+            Node::Neg(a) => -get(a, memo)?,
+        };
+        memo[id] = Some(v);
+        Some(v)
+    }
+}

@@ -80,13 +80,14 @@ impl Family {
             && nonzero(super::ansatz::Block::RZero)
     }
 
-    /// The deterministic choice of the module docs.
-    pub fn choose(&self) -> Choice {
+    /// The damping unknowns (their columns) and the echelon rows whose pivot
+    /// is one of them, dense over those columns: they constrain the damping
+    /// alone (their entries left of the pivot are 0, and the damping unknowns
+    /// are the last columns).
+    fn damping_system(&self) -> (Vec<usize>, Vec<Vec<BigRational>>) {
         let damping: Vec<usize> = (0..self.unknowns.len()).filter(|&k| self.unknowns[k].block.is_damping()).collect();
         let local = |k: usize| damping.iter().position(|&d| d == k);
-        // Rows with a damping pivot involve damping unknowns only (their
-        // entries left of the pivot are 0, and the damping unknowns are last).
-        let mut e: Vec<Vec<BigRational>> = self
+        let e = self
             .echelon
             .rows
             .iter()
@@ -99,6 +100,50 @@ impl Family {
                 dense
             })
             .collect();
+        (damping, e)
+    }
+
+    /// The member with damping `z` (over the damping unknowns, which must
+    /// satisfy their rows): every free `J` coordinate 0, each pivot `J`
+    /// coefficient from its row.
+    fn with_damping(&self, damping: &[usize], z: &[BigRational]) -> Vec<BigRational> {
+        let mut c = vec![BigRational::zero(); self.unknowns.len()];
+        for (&k, v) in damping.iter().zip(z) {
+            c[k] = v.clone();
+        }
+        for (p, row) in &self.echelon.rows {
+            if !self.unknowns[*p].block.is_damping() {
+                let rest = row.iter().filter(|(k, _)| *k != p).map(|(k, a)| a * &c[*k]);
+                c[*p] = -rest.fold(BigRational::zero(), |s, t| s + t);
+            }
+        }
+        c
+    }
+
+    /// The "pure" admissible members: one square in `R̃` and one in `R_0`,
+    /// each with coefficient 1, whenever the damping rows allow it; ordered
+    /// by total degree, then column. The alternatives `--compare` simulates.
+    pub fn pure_members(&self) -> Vec<Vec<BigRational>> {
+        let (damping, e) = self.damping_system();
+        let of = |block| damping.iter().enumerate().filter(move |(_, k)| self.unknowns[**k].block == block).map(|(i, _)| i);
+        let degree = |i: usize| self.unknowns[damping[i]].monomial.iter().sum::<u32>();
+        let mut pairs: Vec<(usize, usize)> = of(super::ansatz::Block::RTilde)
+            .flat_map(|i| of(super::ansatz::Block::RZero).map(move |j| (i, j)))
+            .filter(|&(i, j)| e.iter().all(|row| (&row[i] + &row[j]).is_zero()))
+            .collect();
+        pairs.sort_by_key(|&(i, j)| (degree(i) + degree(j), i, j));
+        pairs
+            .into_iter()
+            .map(|(i, j)| {
+                let z: Vec<BigRational> = (0..damping.len()).map(|k| indicator(k == i || k == j)).collect();
+                self.with_damping(&damping, &z)
+            })
+            .collect()
+    }
+
+    /// The deterministic choice of the module docs.
+    pub fn choose(&self) -> Choice {
+        let (damping, mut e) = self.damping_system();
         let mut b = vec![BigRational::zero(); e.len()];
         for block in [super::ansatz::Block::RTilde, super::ansatz::Block::RZero] {
             e.push(damping.iter().map(|&k| indicator(self.unknowns[k].block == block)).collect());
@@ -109,19 +154,7 @@ impl Family {
             .map(|&k| BigRational::from_integer((1 + self.unknowns[k].monomial.iter().sum::<u32>()).into()))
             .collect();
         match simplex::minimize(&e, &b, &w) {
-            Lp::Optimal(z) => {
-                let mut c = vec![BigRational::zero(); self.unknowns.len()];
-                for (&k, v) in damping.iter().zip(z) {
-                    c[k] = v;
-                }
-                for (p, row) in &self.echelon.rows {
-                    if !self.unknowns[*p].block.is_damping() {
-                        let rest = row.iter().filter(|(k, _)| *k != p).map(|(k, a)| a * &c[*k]);
-                        c[*p] = -rest.fold(BigRational::zero(), |s, t| s + t);
-                    }
-                }
-                Choice::Member(c)
-            }
+            Lp::Optimal(z) => Choice::Member(self.with_damping(&damping, &z)),
             Lp::Infeasible(y) if simplex::farkas_holds(&e, &b, &y) => Choice::Infeasible {
                 reason: format!(
                     "no member of the family has R̃ ⪰ 0 and R_0 ⪰ 0 (nonnegative coefficients of squares) with both nonzero: \

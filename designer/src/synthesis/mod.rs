@@ -21,6 +21,7 @@
 //! is not proven — check it by simulation.
 
 mod ansatz;
+pub mod compare;
 mod family;
 mod linear;
 mod simplex;
@@ -240,6 +241,14 @@ fn complete(
     ]
     .concat();
     text::into_design(source, &lines).map(|(text, _)| text)
+}
+
+/// The complete spec text of member `c` of `s` (the input `source_text` at `path`).
+pub(crate) fn spec_text(s: &Synthesis, source_text: &str, path: &Path, c: &[BigRational]) -> Result<String, Error> {
+    let (n_ell, n_zero) = input_shape(path, source_text)?;
+    let input = path.file_name().map_or_else(String::new, |f| f.to_string_lossy().into_owned());
+    complete(&input, source_text, &s.family, c, &s.states, n_ell, n_zero, s.degree)
+        .ok_or_else(|| Error::Synthesis(format!("{}: no [design] table header", path.display())))
 }
 
 /// The coordinates in `family` of the `J`, `R` of the complete spec at
