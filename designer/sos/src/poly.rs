@@ -225,10 +225,7 @@ impl Poly {
     /// Floats see `p·2^(−e)`, whose coefficients neither overflow nor all
     /// underflow, whatever the scale of `p`.
     pub fn log2_magnitude(&self) -> Option<i64> {
-        self.terms
-            .values()
-            .map(|c| c.numer().bits() as i64 - c.denom().bits() as i64)
-            .max()
+        self.terms.values().map(|c| c.numer().bits() as i64 - c.denom().bits() as i64).max()
     }
 
     /// The coefficients as `f64` after scaling by `2^(−e)`, `e` =

@@ -61,8 +61,7 @@ impl<'a> Proposer<'a> {
         // and no coefficient overflows or underflows in f64.
         let scale_exp = p.log2_magnitude().unwrap_or(0).clamp(-(1 << 20), 1 << 20) as i32;
         let coeffs: std::collections::BTreeMap<Vec<u32>, f64> = p.normalized_f64_terms().into_iter().collect();
-        let targets =
-            structure.classes.iter().map(|(gamma, _)| coeffs.get(gamma).copied().unwrap_or(0.0)).collect();
+        let targets = structure.classes.iter().map(|(gamma, _)| coeffs.get(gamma).copied().unwrap_or(0.0)).collect();
         let n = structure.basis.len();
         let mut me = Proposer { structure, targets, scale_exp, g: DMatrix::identity(n, n) };
         me.project_affine();

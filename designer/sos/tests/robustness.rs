@@ -81,7 +81,8 @@ fn extreme_coefficients_do_not_hang_or_panic() {
     let p = Poly::from_terms(1, [(vec![4], tiny.clone()), (vec![2], -tiny.clone()), (vec![0], tiny.clone())]);
     assert_eq!(consistent(&mut rng, &p), "proven");
     // Mixed scales in one Gram problem.
-    let p = Poly::from_terms(2, [(vec![4, 0], huge.clone()), (vec![2, 2], rat(1)), (vec![0, 4], tiny), (vec![0, 0], huge)]);
+    let p =
+        Poly::from_terms(2, [(vec![4, 0], huge.clone()), (vec![2, 2], rat(1)), (vec![0, 4], tiny), (vec![0, 0], huge)]);
     consistent(&mut rng, &p);
 }
 
@@ -117,13 +118,10 @@ fn random_matrices_get_consistent_verdicts() {
                 .collect();
             Poly::from_terms(n, terms)
         };
-        let mut r = vec![vec![Poly::zero(n); m]; m];
-        for i in 0..m {
-            for j in 0..=i {
-                r[i][j] = entry(&mut rng);
-                r[j][i] = r[i][j].clone();
-            }
-        }
+        // The lower triangle at random, mirrored.
+        let lower: Vec<Vec<Poly>> = (0..m).map(|i| (0..=i).map(|_| entry(&mut rng)).collect()).collect();
+        let mut r: Vec<Vec<Poly>> =
+            (0..m).map(|i| (0..m).map(|j| lower[i.max(j)][i.min(j)].clone()).collect()).collect();
         if rng.random_bool(0.5) {
             // Make it diagonally dominant-ish to get some PSD ones.
             for (i, row) in r.iter_mut().enumerate() {
