@@ -158,3 +158,70 @@ fn perturbed_law_is_caught_by_the_closed_loop_identity() {
         assert!(!holds, "{what}");
     }
 }
+
+/// The sum-of-squares fallback of the sign certificates: a nonnegative
+/// polynomial that is not termwise nonnegative is proven (with its squares),
+/// the Motzkin polynomial (nonnegative, not a sum of squares) is *not proven*,
+/// an indefinite one fails with an exact witness.
+#[test]
+fn sums_of_squares_prove_what_termwise_signs_cannot_and_nothing_more() {
+    use designer::internal::algebra::sign::{Sign, nonnegative};
+    let verdicts = engine::run(|| {
+        let ring = Ring::chained(3);
+        let (z1, z2, z3) = (ring.x(1), ring.x(2), ring.x(3));
+        let sq = |p: &Poly| mul(p, p);
+        let not_termwise = add(&sq(&sub(&mul(&z1, &z1), &z2)), &sq(&z3));
+        let x2y2 = mul(&mul(&z1, &z1), &mul(&z2, &z2));
+        let motzkin = add(
+            &sub(&add(&mul(&x2y2, &mul(&z1, &z1)), &mul(&x2y2, &mul(&z2, &z2))), &scale(&x2y2, &Rational::from(3))),
+            &ring.constant(Rational::from(1)),
+        );
+        let indefinite = sub(&mul(&z1, &z1), &mul(&z2, &z2));
+        [not_termwise, motzkin, indefinite].map(|p| nonnegative(&p, &ring, &[]))
+    });
+    let [sos, motzkin, indefinite] = verdicts;
+    assert!(matches!(&sos, Sign::Nonnegative(proof) if proof.contains("sum of squares")), "{sos:?}");
+    assert!(matches!(motzkin, Sign::Unknown(_)), "Motzkin is not proven: {motzkin:?}");
+    assert!(matches!(indefinite, Sign::Negative(_)), "{indefinite:?}");
+}
+
+/// Random sums of squares minus a small multiple of a monomial: whenever the
+/// sign certificate says "nonnegative", no sample point is negative — the
+/// sum-of-squares fallback never accepts a polynomial that is not.
+#[test]
+fn a_perturbed_sum_of_squares_is_never_accepted_when_it_is_negative_somewhere() {
+    use designer::internal::algebra::sign::{Sign, nonnegative};
+    use designer::internal::algebra::eval;
+    let cases = engine::run(|| {
+        let ring = Ring::chained(3);
+        let mut out = Vec::new();
+        for case in 0..CASES {
+            let mut r = rng(91, case);
+            let x = |k: usize| ring.x(k % 3 + 1);
+            let mut p = ring.zero();
+            for _ in 0..2 {
+                let q = add(&scale(&mul(&x(r.random_range(0..3)), &x(r.random_range(0..3))), &Rational::from(r.random_range(-2i64..=2))), &scale(&x(r.random_range(0..3)), &Rational::from(r.random_range(-2i64..=2))));
+                p = add(&p, &mul(&q, &q));
+            }
+            let m = Monomial { num: -r.random_range(1i64..=3), den: r.random_range(1i64..=8), i: r.random_range(0..3), j: Some(r.random_range(0..3)) };
+            let perturbed = add(&p, &m.poly(&ring, 3));
+            let sign = nonnegative(&perturbed, &ring, &[]);
+            // A grid of exact points: if any is negative, "nonnegative" would be a lie.
+            let mut negative = false;
+            for a in -6i64..=6 {
+                for b in -6i64..=6 {
+                    for c in -6i64..=6 {
+                        let point = [Rational::from((a, 3)), Rational::from((b, 3)), Rational::from((c, 3)), Rational::from(1), Rational::from(0)];
+                        if eval(&perturbed, &point[..ring.nvars()]) < Rational::from(0) {
+                            negative = true;
+                        }
+                    }
+                }
+            }
+            out.push((matches!(sign, Sign::Nonnegative(_)), negative));
+        }
+        out
+    });
+    assert!(cases.iter().all(|&(accepted, negative)| !(accepted && negative)), "{cases:?}");
+    assert!(cases.iter().any(|&(_, negative)| negative), "some perturbations make the polynomial negative");
+}

@@ -62,17 +62,19 @@ fn emit_and_compile(spec: &Path, dir: &Path) {
 #[test]
 fn every_shipped_spec_compiles() {
     let dir = tempfile::tempdir().expect("tempdir");
-    let specs = acceptance::workspace().join("designer/specs");
     let mut compiled = 0;
-    for entry in std::fs::read_dir(&specs).expect("specs") {
-        let path = entry.expect("entry").path();
-        if path.file_name().is_some_and(|n| n.to_string_lossy().contains("wrong")) {
-            continue;
+    // The hand-written specs and the complete specs synthesis wrote.
+    for specs in ["designer/specs", "designer/specs/synth/found"] {
+        for entry in std::fs::read_dir(acceptance::workspace().join(specs)).expect("specs") {
+            let path = entry.expect("entry").path();
+            if path.is_dir() || path.file_name().is_some_and(|n| n.to_string_lossy().contains("wrong")) {
+                continue;
+            }
+            emit_and_compile(&path, dir.path());
+            compiled += 1;
         }
-        emit_and_compile(&path, dir.path());
-        compiled += 1;
     }
-    assert!(compiled >= 7, "only {compiled} specs");
+    assert!(compiled >= 14, "only {compiled} specs");
 }
 
 /// Row 3: a parameter `k` in `J_ℓ` and `R_0` of the Brockett design reached

@@ -14,6 +14,13 @@
 //!   and columns that are identically zero, it is diagonal with nonnegative
 //!   entries, or (up to 4 × 4) all its principal minors are nonnegative.
 //!
+//! When these structural arguments do not apply, a **sum of squares** is
+//! tried ([`designer_sos`]): a Gram matrix proposed numerically, rounded,
+//! projected back onto `p = mᵀGm` exactly and checked `⪰ 0` by an exact
+//! LDLᵀ; the proof printed is `p = Σ d_k·(q_k)²` (for a matrix, the same for
+//! `yᵀM(x)y`). It treats the parameters as real variables, so a proof holds
+//! for every parameter value, admissible or not.
+//!
 //! Anything else is *not proven* — never "holds". A claim is reported as
 //! *failing* only with a witness: an exact rational point where the quantity is
 //! negative.
@@ -57,9 +64,48 @@ pub fn nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Sign {
         Ok(proof) => Sign::Nonnegative(proof),
         Err(reason) => match find_negative_point(p, ring) {
             Some(w) => Sign::Negative(w),
-            None => Sign::Unknown(reason),
+            None => match designer_sos::prove_nonnegative(&to_sos(p, ring)) {
+                designer_sos::Nonnegativity::Proven(proof) => {
+                    Sign::Nonnegative(format!("a sum of squares (exact Gram matrix, LDLᵀ): {}", proof.render(&names(ring))))
+                }
+                designer_sos::Nonnegativity::Fails { witness, value } => match admissible_witness(ring, &witness, &value) {
+                    Some(w) => Sign::Negative(w),
+                    None => Sign::Unknown(reason),
+                },
+                designer_sos::Nonnegativity::NotProven { reason: sos } => {
+                    Sign::Unknown(format!("{reason}; not a sum of squares found either ({sos})"))
+                }
+            },
         },
     }
+}
+
+/// `p` in the sum-of-squares prover's polynomials (same variables, exact coefficients).
+fn to_sos(p: &Poly, ring: &Ring) -> designer_sos::Poly {
+    designer_sos::Poly::from_terms(
+        ring.nvars(),
+        p.into_iter().map(|t| (t.exponents.iter().map(|&e| u32::from(e)).collect(), crate::algebra::to_big(t.coefficient))),
+    )
+}
+
+fn names(ring: &Ring) -> Vec<&str> {
+    (0..ring.nvars()).map(|i| ring.math_name(i)).collect()
+}
+
+/// A counterexample of the prover as a [`Witness`], when its parameters are admissible.
+fn admissible_witness(ring: &Ring, point: &[num_rational::BigRational], value: &num_rational::BigRational) -> Option<Witness> {
+    use num_traits::{Signed, Zero};
+    let admissible = ring.parameters().iter().enumerate().all(|(k, p)| {
+        let v = &point[ring.nstate() + k];
+        match p.assumption {
+            Assumption::Positive => v.is_positive(),
+            Assumption::Nonnegative => !v.is_negative(),
+        }
+    });
+    (admissible && value.is_negative() && !value.is_zero()).then(|| {
+        let exact: Vec<Rational> = point.iter().map(crate::algebra::from_big).collect();
+        witness(ring, &exact, &crate::algebra::from_big(value))
+    })
 }
 
 fn prove_nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Result<String, String> {
@@ -265,10 +311,12 @@ pub fn positive_semidefinite(m: &PolyMatrix, ring: &Ring, hints: &[(&str, &Poly)
         return Sign::Nonnegative(format!("diagonal once zero rows and columns are dropped; {}", proofs.join("; ")));
     }
     if active.len() > 4 {
-        return Sign::Unknown(format!(
-            "a non-diagonal {0}×{0} block: principal minors are only tried up to 4×4",
-            active.len()
-        ));
+        return psd_by_sos(&sub, ring).unwrap_or_else(|| {
+            Sign::Unknown(format!(
+                "a non-diagonal {0}×{0} block: principal minors are only tried up to 4×4, and no sum of squares was found",
+                active.len()
+            ))
+        });
     }
     let k = active.len();
     let mut unknown = None;
@@ -283,7 +331,20 @@ pub fn positive_semidefinite(m: &PolyMatrix, ring: &Ring, hints: &[(&str, &Poly)
     }
     match unknown {
         None => Sign::Nonnegative(format!("all {} principal minors are nonnegative", (1 << k) - 1)),
-        Some(why) => Sign::Unknown(format!("a principal minor: {why}")),
+        Some(why) => psd_by_sos(&sub, ring).unwrap_or_else(|| Sign::Unknown(format!("a principal minor: {why}"))),
+    }
+}
+
+/// `M ⪰ 0` by a sum of squares of `yᵀM(x)y`, when one is found.
+fn psd_by_sos(m: &PolyMatrix, ring: &Ring) -> Option<Sign> {
+    let rows: Vec<Vec<designer_sos::Poly>> =
+        (0..m.rows()).map(|i| (0..m.cols()).map(|j| to_sos(m.get(i, j), ring)).collect()).collect();
+    match designer_sos::prove_psd(&rows).ok()? {
+        designer_sos::Psd::Proven(proof) => Some(Sign::Nonnegative(format!(
+            "yᵀMy is a sum of squares (exact Gram matrix, LDLᵀ): {}",
+            proof.render(&names(ring))
+        ))),
+        _ => None,
     }
 }
 
