@@ -255,8 +255,10 @@ fn the_target_must_be_a_nonnegative_constant() {
 #[test]
 fn shipped_specs_are_far_below_the_expression_limits() {
     let (mut degree, mut terms, mut count) = (0, 0, 0);
-    for entry in std::fs::read_dir(spec("")).unwrap() {
-        let spec = designer::internal::spec::load(&entry.unwrap().path()).unwrap();
+    let found = spec("synth").join("found");
+    let files = std::fs::read_dir(spec("")).unwrap().chain(std::fs::read_dir(&found).unwrap());
+    for path in files.map(|e| e.unwrap().path()).filter(|p| p.is_file()) {
+        let spec = designer::internal::spec::load(&path).unwrap();
         for (_, f) in spec.formulas().fields() {
             degree = degree.max(f.degree());
             terms = terms.max(f.terms());
