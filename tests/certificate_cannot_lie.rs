@@ -74,7 +74,8 @@ fn verdict_after(
 fn one_sided_change_of_j_ell_is_caught_by_skewness() {
     for case in 0..CASES {
         let mut rng = rng(1, case);
-        let (n, a, b, m) = (rng.random_range(3usize..=6), rng.random_range(0..6), rng.random_range(0..6), monomial(&mut rng));
+        let (n, a, b, m) =
+            (rng.random_range(3usize..=6), rng.random_range(0..6), rng.random_range(0..6), monomial(&mut rng));
         let what = format!("case {case}: n = {n}, J_ℓ[{a}, {b}] += {m:?}");
         let (verdict, holds) = verdict_after(n, "structure.j_ell_skew", move |plant, design, law| {
             let (a, b) = (a % (n - 1), b % (n - 1));
@@ -190,8 +191,8 @@ fn sums_of_squares_prove_what_termwise_signs_cannot_and_nothing_more() {
 /// sum-of-squares fallback never accepts a polynomial that is not.
 #[test]
 fn a_perturbed_sum_of_squares_is_never_accepted_when_it_is_negative_somewhere() {
-    use designer::internal::algebra::sign::{Sign, nonnegative};
     use designer::internal::algebra::eval;
+    use designer::internal::algebra::sign::{Sign, nonnegative};
     let cases = engine::run(|| {
         let ring = Ring::chained(3);
         let mut out = Vec::new();
@@ -200,10 +201,21 @@ fn a_perturbed_sum_of_squares_is_never_accepted_when_it_is_negative_somewhere() 
             let x = |k: usize| ring.x(k % 3 + 1);
             let mut p = ring.zero();
             for _ in 0..2 {
-                let q = add(&scale(&mul(&x(r.random_range(0..3)), &x(r.random_range(0..3))), &Rational::from(r.random_range(-2i64..=2))), &scale(&x(r.random_range(0..3)), &Rational::from(r.random_range(-2i64..=2))));
+                let q = add(
+                    &scale(
+                        &mul(&x(r.random_range(0..3)), &x(r.random_range(0..3))),
+                        &Rational::from(r.random_range(-2i64..=2)),
+                    ),
+                    &scale(&x(r.random_range(0..3)), &Rational::from(r.random_range(-2i64..=2))),
+                );
                 p = add(&p, &mul(&q, &q));
             }
-            let m = Monomial { num: -r.random_range(1i64..=3), den: r.random_range(1i64..=8), i: r.random_range(0..3), j: Some(r.random_range(0..3)) };
+            let m = Monomial {
+                num: -r.random_range(1i64..=3),
+                den: r.random_range(1i64..=8),
+                i: r.random_range(0..3),
+                j: Some(r.random_range(0..3)),
+            };
             let perturbed = add(&p, &m.poly(&ring, 3));
             let sign = nonnegative(&perturbed, &ring, &[]);
             // A grid of exact points: if any is negative, "nonnegative" would be a lie.
@@ -211,8 +223,14 @@ fn a_perturbed_sum_of_squares_is_never_accepted_when_it_is_negative_somewhere() 
             for a in -6i64..=6 {
                 for b in -6i64..=6 {
                     for c in -6i64..=6 {
-                        let point = [Rational::from((a, 3)), Rational::from((b, 3)), Rational::from((c, 3)), Rational::from(1), Rational::from(0)];
-                        if eval(&perturbed, &point[..ring.nvars()]) < Rational::from(0) {
+                        let point = [
+                            Rational::from((a, 3)),
+                            Rational::from((b, 3)),
+                            Rational::from((c, 3)),
+                            Rational::from(1),
+                            Rational::from(0),
+                        ];
+                        if eval(&perturbed, &point[..ring.nvars()]).is_negative() {
                             negative = true;
                         }
                     }

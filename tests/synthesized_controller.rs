@@ -61,7 +61,15 @@ fn the_synthesized_controller_is_the_law_of_the_found_matrices() {
         for k in 0..2 {
             let err = (got[k] - u[k]).abs() / (1.0 + u[k].abs());
             worst = worst.max(err);
-            assert!(err < 1e-12, "u{} at {xf:?}, γ = {}, β = {}: {} vs nalgebra {}", k + 1, p.gamma, p.beta, got[k], u[k]);
+            assert!(
+                err < 1e-12,
+                "u{} at {xf:?}, γ = {}, β = {}: {} vs nalgebra {}",
+                k + 1,
+                p.gamma,
+                p.beta,
+                got[k],
+                u[k]
+            );
         }
     }
     assert!(worst < 1e-12);
@@ -82,9 +90,15 @@ fn the_programs_f64_evaluation_is_the_emitted_code_bit_for_bit() {
         let p = generated::swapped3::Params { gamma, beta };
         let params = [("gamma", gamma), ("beta", beta)];
         let u = program.evaluate("control", &x, &params).expect("control");
-        assert_eq!(u.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), generated::swapped3::control(&x, &p).map(f64::to_bits));
+        assert_eq!(
+            u.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+            generated::swapped3::control(&x, &p).map(f64::to_bits)
+        );
         let xdot = program.evaluate("closed_loop", &x, &params).expect("closed_loop");
-        assert_eq!(xdot.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), generated::swapped3::closed_loop(&x, &p).map(f64::to_bits));
+        assert_eq!(
+            xdot.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+            generated::swapped3::closed_loop(&x, &p).map(f64::to_bits)
+        );
         let v = program.evaluate("lyapunov", &x, &params).expect("lyapunov");
         assert_eq!(v[0].to_bits(), generated::swapped3::lyapunov(&x, &p).to_bits());
     }

@@ -61,7 +61,9 @@ mod work;
 
 pub use algebra::{Assumption, Parameter};
 pub use certificate::{Check, Verdict};
-pub use config::{Certified, Config, Drift, Emission, File, Files, Lang, ORDERS, Source, default_c_dir, default_out_dir};
+pub use config::{
+    Certified, Config, Drift, Emission, File, Files, Lang, ORDERS, Source, default_c_dir, default_out_dir,
+};
 pub use engine::lock_path;
 pub use error::{Error, Failure, LimitExceeded, SpecError, TemplateError};
 pub use notation::expr::OpCount;

@@ -446,7 +446,11 @@ fn synthesize_writes_a_spec_only_when_it_certifies() {
         family1.to_str().unwrap(),
     ]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
-    assert!(stderr(&o).contains("no admissible J, R at degree 1") && stderr(&o).contains("--degree 2"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("no admissible J, R at degree 1") && stderr(&o).contains("--degree 2"),
+        "{}",
+        stderr(&o)
+    );
     assert!(!out1.exists() && family1.exists());
 
     // Bad input: exit 2, one line, nothing written.
@@ -470,8 +474,19 @@ fn synthesize_writes_a_spec_only_when_it_certifies() {
     let cmp = dir.path().join("cmp");
     std::fs::create_dir(&cmp).unwrap();
     let o = designer(&[
-        "synthesize", "--spec", synth, "--out", out.to_str().unwrap(), "--compare", "3", "--compare-out",
-        cmp.to_str().unwrap(), "--samples", "4", "--t-end", "20",
+        "synthesize",
+        "--spec",
+        synth,
+        "--out",
+        out.to_str().unwrap(),
+        "--compare",
+        "3",
+        "--compare-out",
+        cmp.to_str().unwrap(),
+        "--samples",
+        "4",
+        "--t-end",
+        "20",
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let csv = std::fs::read_to_string(cmp.join("compare.csv")).unwrap();
@@ -479,9 +494,12 @@ fn synthesize_writes_a_spec_only_when_it_certifies() {
     assert_eq!(csv.lines().count(), 4, "{csv}");
     assert!(csv.lines().nth(1).unwrap().starts_with("chosen,4,"), "{csv}");
     assert!(cmp.join("compare.svg").exists() && cmp.join("compare.png").exists());
-    for (flag, value, needle) in [("--x0-box", "1,0", "--x0-box"), ("--compare", "0", "--compare 0"), ("--gamma", "-1", "--gamma")] {
+    for (flag, value, needle) in
+        [("--x0-box", "1,0", "--x0-box"), ("--compare", "0", "--compare 0"), ("--gamma", "-1", "--gamma")]
+    {
         let bad = dir.path().join("bad.toml");
-        let mut args = vec!["synthesize", "--spec", synth, "--out", bad.to_str().unwrap(), "--compare-out", cmp.to_str().unwrap()];
+        let mut args =
+            vec!["synthesize", "--spec", synth, "--out", bad.to_str().unwrap(), "--compare-out", cmp.to_str().unwrap()];
         if flag != "--compare" {
             args.extend(["--compare", "2"]);
         }

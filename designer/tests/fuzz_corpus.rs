@@ -38,10 +38,13 @@ fn cli_args_corpus_parses_or_gets_one_line() {
 #[test]
 fn the_property_is_not_vacuous() {
     assert_eq!(designer::internal::fuzzing::arguments(b"--order\x006").len(), 3);
-    let err = designer::internal::cli::parse_only(designer::internal::fuzzing::arguments(b"--order\x00six")).unwrap_err();
+    let err =
+        designer::internal::cli::parse_only(designer::internal::fuzzing::arguments(b"--order\x00six")).unwrap_err();
     assert!(err.contains("--order") && err.contains("not an integer"), "{err}");
     assert!(designer::internal::cli::parse_only(designer::internal::fuzzing::arguments(b"--order\x006")).is_ok());
-    let err = designer::internal::cli::parse_only(designer::internal::fuzzing::arguments(b"simulate\x00--order\x003\x00--x0\x001\n2,3"))
-        .unwrap_err();
+    let err = designer::internal::cli::parse_only(designer::internal::fuzzing::arguments(
+        b"simulate\x00--order\x003\x00--x0\x001\n2,3",
+    ))
+    .unwrap_err();
     assert_eq!(err.lines().count(), 1, "a subcommand's value parser too: {err:?}");
 }

@@ -140,7 +140,8 @@ fn the_cross_check_shares_no_arithmetic_with_the_prover() {
 fn the_scan_sees_edges_and_cycles() {
     // The scanner itself: a `use crate::{a, b::c}` group and a plain path are
     // edges; a comment is not; a two-module loop is a cycle.
-    let refs = referenced_modules(&code("use crate::{alpha, beta::Gamma};\n// crate::delta\nlet x = crate::epsilon::f();"));
+    let refs =
+        referenced_modules(&code("use crate::{alpha, beta::Gamma};\n// crate::delta\nlet x = crate::epsilon::f();"));
     assert_eq!(refs, ["alpha", "beta", "epsilon"].iter().map(|s| s.to_string()).collect());
     let mut g = Graph::new();
     g.entry("a".into()).or_default().insert("b".into());

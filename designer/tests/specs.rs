@@ -202,11 +202,14 @@ fn bad_expressions_exit_2_through_the_binary() {
 
 /// The Brockett spec with `from` replaced by `to`, parsed and built (on the
 /// symbolic thread) without going on to the certificate.
-fn build(from: &str, to: &str) -> Result<(designer::internal::plant::Plant, designer::internal::design::Design), String> {
+fn build(
+    from: &str,
+    to: &str,
+) -> Result<(designer::internal::plant::Plant, designer::internal::design::Design), String> {
     let text = std::fs::read_to_string(spec("brockett.toml")).unwrap();
     assert!(text.contains(from), "the edit applies: {from}");
-    let spec =
-        designer::internal::spec::parse(Path::new("edited.toml"), text.replacen(from, to, 1)).map_err(|e| e.to_string())?;
+    let spec = designer::internal::spec::parse(Path::new("edited.toml"), text.replacen(from, to, 1))
+        .map_err(|e| e.to_string())?;
     designer::internal::engine::run(move || spec.build().map_err(|e| e.to_string()))
 }
 
@@ -351,7 +354,8 @@ fn a_chained_spec_of_order_200_is_far_below_the_expression_limits() {
                 (
                     k,
                     f.eval(
-                        &[1, 2, 3, 4, 5, 6, 7, 8, 9].map(|v| designer::internal::formula::BigRational::from_integer(v.into())),
+                        &[1, 2, 3, 4, 5, 6, 7, 8, 9]
+                            .map(|v| designer::internal::formula::BigRational::from_integer(v.into())),
                     ),
                 )
             })

@@ -73,9 +73,15 @@ fn no_admissible_member_comes_with_a_farkas_certificate() {
 #[test]
 fn the_checked_in_outputs_are_what_synthesis_writes() {
     let found = specs().join("synth").join("found");
-    for input in
-        ["chained-3.toml", "chained-4.toml", "chained-5.toml", "chained-6.toml", "chained-8.toml", "brockett.toml", "swapped-3.toml"]
-    {
+    for input in [
+        "chained-3.toml",
+        "chained-4.toml",
+        "chained-5.toml",
+        "chained-6.toml",
+        "chained-8.toml",
+        "brockett.toml",
+        "swapped-3.toml",
+    ] {
         let s = synthesize(&specs().join("synth").join(input), 2).unwrap();
         let Outcome::Chosen { spec, .. } = &s.outcome else { panic!("{input}") };
         let checked_in = std::fs::read_to_string(found.join(input)).unwrap();

@@ -47,7 +47,11 @@ fn work_grows_at_most_quadratically_with_the_order() {
             }
         }
     }
-    assert!(too_fast.is_empty(), "work grows faster than n² (at most ×{MAX_RATIO} per doubling): {}", too_fast.join("; "));
+    assert!(
+        too_fast.is_empty(),
+        "work grows faster than n² (at most ×{MAX_RATIO} per doubling): {}",
+        too_fast.join("; ")
+    );
 }
 
 #[test]

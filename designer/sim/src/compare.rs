@@ -93,8 +93,24 @@ fn run(l: &Loop, x0: &[f64], s: &Settings) -> (Option<f64>, f64) {
     let steps = (s.t_end / s.dt).ceil().max(1.0) as usize;
     for k in 0..steps {
         let (a, b) = (k as f64 * s.dt, ((k + 1) as f64 * s.dt).min(s.t_end));
-        let mut stepper =
-            Dopri5::from_param(Field(l), a, b, b - a, y.clone(), 1e-9, 1e-12, 0.9, 0.04, 0.2, 10.0, b - a, 0.0, 100_000, u32::MAX, OutputType::Sparse);
+        let mut stepper = Dopri5::from_param(
+            Field(l),
+            a,
+            b,
+            b - a,
+            y.clone(),
+            1e-9,
+            1e-12,
+            0.9,
+            0.04,
+            0.2,
+            10.0,
+            b - a,
+            0.0,
+            100_000,
+            u32::MAX,
+            OutputType::Sparse,
+        );
         if stepper.integrate().is_err() {
             return (None, peak);
         }
@@ -136,7 +152,8 @@ pub fn csv(rows: &[Row]) -> String {
     let mut out = String::from("member,runs,reached,fraction,median_time,peak_u\n");
     for r in rows {
         let median = r.median_time.map_or_else(String::new, |t| format!("{t}"));
-        let name = if r.name.contains([',', '"']) { format!("\"{}\"", r.name.replace('"', "\"\"")) } else { r.name.clone() };
+        let name =
+            if r.name.contains([',', '"']) { format!("\"{}\"", r.name.replace('"', "\"\"")) } else { r.name.clone() };
         out.push_str(&format!("{name},{},{},{},{median},{}\n", r.runs, r.reached, r.fraction(), r.peak_u));
     }
     out

@@ -65,13 +65,16 @@ pub fn nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Sign {
         Err(reason) => match find_negative_point(p, ring) {
             Some(w) => Sign::Negative(w),
             None => match designer_sos::prove_nonnegative(&to_sos(p, ring)) {
-                designer_sos::Nonnegativity::Proven(proof) => {
-                    Sign::Nonnegative(format!("a sum of squares (exact Gram matrix, LDLᵀ): {}", proof.render(&names(ring))))
+                designer_sos::Nonnegativity::Proven(proof) => Sign::Nonnegative(format!(
+                    "a sum of squares (exact Gram matrix, LDLᵀ): {}",
+                    proof.render(&names(ring))
+                )),
+                designer_sos::Nonnegativity::Fails { witness, value } => {
+                    match admissible_witness(ring, &witness, &value) {
+                        Some(w) => Sign::Negative(w),
+                        None => Sign::Unknown(reason),
+                    }
                 }
-                designer_sos::Nonnegativity::Fails { witness, value } => match admissible_witness(ring, &witness, &value) {
-                    Some(w) => Sign::Negative(w),
-                    None => Sign::Unknown(reason),
-                },
                 designer_sos::Nonnegativity::NotProven { reason: sos } => {
                     Sign::Unknown(format!("{reason}; not a sum of squares found either ({sos})"))
                 }
@@ -84,7 +87,8 @@ pub fn nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Sign {
 fn to_sos(p: &Poly, ring: &Ring) -> designer_sos::Poly {
     designer_sos::Poly::from_terms(
         ring.nvars(),
-        p.into_iter().map(|t| (t.exponents.iter().map(|&e| u32::from(e)).collect(), crate::algebra::to_big(t.coefficient))),
+        p.into_iter()
+            .map(|t| (t.exponents.iter().map(|&e| u32::from(e)).collect(), crate::algebra::to_big(t.coefficient))),
     )
 }
 
@@ -93,7 +97,11 @@ fn names(ring: &Ring) -> Vec<&str> {
 }
 
 /// A counterexample of the prover as a [`Witness`], when its parameters are admissible.
-fn admissible_witness(ring: &Ring, point: &[num_rational::BigRational], value: &num_rational::BigRational) -> Option<Witness> {
+fn admissible_witness(
+    ring: &Ring,
+    point: &[num_rational::BigRational],
+    value: &num_rational::BigRational,
+) -> Option<Witness> {
     use num_traits::{Signed, Zero};
     let admissible = ring.parameters().iter().enumerate().all(|(k, p)| {
         let v = &point[ring.nstate() + k];

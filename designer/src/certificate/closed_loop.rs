@@ -32,7 +32,9 @@ pub fn polynomial_law(plant: &Plant, design: &Design, law: &ControlLaw) -> Check
     for (name, part) in rational {
         let d = &part.denominator;
         match crate::algebra::sign::positive(d, &plant.ring) {
-            crate::algebra::sign::Sign::Nonnegative(proof) => proofs.push(format!("{name} has denominator {d} > 0: {proof}")),
+            crate::algebra::sign::Sign::Nonnegative(proof) => {
+                proofs.push(format!("{name} has denominator {d} > 0: {proof}"))
+            }
             crate::algebra::sign::Sign::Negative(w) => {
                 return builder
                     .fails(format!("the denominator {d} of {name} vanishes or changes sign"), format!("{d} = {w}"));

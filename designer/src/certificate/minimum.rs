@@ -7,10 +7,10 @@
 //! proper (radially unbounded). For any other `H` nothing is claimed away
 //! from the origin, and the verdict says "local".
 
-use crate::algebra::sign::constant_positive_definite;
 use super::{Check, RESIDUAL_TERMS};
 use crate::algebra::display;
 use crate::algebra::matrix::{gradient, hessian};
+use crate::algebra::sign::constant_positive_definite;
 use crate::design::Design;
 use crate::plant::Plant;
 

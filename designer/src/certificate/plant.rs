@@ -4,8 +4,8 @@
 use symbolica::domains::rational::Rational;
 
 use super::Check;
-use crate::algebra::sign::constant_rank;
 use crate::algebra::PolyMatrix;
+use crate::algebra::sign::constant_rank;
 use crate::plant::Plant;
 
 /// `Aᵀ(x) S(x) = 0`: every entry of the `(n−m) × m` product is the zero polynomial.

@@ -1,8 +1,8 @@
 //! Structural conditions of Proposition 1: the partition, `J = −Jᵀ`,
 //! `R_0 = R_0ᵀ ⪰ 0` (eq. (conintdam)) and the EPD condition C2 (eq. (sigrl)).
 
-use crate::algebra::sign::{Sign, positive_semidefinite};
 use super::{Check, RESIDUAL_TERMS};
+use crate::algebra::sign::{Sign, positive_semidefinite};
 use crate::algebra::{PolyMatrix, display, mul};
 use crate::design::Design;
 use crate::plant::Plant;

@@ -155,4 +155,3 @@ fn numeric(command: Command) -> ExitCode {
         e.exit_code()
     })
 }
-

@@ -122,7 +122,10 @@ pub(super) fn run(args: SynthesizeArgs, out: &mut dyn std::io::Write) -> Result<
                 batch.add("--out", &args.out, spec.as_bytes());
                 ExitCode::SUCCESS
             } else if synthesis::law_is_zero(controller) {
-                eprintln!("error: the chosen member's law is identically zero; nothing written to {}", args.out.display());
+                eprintln!(
+                    "error: the chosen member's law is identically zero; nothing written to {}",
+                    args.out.display()
+                );
                 ExitCode::from(1)
             } else {
                 for check in controller.failures() {
@@ -252,7 +255,11 @@ fn compare(
     let width = rows.iter().map(|r| r.name.chars().count()).max().unwrap_or(0);
     for r in &rows {
         let median = r.median_time.map_or_else(|| "—".to_string(), |t| format!("{t:.3}"));
-        let _ = writeln!(out, "  {:<width$}  reached {:>4}/{:<4} median time {median:>9}  peak |u| {:.3}", r.name, r.reached, r.runs, r.peak_u);
+        let _ = writeln!(
+            out,
+            "  {:<width$}  reached {:>4}/{:<4} median time {median:>9}  peak |u| {:.3}",
+            r.name, r.reached, r.runs, r.peak_u
+        );
     }
     if same + refused > 0 {
         let _ = writeln!(

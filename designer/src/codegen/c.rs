@@ -24,10 +24,10 @@
 use serde::Serialize;
 use tera::Context;
 
+use super::template::TemplateError;
 use crate::notation::expr::{Id, Node, Prec, VarKind};
 use crate::notation::math;
 use crate::notation::program::{Binding, Function, Program, Schedule, Shape};
-use super::template::TemplateError;
 
 /// The skeleton of a header.
 pub const HEADER: &str = include_str!("../../../templates/c_header.h.tera");
@@ -116,7 +116,9 @@ impl Printer<'_> {
     fn inline(&self, id: Id) -> (String, Prec) {
         match self.program.graph.node(id) {
             Node::Var(v) => (self.ident(v).to_string(), Prec::Atom),
-            Node::Const(c) => (self.float.literal(crate::notation::expr::to_f64(self.program.graph.value(c))), Prec::Atom),
+            Node::Const(c) => {
+                (self.float.literal(crate::notation::expr::to_f64(self.program.graph.value(c))), Prec::Atom)
+            }
             Node::Add(a, b) => {
                 (format!("{} + {}", self.operand(a, Prec::Sum, false), self.operand(b, Prec::Sum, true)), Prec::Sum)
             }
@@ -437,8 +439,8 @@ pub fn files(about: &About, program: &Program) -> Result<Vec<CFile>, TemplateErr
 
 #[cfg(test)]
 mod tests {
-    use crate::notation::expr::{Graph, Rat, Var};
     use super::*;
+    use crate::notation::expr::{Graph, Rat, Var};
 
     fn var(ident: &str, kind: VarKind) -> Var {
         Var { ident: ident.into(), math: ident.into(), kind }

@@ -266,4 +266,3 @@ impl Emitted {
         self.program.functions.iter().map(|f| (f.name, self.program.count(f))).collect()
     }
 }
-

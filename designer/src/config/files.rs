@@ -105,10 +105,9 @@ impl Controller {
         };
         let files = match lang {
             Lang::Rust => vec![File { name: format!("{}.rs", self.name), text: code.clone() }],
-            Lang::C => c::files(&self.about(), program)?
-                .into_iter()
-                .map(|f| File { name: f.name, text: f.text })
-                .collect(),
+            Lang::C => {
+                c::files(&self.about(), program)?.into_iter().map(|f| File { name: f.name, text: f.text }).collect()
+            }
         };
         Ok(Files { lang, files })
     }

@@ -171,7 +171,6 @@ impl Config {
     /// read goes on to [`Config::design_loaded`], so a spec file is read once
     /// per run.
     pub(crate) fn validate(&self, run: Run) -> Result<Loaded, Error> {
-
         let loaded = self.load()?;
         let name = loaded.name();
         let in_dir = |file: String| self.out_dir.join(file);
@@ -279,10 +278,10 @@ impl Config {
         let mut differences = Vec::new();
         if controller.holds() {
             differences.extend(controller.files(lang)?.diff(dir));
-            if lang == Lang::Rust {
-                if let Some(lib) = self.library(&controller.name)? {
-                    differences.extend(output::compare(&dir.join("lib.rs"), &lib));
-                }
+            if lang == Lang::Rust
+                && let Some(lib) = self.library(&controller.name)?
+            {
+                differences.extend(output::compare(&dir.join("lib.rs"), &lib));
             }
         }
         Ok(Drift { controller, differences })

@@ -40,8 +40,8 @@ use num_traits::{Signed, Zero};
 use rand::{Rng, SeedableRng};
 
 use crate::certificate::{Check, Verdict};
-use crate::notation::program::Program;
 use crate::formula::Formula;
+use crate::notation::program::Program;
 use exact::{Matrix, Q};
 use jet::JetAlgebra;
 use sparse::Powers;
@@ -295,7 +295,8 @@ impl Design {
     /// `Q = ∇H_0ᵀR_0∇H_0 + ½·Hs·∇H_ℓᵀ(R_ℓ + R_ℓᵀ)∇H_ℓ` (eq. (q)) at the point.
     fn dissipation(&self) -> Q {
         let zero = exact::dot(&self.grad_zero, &exact::mul_vec(&self.r_zero, &self.grad_zero));
-        let ell = exact::dot(&self.grad_ell, &exact::mul_vec(&exact::symmetric_part_twice(&self.r_ell), &self.grad_ell));
+        let ell =
+            exact::dot(&self.grad_ell, &exact::mul_vec(&exact::symmetric_part_twice(&self.r_ell), &self.grad_ell));
         zero + self.shifted_energy() * ell / Q::from_integer(2.into())
     }
 }
@@ -481,8 +482,10 @@ impl Run<'_> {
         if self.holds("C2.epd") {
             let hs = d.shifted_energy().clone();
             let scaled = |v: Q| if v.is_zero() { v } else { v * &hs };
-            let m: Matrix =
-                exact::symmetric_part_twice(&d.r_ell).into_iter().map(|row| row.into_iter().map(scaled).collect()).collect();
+            let m: Matrix = exact::symmetric_part_twice(&d.r_ell)
+                .into_iter()
+                .map(|row| row.into_iter().map(scaled).collect())
+                .collect();
             self.expect("C2.epd", exact::positive_semidefinite(&m), || "(R_ℓ + R_ℓᵀ)·Hs is not ⪰ 0".into());
         }
     }

@@ -266,7 +266,14 @@ impl Program {
         f.outputs.iter().map(|&o| self.value(o, x, params, &inputs, &mut memo)).collect()
     }
 
-    fn value(&self, id: Id, x: &[f64], params: &[(&str, f64)], inputs: &[f64], memo: &mut Vec<Option<f64>>) -> Option<f64> {
+    fn value(
+        &self,
+        id: Id,
+        x: &[f64],
+        params: &[(&str, f64)],
+        inputs: &[f64],
+        memo: &mut Vec<Option<f64>>,
+    ) -> Option<f64> {
         if let Some(v) = memo[id] {
             return Some(v);
         }

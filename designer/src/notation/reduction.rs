@@ -55,9 +55,8 @@ pub(super) fn remainder(
         crate::work::add_reduced_terms(lifted.nterms());
         return lifted.quot_rem(relation, false).1;
     }
-    let known = REMEMBERED.with(|r| {
-        r.borrow().iter().find(|k| k.p == *p && k.hs == *hs).map(|k| rebuild(&k.terms, ext))
-    });
+    let known =
+        REMEMBERED.with(|r| r.borrow().iter().find(|k| k.p == *p && k.hs == *hs).map(|k| rebuild(&k.terms, ext)));
     if let Some(reduced) = known {
         return reduced;
     }

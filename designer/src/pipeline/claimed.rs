@@ -20,8 +20,13 @@ pub(super) fn claimed(
         crosscheck::Sparse::new(
             p.into_iter()
                 .map(|t| {
-                    let exps =
-                        t.exponents.iter().enumerate().filter(|(_, e)| **e > 0).map(|(v, &e)| (v, u32::from(e))).collect();
+                    let exps = t
+                        .exponents
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, e)| **e > 0)
+                        .map(|(v, &e)| (v, u32::from(e)))
+                        .collect();
                     (crate::algebra::to_big(t.coefficient), exps)
                 })
                 .collect(),
@@ -49,4 +54,3 @@ pub(super) fn claimed(
         verdicts: checks.iter().map(|k| (k.id, k.verdict)).collect(),
     }
 }
-

@@ -4,14 +4,14 @@
 
 use crate::algebra::Poly;
 use crate::certificate::{Check, Derived};
+use crate::codegen::Law;
 use crate::codegen::template::{self, ControllerContext, ParameterDoc, TemplateError};
 use crate::codegen::tokens::{self, Float};
-use crate::codegen::Law;
 use crate::design::Design;
+use crate::notation::Fraction;
 use crate::notation::expr::OpCount;
 use crate::notation::math;
 use crate::notation::program::{Function, Program};
-use crate::notation::Fraction;
 use crate::plant::Plant;
 
 use super::Summary;
@@ -132,4 +132,3 @@ fn function_doc(program: &Program, f: &Function, cost: OpCount) -> Vec<String> {
     ));
     doc
 }
-

@@ -17,13 +17,13 @@ mod summary;
 use serde::Serialize;
 
 use crate::certificate::{Certificate, Check, Verdict};
-use crate::codegen::template::TemplateError;
 use crate::codegen;
-use crate::notation::expr::OpCount;
+use crate::codegen::template::TemplateError;
 use crate::control_law::ControlLaw;
 use crate::crosscheck;
 use crate::design::Design;
 use crate::engine;
+use crate::notation::expr::OpCount;
 use crate::notation::program::Program;
 use crate::paper::{self, Erratum};
 use crate::plant::Plant;

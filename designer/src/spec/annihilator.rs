@@ -34,7 +34,6 @@ pub fn annihilator(ring: &Ring, s: &PolyMatrix) -> Option<PolyMatrix> {
     Some(a)
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -81,7 +81,12 @@ pub fn unknowns(n: usize, n_ell: usize, n_zero: usize, degree: u32) -> Vec<Unkno
         for d in 0..=degree {
             for row in 0..size {
                 for col in row + 1..size {
-                    out.extend(monomials(n, d).into_iter().map(|monomial| Unknown { block, row, col, monomial: monomial.clone() }));
+                    out.extend(monomials(n, d).into_iter().map(|monomial| Unknown {
+                        block,
+                        row,
+                        col,
+                        monomial: monomial.clone(),
+                    }));
                 }
             }
         }
@@ -144,7 +149,7 @@ pub fn equations(plant: &Plant, design: &Design, unknowns: &[Unknown]) -> Vec<Ro
     for (k, u) in unknowns.iter().enumerate() {
         for (c, p) in contribution(plant, design, u).iter().enumerate() {
             for t in p {
-                let coefficient: BigRational = to_big(&t.coefficient);
+                let coefficient: BigRational = to_big(t.coefficient);
                 rows.entry((c, t.exponents.to_vec())).or_default().insert(k, coefficient);
             }
         }
@@ -165,7 +170,7 @@ pub fn coordinates(plant: &Plant, design: &Design, unknowns: &[Unknown]) -> Opti
                 return None;
             }
             let monomial: Vec<u32> = t.exponents[..n].iter().map(|&e| u32::from(e)).collect();
-            c[*index.get(&(block, row, col, monomial))?] = to_big(&t.coefficient);
+            c[*index.get(&(block, row, col, monomial))?] = to_big(t.coefficient);
         }
         Some(())
     };

@@ -31,9 +31,8 @@ pub fn members(s: &Synthesis, source: &std::path::Path, k: usize) -> Result<(Vec
     let Outcome::Chosen { member, .. } = &s.outcome else { return Ok((vec![], (0, 0))) };
     let text = std::fs::read_to_string(source).map_err(|e| Error::Read { path: source.to_path_buf(), source: e })?;
     let n = s.family.unknowns.len();
-    let free_j = s.family.basis.iter().enumerate().filter(|(_, v)| {
-        v.keys().all(|&c| !s.family.unknowns[c].block.is_damping())
-    });
+    let free_j =
+        s.family.basis.iter().enumerate().filter(|(_, v)| v.keys().all(|&c| !s.family.unknowns[c].block.is_damping()));
     let mut candidates: Vec<(String, Vec<BigRational>)> = vec![("chosen".into(), member.clone())];
     for c in s.family.pure_members() {
         let damping: Vec<String> = (0..n)

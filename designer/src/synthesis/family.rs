@@ -125,7 +125,8 @@ impl Family {
     /// by total degree, then column. The alternatives `--compare` simulates.
     pub fn pure_members(&self) -> Vec<Vec<BigRational>> {
         let (damping, e) = self.damping_system();
-        let of = |block| damping.iter().enumerate().filter(move |(_, k)| self.unknowns[**k].block == block).map(|(i, _)| i);
+        let of =
+            |block| damping.iter().enumerate().filter(move |(_, k)| self.unknowns[**k].block == block).map(|(i, _)| i);
         let degree = |i: usize| self.unknowns[damping[i]].monomial.iter().sum::<u32>();
         let mut pairs: Vec<(usize, usize)> = of(super::ansatz::Block::RTilde)
             .flat_map(|i| of(super::ansatz::Block::RZero).map(move |j| (i, j)))

@@ -124,7 +124,8 @@ mod tests {
         let kernel = e.kernel();
         assert_eq!(kernel.len(), 2);
         for v in &kernel {
-            let dense: Vec<BigRational> = (0..4).map(|k| v.get(&k).cloned().unwrap_or_else(BigRational::zero)).collect();
+            let dense: Vec<BigRational> =
+                (0..4).map(|k| v.get(&k).cloned().unwrap_or_else(BigRational::zero)).collect();
             assert!(apply(&rows, &dense).iter().all(Zero::is_zero), "{dense:?}");
         }
     }

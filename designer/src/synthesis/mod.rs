@@ -110,7 +110,12 @@ impl Synthesis {
             .filter(|(_, e)| **e > 0)
             .map(|(v, &e)| if e == 1 { self.states[v].clone() } else { format!("{}^{e}", self.states[v]) })
             .collect();
-        format!("{block}[{},{}]·{}", u.row + 1, u.col + 1, if monomial.is_empty() { "1".into() } else { monomial.join("·") })
+        format!(
+            "{block}[{},{}]·{}",
+            u.row + 1,
+            u.col + 1,
+            if monomial.is_empty() { "1".into() } else { monomial.join("·") }
+        )
     }
 }
 
@@ -157,8 +162,9 @@ pub fn synthesize(path: &Path, degree: u32) -> Result<Synthesis, Error> {
         Choice::Infeasible { reason, farkas } => Outcome::Infeasible { reason, farkas },
         Choice::Member(member) => {
             let input = path.file_name().map_or_else(String::new, |f| f.to_string_lossy().into_owned());
-            let spec_text = complete(&input, &source, &family, &member, &states, n_ell, n_zero, degree)
-                .ok_or_else(|| Error::Synthesis(format!("{}: no [design] table header", path.display())))?;
+            let spec_text =
+                complete(&input, &source, &family, &member, &Layout { states: &states, n_ell, n_zero, degree })
+                    .ok_or_else(|| Error::Synthesis(format!("{}: no [design] table header", path.display())))?;
             let spec = crate::spec::parse(path, spec_text.clone())?;
             let controller = crate::pipeline::from_spec(spec)?;
             Outcome::Chosen { member, spec: spec_text, controller: Box::new(controller) }
@@ -172,10 +178,11 @@ pub fn synthesize(path: &Path, degree: u32) -> Result<Synthesis, Error> {
 fn input_shape(path: &Path, source: &str) -> Result<(usize, usize), Error> {
     let table: toml::Table = match toml::from_str(source) {
         Ok(t) => t,
-        Err(_) => return Err(crate::spec::parse(path, source.to_string()).err().map_or_else(
-            || Error::Synthesis(format!("{}: not a TOML file", path.display())),
-            Error::from,
-        )),
+        Err(_) => {
+            return Err(crate::spec::parse(path, source.to_string())
+                .err()
+                .map_or_else(|| Error::Synthesis(format!("{}: not a TOML file", path.display())), Error::from));
+        }
     };
     let design = table.get("design").and_then(toml::Value::as_table);
     if let Some(key) = design.and_then(|d| FOUND.iter().find(|k| d.contains_key(**k))) {
@@ -184,9 +191,8 @@ fn input_shape(path: &Path, source: &str) -> Result<(usize, usize), Error> {
             path.display()
         )));
     }
-    let count = |key: &str| {
-        table.get("partition").and_then(|p| p.get(key)).and_then(toml::Value::as_array).map_or(0, Vec::len)
-    };
+    let count =
+        |key: &str| table.get("partition").and_then(|p| p.get(key)).and_then(toml::Value::as_array).map_or(0, Vec::len);
     Ok((count("ell"), count("zero")))
 }
 
@@ -210,17 +216,18 @@ fn parse_with(path: &Path, source: &str, lines: &str) -> Result<crate::spec::Spe
     })
 }
 
-/// The complete spec: `source` with the member's `J`, `R` in `[design]`.
-fn complete(
-    input: &str,
-    source: &str,
-    family: &Family,
-    c: &[BigRational],
-    states: &[String],
+/// What the complete spec's matrices are written over.
+#[derive(Clone, Copy)]
+struct Layout<'a> {
+    states: &'a [String],
     n_ell: usize,
     n_zero: usize,
     degree: u32,
-) -> Option<String> {
+}
+
+/// The complete spec: `source` with the member's `J`, `R` in `[design]`.
+fn complete(input: &str, source: &str, family: &Family, c: &[BigRational], layout: &Layout<'_>) -> Option<String> {
+    let Layout { states, n_ell, n_zero, degree } = *layout;
     let m = |block, size| text::matrix(&family.unknowns, c, block, size, states);
     let lines = [
         format!(
@@ -247,7 +254,7 @@ fn complete(
 pub(crate) fn spec_text(s: &Synthesis, source_text: &str, path: &Path, c: &[BigRational]) -> Result<String, Error> {
     let (n_ell, n_zero) = input_shape(path, source_text)?;
     let input = path.file_name().map_or_else(String::new, |f| f.to_string_lossy().into_owned());
-    complete(&input, source_text, &s.family, c, &s.states, n_ell, n_zero, s.degree)
+    complete(&input, source_text, &s.family, c, &Layout { states: &s.states, n_ell, n_zero, degree: s.degree })
         .ok_or_else(|| Error::Synthesis(format!("{}: no [design] table header", path.display())))
 }
 
@@ -259,10 +266,10 @@ pub(crate) fn spec_text(s: &Synthesis, source_text: &str, path: &Path, c: &[BigR
 pub fn coordinates_of(family: &Family, path: &Path) -> Result<Option<Vec<BigRational>>, Error> {
     let spec = crate::spec::load(path)?;
     let unknowns = family.unknowns.clone();
-    Ok(crate::engine::try_run(move || -> Result<_, Error> {
+    crate::engine::try_run(move || -> Result<_, Error> {
         let (plant, design) = spec.build()?;
         Ok(ansatz::coordinates(&plant, &design, &unknowns))
-    })??)
+    })?
 }
 
 /// Where `designer synthesize` writes: the complete spec and, optionally, the family.

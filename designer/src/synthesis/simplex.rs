@@ -114,9 +114,8 @@ pub fn minimize(e: &[Vec<BigRational>], b: &[BigRational], w: &[BigRational]) ->
         // y = c_Bᵀ B⁻¹, B⁻¹ being the artificial columns; back to the unflipped rows.
         let y = (0..m)
             .map(|k| {
-                let yk: BigRational = (0..m)
-                    .map(|i| &phase1[tab.basis[i]] * &tab.t[i][n + k])
-                    .fold(BigRational::zero(), |s, v| s + v);
+                let yk: BigRational =
+                    (0..m).map(|i| &phase1[tab.basis[i]] * &tab.t[i][n + k]).fold(BigRational::zero(), |s, v| s + v);
                 if sign[k] { -yk } else { yk }
             })
             .collect();

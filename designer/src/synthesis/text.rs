@@ -34,7 +34,13 @@ pub fn polynomial(terms: &[(&[u32], &BigRational)], names: &[String]) -> String 
 }
 
 /// The entries of `block` (`size × size`) of the member `c`, as expressions.
-pub fn matrix(unknowns: &[Unknown], c: &[BigRational], block: Block, size: usize, names: &[String]) -> Vec<Vec<String>> {
+pub fn matrix(
+    unknowns: &[Unknown],
+    c: &[BigRational],
+    block: Block,
+    size: usize,
+    names: &[String],
+) -> Vec<Vec<String>> {
     let mut entries = vec![vec![Vec::<(&[u32], &BigRational)>::new(); size]; size];
     for (u, v) in unknowns.iter().zip(c) {
         if u.block == block && !v.is_zero() {
@@ -47,7 +53,8 @@ pub fn matrix(unknowns: &[Unknown], c: &[BigRational], block: Block, size: usize
             if !entries[i][j].is_empty() {
                 out[i][j] = polynomial(&entries[i][j], names);
                 if matches!(block, Block::JEll | Block::JZero) {
-                    let negated: Vec<(&[u32], BigRational)> = entries[i][j].iter().map(|(m, v)| (*m, -(*v).clone())).collect();
+                    let negated: Vec<(&[u32], BigRational)> =
+                        entries[i][j].iter().map(|(m, v)| (*m, -(*v).clone())).collect();
                     let refs: Vec<(&[u32], &BigRational)> = negated.iter().map(|(m, v)| (*m, v)).collect();
                     out[j][i] = polynomial(&refs, names);
                 }
