@@ -55,6 +55,7 @@ mod paper;
 mod pipeline;
 mod plant;
 pub mod report;
+mod robot;
 mod spec;
 mod synthesis;
 mod work;
@@ -122,6 +123,10 @@ pub mod internal {
     /// `plant`.
     pub mod plant {
         pub use crate::plant::*;
+    }
+    /// `robot`.
+    pub mod robot {
+        pub use crate::robot::*;
     }
     /// `spec`.
     pub mod spec {

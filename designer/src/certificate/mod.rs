@@ -13,6 +13,7 @@ pub mod matching;
 pub mod minimum;
 pub mod plant;
 pub mod structure;
+pub mod transformation;
 
 use serde::{Deserialize, Serialize};
 

@@ -16,6 +16,7 @@ use std::process::ExitCode;
 use clap::{Args, Parser, Subcommand};
 
 mod design;
+mod robot;
 mod synthesize;
 
 use crate::config::Lang;
@@ -64,6 +65,7 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 enum Command {
     Synthesize(synthesize::SynthesizeArgs),
+    Robot(robot::RobotArgs),
     Simulate(designer_sim::cli::SimulateArgs),
     Sweep(designer_sim::cli::SweepArgs),
     Experiments(designer_sim::cli::ExperimentsArgs),
@@ -127,6 +129,7 @@ pub fn main_to(args: impl IntoIterator<Item = OsString>, out: &mut dyn std::io::
     let result = match cli.command {
         None => design::run(cli.design, out),
         Some(Command::Synthesize(args)) => synthesize::run(args, out),
+        Some(Command::Robot(args)) => robot::run(args, out),
         Some(command) => return numeric(command),
     };
     match result {
@@ -148,7 +151,7 @@ fn numeric(command: Command) -> ExitCode {
         Command::Simulate(args) => designer_sim::cli::simulate(args),
         Command::Sweep(args) => designer_sim::cli::sweep(args),
         Command::Experiments(args) => designer_sim::cli::experiments(args),
-        Command::Synthesize(_) => unreachable!("synthesize is run by main_to"),
+        Command::Synthesize(_) | Command::Robot(_) => unreachable!("run by main_to"),
     };
     result.unwrap_or_else(|e| {
         eprintln!("error: {e}");
