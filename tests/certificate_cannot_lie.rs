@@ -242,4 +242,8 @@ fn a_perturbed_sum_of_squares_is_never_accepted_when_it_is_negative_somewhere() 
     });
     assert!(cases.iter().all(|&(accepted, negative)| !(accepted && negative)), "{cases:?}");
     assert!(cases.iter().any(|&(_, negative)| negative), "some perturbations make the polynomial negative");
+    assert!(
+        cases.iter().any(|&(accepted, _)| accepted),
+        "some perturbed polynomials are still proven (the SOS path runs)"
+    );
 }

@@ -493,6 +493,8 @@ fn synthesize_writes_a_spec_only_when_it_certifies() {
     assert_eq!(csv.lines().next(), Some("member,runs,reached,fraction,median_time,peak_u"));
     assert_eq!(csv.lines().count(), 4, "{csv}");
     assert!(csv.lines().nth(1).unwrap().starts_with("chosen,4,"), "{csv}");
+    let reached: usize = csv.lines().nth(1).unwrap().split(',').nth(2).unwrap().parse().unwrap();
+    assert!(reached > 0, "the chosen member reaches the band from some initial state: {csv}");
     assert!(cmp.join("compare.svg").exists() && cmp.join("compare.png").exists());
     for (flag, value, needle) in
         [("--x0-box", "1,0", "--x0-box"), ("--compare", "0", "--compare 0"), ("--gamma", "-1", "--gamma")]

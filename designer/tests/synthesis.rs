@@ -13,8 +13,8 @@ fn specs() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("specs")
 }
 
-fn member(family: &Family, design: &Path) -> Vec<num_rational::BigRational> {
-    synthesis::coordinates_of(family, design).expect("load").expect("inside the ansatz")
+fn member(family: &Family, input: &Path, design: &Path) -> Vec<num_rational::BigRational> {
+    synthesis::coordinates_of(family, input, design).expect("the same system").expect("inside the ansatz")
 }
 
 #[test]
@@ -33,7 +33,7 @@ fn the_family_contains_the_papers_designs_and_the_choice_certifies() {
         let cross = controller.checks.iter().find(|c| c.id == "crosscheck.independent").expect("cross-check");
         assert_eq!(cross.verdict, Verdict::Holds, "{input}: {}", cross.detail);
         // Proposition 2/4 (and the hand design of the Brockett integrator) is a member.
-        let paper = member(&s.family, &specs().join(known));
+        let paper = member(&s.family, &specs().join("synth").join(input), &specs().join(known));
         assert!(s.family.contains(&paper), "{input}: {known}'s J, R solve the system");
         assert!(s.family.admissible(&paper), "{input}: {known}'s J, R are admissible");
         // A perturbed design is not.
@@ -42,6 +42,14 @@ fn the_family_contains_the_papers_designs_and_the_choice_certifies() {
         wrong[k] = &wrong[k] * num_rational::BigRational::from_integer(2.into());
         assert!(!s.family.contains(&wrong), "{input}: a perturbed design is refused");
     }
+    // A design of another system is refused, not mapped onto this family.
+    let s = synthesize(&specs().join("synth").join("chained-4.toml"), 2).unwrap();
+    let other = synthesis::coordinates_of(
+        &s.family,
+        &specs().join("synth").join("chained-4.toml"),
+        &specs().join("brockett.toml"),
+    );
+    assert!(matches!(other, Err(Error::Synthesis(ref m)) if m.contains("is not the system")), "{other:?}");
 }
 
 #[test]
@@ -50,7 +58,8 @@ fn the_chosen_member_of_the_chained_form_is_the_papers() {
     for n in 3..=6 {
         let s = synthesize(&specs().join("synth").join(format!("chained-{n}.toml")), 2).unwrap();
         let Outcome::Chosen { member: chosen, .. } = &s.outcome else { panic!("chosen") };
-        assert_eq!(chosen, &member(&s.family, &specs().join(format!("chained-{n}.toml"))), "order {n}");
+        let input = specs().join("synth").join(format!("chained-{n}.toml"));
+        assert_eq!(chosen, &member(&s.family, &input, &specs().join(format!("chained-{n}.toml"))), "order {n}");
     }
 }
 

@@ -2,8 +2,9 @@
 //! family (`designer synthesize --compare`) — from the same seeded initial
 //! states: which fraction reaches the target, how fast, with what effort.
 //!
-//! Each loop is `ẋ = f(x)` with its input `u(x)` and its distance to the
-//! target `d(x) = √(Hs² + |x_0|²)`; each run is integrated (Dormand–Prince
+//! Each loop is `ẋ = f(x)` with its input `u(x)` and a distance `d(x)` to
+//! the target (`designer synthesize --compare` gives `√(2V) = √(Hs² + 2·H_0)`,
+//! which is `√(Hs² + |x_0|²)` for `H_0 = |x_0|²/2`); each run is integrated (Dormand–Prince
 //! 5(4), the `ode_solvers` crate) to `t_end`, sampled every `dt`, and
 //! *reaches the band* at the first sample with `d ≤ band`. Peak `|u|` is the
 //! largest Euclidean norm of `u` over the samples of the run.
@@ -26,7 +27,7 @@ pub struct Loop {
     pub xdot: Map<Vec<f64>>,
     /// `u(x)`.
     pub u: Map<Vec<f64>>,
-    /// The distance to the target, `√(Hs² + |x_0|²)`.
+    /// The distance to the target (e.g. `√(2V)`).
     pub distance: Map<f64>,
 }
 
@@ -50,7 +51,8 @@ pub struct Row {
     pub runs: usize,
     /// How many reached the band by `t_end`.
     pub reached: usize,
-    /// The median time into the band over the runs that reached it.
+    /// The median time into the band over the runs that reached it (the
+    /// mean of the two middle times when their number is even).
     pub median_time: Option<f64>,
     /// The largest `|u|` over all runs.
     pub peak_u: f64,
@@ -137,7 +139,8 @@ pub fn compare(loops: &[Loop], x0s: &[Vec<f64>], s: &Settings) -> Vec<Row> {
                     let results: Vec<(Option<f64>, f64)> = x0s.iter().map(|x0| run(l, x0, s)).collect();
                     let mut times: Vec<f64> = results.iter().filter_map(|r| r.0).collect();
                     times.sort_by(f64::total_cmp);
-                    let median_time = (!times.is_empty()).then(|| times[times.len() / 2]);
+                    let k = times.len();
+                    let median_time = (k > 0).then(|| (times[(k - 1) / 2] + times[k / 2]) / 2.0);
                     let peak_u = results.iter().map(|r| r.1).fold(0.0, f64::max);
                     Row { name: l.name.clone(), runs: x0s.len(), reached: times.len(), median_time, peak_u, times }
                 })

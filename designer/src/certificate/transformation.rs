@@ -47,13 +47,11 @@ fn inputs(robot: &Robot) -> Check {
     );
     // M·u(q, w) − w = 0.
     for (i, row) in robot.input_map.iter().enumerate() {
-        let mw = row.iter().zip(&robot.inverse_inputs).fold(Frac::poly(robot.ring.zero()), |a, (m, u)| a.add(&m.mul(u)));
+        let mw =
+            row.iter().zip(&robot.inverse_inputs).fold(Frac::poly(robot.ring.zero()), |a, (m, u)| a.add(&m.mul(u)));
         let residual = robot.reduce(&mw.sub(&Frac::poly(robot.ring.var(robot.chained_inputs[i]))).num);
         if !residual.is_zero() {
-            return check.fails(
-                format!("row {} of M·u(q, w) is not w{}", i + 1, i + 1),
-                display(&residual, 6),
-            );
+            return check.fails(format!("row {} of M·u(q, w) is not w{}", i + 1, i + 1), display(&residual, 6));
         }
     }
     let [[a, b], [c, d]] = [0, 1].map(|i| [0, 1].map(|j| robot.input_map[i][j].clone()));

@@ -26,7 +26,14 @@ pub(super) fn run(args: RobotArgs, out: &mut dyn std::io::Write) -> Result<ExitC
         let mut text = format!("{} in chained coordinates z of order {}\n", robot.title, robot.z.len());
         text.push_str(&format!("  domain: {}\n", robot.domain));
         for c in &checks {
-            text.push_str(&format!("  {:<10}  {}  [{}; {}]\n              {}\n", c.verdict.word(), c.condition, c.id, c.source, c.detail));
+            text.push_str(&format!(
+                "  {:<10}  {}  [{}; {}]\n              {}\n",
+                c.verdict.word(),
+                c.condition,
+                c.id,
+                c.source,
+                c.detail
+            ));
             if let Some(r) = &c.residual {
                 text.push_str(&format!("              residual: {r}\n"));
             }

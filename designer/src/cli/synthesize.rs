@@ -73,7 +73,7 @@ fn comparison(args: &SynthesizeArgs) -> Result<Option<Comparison>, Error> {
     }
     let parsed: Vec<Option<f64>> = args.x0_box.split(',').map(|v| v.trim().parse::<f64>().ok()).collect();
     let (lo, hi) = match parsed[..] {
-        [Some(lo), Some(hi)] if lo.is_finite() && hi.is_finite() && lo < hi => (lo, hi),
+        [Some(lo), Some(hi)] if lo.is_finite() && hi.is_finite() && lo < hi && (hi - lo).is_finite() => (lo, hi),
         _ => return bad(format!("--x0-box {}: expected LO,HI with finite LO < HI", args.x0_box)),
     };
     if !(args.gamma.is_finite() && args.gamma > 0.0) {
@@ -103,8 +103,14 @@ pub(super) fn run(args: SynthesizeArgs, out: &mut dyn std::io::Write) -> Result<
     if let Some(f) = &args.family {
         targets.push(("--family", "the family", f));
     }
-    output::distinct(&targets)?;
     let comparison = comparison(&args)?;
+    let compare_files: Vec<PathBuf> =
+        comparison.iter().flat_map(|c| ["compare.csv", "compare.svg", "compare.png"].map(|f| c.dir.join(f))).collect();
+    for f in &compare_files {
+        output::writable_file("--compare-out", f)?;
+        targets.push(("--compare-out", "a comparison file", f));
+    }
+    output::distinct(&targets)?;
     let s = synthesis::synthesize(&args.spec, args.degree)?;
     say!("{}", summary(&s));
     let mut batch = Batch::new();
@@ -136,8 +142,10 @@ pub(super) fn run(args: SynthesizeArgs, out: &mut dyn std::io::Write) -> Result<
             }
         }
     };
-    if let (Some(c), true) = (&comparison, s.certified()) {
-        compare(&s, &args, c, &mut batch, out)?;
+    match (&comparison, s.certified()) {
+        (Some(c), true) => compare(&s, &args, c, &mut batch, out)?,
+        (Some(_), false) => eprintln!("note: --compare skipped: there is no certified member to compare"),
+        (None, _) => {}
     }
     for path in batch.commit()? {
         say!("wrote {}\n", path.display());
@@ -233,6 +241,14 @@ fn compare(
     out: &mut dyn std::io::Write,
 ) -> Result<(), Error> {
     use designer_sim::compare as cmp;
+    if let Outcome::Chosen { controller, .. } = &s.outcome
+        && let Some(p) = controller.parameters.iter().find(|p| p.name != "gamma" && p.name != "beta")
+    {
+        return Err(Error::Synthesis(format!(
+            "--compare runs the laws at --gamma and --beta only, and this spec also has the parameter `{}`",
+            p.name
+        )));
+    }
     let (members, (same, refused)) = synthesis::compare::members(s, &args.spec, c.k)?;
     let loops: Vec<cmp::Loop> =
         members.iter().filter_map(|m| synthesis::compare::closed_loop(m, args.gamma, args.beta)).collect();

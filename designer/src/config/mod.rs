@@ -256,7 +256,15 @@ impl Config {
         let mut batch = self.report_batch(&controller);
         let mut library_skipped = None;
         if controller.holds() {
-            controller.files(lang)?.add_to(&mut batch, "--out-dir", &self.out_dir);
+            let files = match controller.files(lang) {
+                Ok(files) => files,
+                Err(e) => {
+                    // The report is written either way.
+                    batch.commit()?;
+                    return Err(e);
+                }
+            };
+            files.add_to(&mut batch, "--out-dir", &self.out_dir);
             if lang == Lang::Rust {
                 match self.library(&controller.name)? {
                     Some(lib) => batch.add("--out-dir", self.out_dir.join("lib.rs"), lib),

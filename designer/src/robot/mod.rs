@@ -112,7 +112,9 @@ impl Robot {
         let r = &self.ring;
         self.angles
             .iter()
-            .map(|a| sub(&add(&mul(&r.var(a.cos), &r.var(a.cos)), &mul(&r.var(a.sin), &r.var(a.sin))), &r.constant(1.into())))
+            .map(|a| {
+                sub(&add(&mul(&r.var(a.cos), &r.var(a.cos)), &mul(&r.var(a.sin), &r.var(a.sin))), &r.constant(1.into()))
+            })
             .collect()
     }
 
@@ -211,8 +213,10 @@ impl Robot {
     /// The kinematic car with wheelbase `L > 0`.
     pub fn car() -> Robot {
         let wheelbase = Parameter::new("L", Assumption::Positive, "`L > 0`: the wheelbase.");
-        let ring =
-            Robot::ring_of(&["x", "y", "theta", "s", "c", "phi", "sphi", "cphi", "v", "psi", "w1", "w2"], vec![wheelbase]);
+        let ring = Robot::ring_of(
+            &["x", "y", "theta", "s", "c", "phi", "sphi", "cphi", "v", "psi", "w1", "w2"],
+            vec![wheelbase],
+        );
         let v = |i| ring.var(i);
         let l = v(12);
         let (s, c, sp, cp) = (v(3), v(4), v(6), v(7));
@@ -244,10 +248,7 @@ impl Robot {
         // v = w1/cos θ, ψ = (w2 − a·v)/b.
         let (w1, w2) = (Frac::poly(robot.ring.var(10)), Frac::poly(robot.ring.var(11)));
         let v_of_w = Frac::ratio(w1.num.clone(), c.clone());
-        let psi = Frac::ratio(
-            mul(&w2.sub(&a.mul(&v_of_w)).num, &b.den),
-            mul(&w2.sub(&a.mul(&v_of_w)).den, &b.num),
-        );
+        let psi = Frac::ratio(mul(&w2.sub(&a.mul(&v_of_w)).num, &b.den), mul(&w2.sub(&a.mul(&v_of_w)).den, &b.num));
         robot.inverse_inputs = vec![v_of_w, psi];
         robot
     }

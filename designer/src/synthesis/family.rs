@@ -3,10 +3,12 @@
 //! The solutions of `M c = 0` form a linear space; its basis comes from the
 //! reduced row echelon form of `M` ([`super::linear::Echelon`]). A member is
 //! *admissible* when its damping coefficients (those of `R̃` and `R_0`) are
-//! `≥ 0` and normalised: the coefficients of `R̃` sum to 1 and those of
-//! `R_0` sum to 1 — so `R̃ ≠ 0` and `R_0 ≠ 0`, and the trivial `J = R = 0`
-//! is excluded (`R̃` and `R_0` are fixed up to a positive factor anyway:
-//! `γ` scales `R̃`, and `R_0` only rescales the damping of the zero dynamics).
+//! `≥ 0` with `R̃ ≠ 0` and `R_0 ≠ 0`, which excludes the trivial `J = R = 0`.
+//! Normalisation: the coefficients of `R̃` sum to *at least* 1, and so do
+//! those of `R_0`. The admissible damping coefficients form a cone (the
+//! system is homogeneous), so every admissible member has a positive
+//! multiple that meets these inequalities: the normalisation loses nothing,
+//! and an infeasible program proves that no admissible member exists.
 //!
 //! The choice, deterministic: the echelon rows whose pivot is a damping
 //! unknown constrain the damping coefficients alone; an exact linear program
@@ -144,22 +146,37 @@ impl Family {
 
     /// The deterministic choice of the module docs.
     pub fn choose(&self) -> Choice {
-        let (damping, mut e) = self.damping_system();
+        let (damping, rows) = self.damping_system();
+        // Columns: the damping coefficients, then two slacks for
+        // Σ R̃ − s1 = 1 and Σ R_0 − s2 = 1 (that is, each sum ≥ 1).
+        let width = damping.len() + 2;
+        let mut e: Vec<Vec<BigRational>> = rows
+            .into_iter()
+            .map(|mut r| {
+                r.extend([BigRational::zero(), BigRational::zero()]);
+                r
+            })
+            .collect();
         let mut b = vec![BigRational::zero(); e.len()];
-        for block in [super::ansatz::Block::RTilde, super::ansatz::Block::RZero] {
-            e.push(damping.iter().map(|&k| indicator(self.unknowns[k].block == block)).collect());
+        for (slack, block) in [super::ansatz::Block::RTilde, super::ansatz::Block::RZero].into_iter().enumerate() {
+            let mut row: Vec<BigRational> =
+                damping.iter().map(|&k| indicator(self.unknowns[k].block == block)).collect();
+            row.extend((0..2).map(|j| if j == slack { -BigRational::one() } else { BigRational::zero() }));
+            debug_assert_eq!(row.len(), width);
+            e.push(row);
             b.push(BigRational::one());
         }
-        let w: Vec<BigRational> = damping
+        let mut w: Vec<BigRational> = damping
             .iter()
             .map(|&k| BigRational::from_integer((1 + self.unknowns[k].monomial.iter().sum::<u32>()).into()))
             .collect();
+        w.extend([BigRational::zero(), BigRational::zero()]);
         match simplex::minimize(&e, &b, &w) {
-            Lp::Optimal(z) => Choice::Member(self.with_damping(&damping, &z)),
+            Lp::Optimal(z) => Choice::Member(self.with_damping(&damping, &z[..damping.len()])),
             Lp::Infeasible(y) if simplex::farkas_holds(&e, &b, &y) => Choice::Infeasible {
                 reason: format!(
                     "no member of the family has R̃ ⪰ 0 and R_0 ⪰ 0 (nonnegative coefficients of squares) with both nonzero: \
-                     a Farkas certificate over the {} damping equations and the two normalisations, re-checked exactly",
+                     a Farkas certificate over the {} damping equations and the two normalisations (each sum ≥ 1), re-checked exactly",
                     e.len() - 2
                 ),
                 farkas: y,

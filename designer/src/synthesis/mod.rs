@@ -233,8 +233,8 @@ fn complete(input: &str, source: &str, family: &Family, c: &[BigRational], layou
         format!(
             "# J and R found by `designer synthesize --degree {degree}` (from {input}): the ansatz has {} unknowns, C1 gives {} equations of rank {},\n\
              # so the family of solutions has dimension {}. The member below minimises Σ(1 + deg m)·r_m over the\n\
-             # damping coefficients (R̃ and R_0 each normalised to coefficients summing to 1), with every free J\n\
-             # coordinate 0. The certificate of `designer --spec` decides it.\n",
+             # damping coefficients r_m ≥ 0 (those of R̃ and those of R_0 each summing to at least 1), with every\n\
+             # free J coordinate 0. The certificate of `designer --spec` decides it.\n",
             family.unknowns.len(),
             family.equations.len(),
             family.echelon.rank(),
@@ -258,17 +258,41 @@ pub(crate) fn spec_text(s: &Synthesis, source_text: &str, path: &Path, c: &[BigR
         .ok_or_else(|| Error::Synthesis(format!("{}: no [design] table header", path.display())))
 }
 
-/// The coordinates in `family` of the `J`, `R` of the complete spec at
-/// `path` (the same system), or `None` when they are outside the ansatz
-/// (a `J` entry of higher degree, an `R_ℓ` that is not `γ·Hs` times a
-/// diagonal of squares, …). With [`Family::contains`] this decides whether a
+/// The coordinates in `family` (synthesized from the spec at `input`) of the
+/// `J`, `R` of the complete spec at `design`, or `None` when they are outside
+/// the ansatz (a `J` entry of higher degree, an `R_ℓ` that is not `γ·Hs`
+/// times a diagonal of squares, …). The two specs must describe the same
+/// system — state, parameters, `S`, `A`, partition, `H_ℓ`, `H_0` and target
+/// — or it is an error. With [`Family::contains`] this decides whether a
 /// known design is a member.
-pub fn coordinates_of(family: &Family, path: &Path) -> Result<Option<Vec<BigRational>>, Error> {
-    let spec = crate::spec::load(path)?;
+pub fn coordinates_of(family: &Family, input: &Path, design: &Path) -> Result<Option<Vec<BigRational>>, Error> {
+    let source = std::fs::read_to_string(input).map_err(|e| Error::Read { path: input.to_path_buf(), source: e })?;
+    let (n_ell, n_zero) = input_shape(input, &source)?;
+    let zeros = |n: usize| vec![vec!["0".to_string(); n]; n];
+    let placeholders = [("J_ell", n_ell), ("R_ell", n_ell), ("J_zero", n_zero), ("R_zero", n_zero)]
+        .map(|(key, n)| text::toml_matrix(key, &zeros(n)))
+        .concat();
+    let synthesized = parse_with(input, &source, &placeholders)?;
+    let known = crate::spec::load(design)?;
     let unknowns = family.unknowns.clone();
+    let (name_in, name_known) = (input.display().to_string(), design.display().to_string());
     crate::engine::try_run(move || -> Result<_, Error> {
-        let (plant, design) = spec.build()?;
-        Ok(ansatz::coordinates(&plant, &design, &unknowns))
+        let (plant_a, design_a) = synthesized.build()?;
+        let (plant_b, design_b) = known.build()?;
+        let same = plant_a.ring.names() == plant_b.ring.names()
+            && plant_a.s.entries() == plant_b.s.entries()
+            && plant_a.a.entries() == plant_b.a.entries()
+            && plant_a.partition.ell == plant_b.partition.ell
+            && plant_a.partition.zero == plant_b.partition.zero
+            && design_a.h_ell == design_b.h_ell
+            && design_a.h_zero == design_b.h_zero
+            && design_a.beta == design_b.beta;
+        if !same {
+            return Err(Error::Synthesis(format!(
+                "{name_known} is not the system of {name_in} (state, S, A, partition, H or target differ)"
+            )));
+        }
+        Ok(ansatz::coordinates(&plant_b, &design_b, &unknowns))
     })?
 }
 
