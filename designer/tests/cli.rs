@@ -516,3 +516,19 @@ fn synthesize_writes_a_spec_only_when_it_certifies() {
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(stderr(&o).contains("same file"), "{}", stderr(&o));
 }
+
+/// `designer robot`: the transformation certificate of each model (exit 0),
+/// an unknown model is one line and exit 2.
+#[test]
+fn robot_prints_the_transformation_certificate() {
+    for (model, order) in [("unicycle", "order 3"), ("car", "order 4")] {
+        let o = designer(&["robot", "--model", model]);
+        assert_eq!(o.status.code(), Some(0), "{model}: {}", stderr(&o));
+        let text = stdout(&o);
+        assert!(text.contains(order) && text.contains("robot.chained") && text.contains("robot.inputs"), "{text}");
+        assert!(!text.contains("FAILS") && !text.contains("NOT PROVEN"), "{text}");
+    }
+    let o = designer(&["robot", "--model", "truck"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(stderr(&o).lines().count(), 1, "{}", stderr(&o));
+}
