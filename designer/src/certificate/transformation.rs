@@ -1,5 +1,5 @@
 //! The change of coordinates of a robot to chained form, proven exactly
-//! ([`crate::robot`]): with `c = cos θ`, `s = sin θ` as ring variables modulo
+//! (`crate::robot`): with `c = cos θ`, `s = sin θ` as ring variables modulo
 //! `c² + s² − 1`,
 //!
 //! - `robot.chained`: `ż = (w1, w2, z2·w1, …, z_{n−1}·w1)` along the robot's

@@ -31,7 +31,7 @@ use crate::notation::program::{Function, Program, Shape};
 use crate::notation::{Fraction, Lowering};
 
 /// The expression layer the generator emits from (re-exported from
-/// [`crate::notation`], where the certificate shares it).
+/// `crate::notation`, where the certificate shares it).
 pub use crate::notation::{Notation, pretty, pretty_expanded};
 
 /// What the generator needs from a certified design, as exact polynomials.

@@ -91,7 +91,7 @@ pub fn chained(n: usize) -> Result<Controller, crate::Error> {
     chained_with_work(n, None).map(|(controller, _)| controller)
 }
 
-/// [`chained`], with the work its symbolic thread did ([`crate::work`]);
+/// [`chained`], with the work its symbolic thread did (`crate::work`);
 /// `seed` fixes the cross-check's random points (else they are drawn afresh).
 pub fn chained_with_work(n: usize, seed: Option<u64>) -> Result<(Controller, crate::work::Work), crate::Error> {
     let inputs = chained_inputs(n)?;
@@ -142,7 +142,7 @@ fn spec_inputs(formulas: &crate::spec::Formulas, plant: &Plant) -> crosscheck::I
 }
 
 /// The cross-check's inputs of the chained form: Proposition 4 written out as
-/// a spec ([`crosscheck::chained::spec_text`]) and read by the spec parser,
+/// a spec (`crosscheck::chained::spec_text`) and read by the spec parser,
 /// independently of [`Design::proposition4`].
 pub fn chained_inputs(n: usize) -> Result<crosscheck::Inputs, crate::Error> {
     let path = std::path::Path::new("proposition-4.toml");

@@ -1,8 +1,8 @@
-//! From the exact arithmetic of [`formula`](crate::formula) to Symbolica's:
+//! From the exact arithmetic of `formula` to Symbolica's:
 //! big rationals become [`Rational`]s exactly, whatever their size, and a
 //! [`Formula`](crate::formula::Formula) evaluates into the designer's
 //! polynomials through [`Polynomials`], which uses only the helpers of
-//! [`crate::algebra`] (so their checks apply to every product).
+//! `crate::algebra` (so their checks apply to every product).
 
 #![warn(missing_docs)]
 
