@@ -71,12 +71,7 @@ fn no_admissible_member_comes_with_a_farkas_certificate() {
     assert!(!farkas.is_empty() && reason.contains("Farkas"), "{reason}");
     // The family itself is not empty (free J directions), only inadmissible.
     assert!(s.family.dimension() > 0);
-    assert!(s.family.basis.iter().all(|v| {
-        let dense: Vec<_> = (0..s.family.unknowns.len())
-            .map(|k| v.get(&k).cloned().unwrap_or_else(|| num_rational::BigRational::from_integer(0.into())))
-            .collect();
-        !s.family.admissible(&dense)
-    }));
+    assert!(s.family.basis.iter().all(|v| !s.family.admissible(&s.family.dense(v))));
 }
 
 #[test]

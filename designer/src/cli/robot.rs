@@ -25,19 +25,7 @@ pub(super) fn run(args: RobotArgs, out: &mut dyn std::io::Write) -> Result<ExitC
         let checks = crate::certificate::transformation::transformation(&robot);
         let mut text = format!("{} in chained coordinates z of order {}\n", robot.title, robot.z.len());
         text.push_str(&format!("  domain: {}\n", robot.domain));
-        for c in &checks {
-            text.push_str(&format!(
-                "  {:<10}  {}  [{}; {}]\n              {}\n",
-                c.verdict.word(),
-                c.condition,
-                c.id,
-                c.source,
-                c.detail
-            ));
-            if let Some(r) = &c.residual {
-                text.push_str(&format!("              residual: {r}\n"));
-            }
-        }
+        text.push_str(&crate::report::checks(&checks));
         let holds = checks.iter().all(|c| c.verdict == crate::certificate::Verdict::Holds);
         (text, holds)
     })?;

@@ -170,7 +170,7 @@ fn summary(s: &Synthesis) -> String {
         f.echelon.rank(),
         f.dimension()
     );
-    let admissible = f.basis.iter().filter(|v| f.admissible(&dense(v, f.unknowns.len()))).count();
+    let admissible = f.basis.iter().filter(|v| f.admissible(&f.dense(v))).count();
     out.push_str(&format!("  admissible basis vectors (R̃, R_0 ≠ 0, damping ≥ 0): {admissible} of {}\n", f.dimension()));
     if let Outcome::Chosen { member, .. } = &s.outcome {
         let terms: Vec<String> = member
@@ -182,10 +182,6 @@ fn summary(s: &Synthesis) -> String {
         out.push_str(&format!("  chosen ({} nonzero): {}\n", terms.len(), terms.join(", ")));
     }
     out
-}
-
-fn dense(v: &crate::synthesis::Row, len: usize) -> Vec<BigRational> {
-    (0..len).map(|k| v.get(&k).cloned().unwrap_or_else(BigRational::zero)).collect()
 }
 
 /// The family as JSON: the unknowns, the basis, which vectors are admissible, the choice.
@@ -205,7 +201,7 @@ fn family_json(s: &Synthesis) -> Value {
         .basis
         .iter()
         .map(|v| {
-            let d = dense(v, n);
+            let d = f.dense(v);
             let damping_nonnegative = f.unknowns.iter().zip(&d).all(|(u, c)| !u.block.is_damping() || !c.is_negative());
             json!({ "coefficients": named(&d), "damping_nonnegative": damping_nonnegative, "admissible": f.admissible(&d) })
         })
@@ -249,7 +245,7 @@ fn compare(
             p.name
         )));
     }
-    let (members, (same, refused)) = synthesis::compare::members(s, &args.spec, c.k)?;
+    let (members, (same, refused)) = synthesis::compare::members(s, c.k)?;
     let loops: Vec<cmp::Loop> =
         members.iter().filter_map(|m| synthesis::compare::closed_loop(m, args.gamma, args.beta)).collect();
     let x0s = cmp::initial_states(s.states.len(), c.lo, c.hi, args.samples, 1);

@@ -4,8 +4,22 @@ pub mod json;
 
 use std::fmt::Write;
 
-use crate::certificate::Verdict;
+use crate::certificate::{Check, Verdict};
 use crate::pipeline::Controller;
+
+/// The checks as the report lists them: verdict, condition, id and source;
+/// the detail, and the residual when there is one.
+pub fn checks(checks: &[Check]) -> String {
+    let mut out = String::new();
+    for check in checks {
+        let _ = writeln!(out, "  {:<10}  {}  [{}; {}]", check.verdict.word(), check.condition, check.id, check.source);
+        let _ = writeln!(out, "              {}", check.detail);
+        if let Some(r) = &check.residual {
+            let _ = writeln!(out, "              residual: {r}");
+        }
+    }
+    out
+}
 
 /// The human-readable certificate report.
 pub fn text(c: &Controller) -> String {
@@ -20,13 +34,7 @@ pub fn text(c: &Controller) -> String {
     }
     let _ = writeln!(w);
     let _ = writeln!(w, "Certificate (exact identities over ℚ[x, γ, β], γ > 0, β ≥ 0)");
-    for check in &c.checks {
-        let _ = writeln!(w, "  {:<10}  {}  [{}; {}]", check.verdict.word(), check.condition, check.id, check.source);
-        let _ = writeln!(w, "              {}", check.detail);
-        if let Some(r) = &check.residual {
-            let _ = writeln!(w, "              residual: {r}");
-        }
-    }
+    w.push_str(&checks(&c.checks));
     let f = &c.formulas;
     if !f.u.is_empty() {
         let _ = writeln!(w);

@@ -27,9 +27,8 @@ pub struct Member {
 
 /// Up to `k` certified members with distinct laws (see the module docs),
 /// and how many candidates were skipped: `(same law, not certified)`.
-pub fn members(s: &Synthesis, source: &std::path::Path, k: usize) -> Result<(Vec<Member>, (usize, usize)), Error> {
+pub fn members(s: &Synthesis, k: usize) -> Result<(Vec<Member>, (usize, usize)), Error> {
     let Outcome::Chosen { member, .. } = &s.outcome else { return Ok((vec![], (0, 0))) };
-    let text = std::fs::read_to_string(source).map_err(|e| Error::Read { path: source.to_path_buf(), source: e })?;
     let n = s.family.unknowns.len();
     let free_j =
         s.family.basis.iter().enumerate().filter(|(_, v)| v.keys().all(|&c| !s.family.unknowns[c].block.is_damping()));
@@ -55,8 +54,8 @@ pub fn members(s: &Synthesis, source: &std::path::Path, k: usize) -> Result<(Vec
             break;
         }
         debug_assert_eq!(c.len(), n);
-        let spec = super::spec_text(s, &text, source, &c)?;
-        let controller = crate::pipeline::from_spec(crate::spec::parse(source, spec)?)?;
+        let (spec, path) = s.spec_text(&c)?;
+        let controller = crate::pipeline::from_spec(crate::spec::parse(path, spec)?)?;
         if !(controller.holds() && !super::law_is_zero(&controller) && controller.program.is_some()) {
             refused += 1;
         } else if kept.iter().any(|m| m.controller.formulas.u == controller.formulas.u) {

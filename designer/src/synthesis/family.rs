@@ -66,6 +66,11 @@ impl Family {
         self.basis.len()
     }
 
+    /// The sparse vector `v` over the unknowns (a basis vector) as one coefficient per unknown.
+    pub fn dense(&self, v: &Row) -> Vec<BigRational> {
+        super::linear::dense(v, self.unknowns.len())
+    }
+
     /// Whether `c` (one coefficient per unknown) solves every equation: exact.
     pub fn contains(&self, c: &[BigRational]) -> bool {
         c.len() == self.unknowns.len() && apply(&self.equations, c).iter().all(Zero::is_zero)

@@ -97,6 +97,11 @@ fn eliminate(row: &mut Row, pivot: &Row, f: &BigRational) {
     }
 }
 
+/// The sparse `v` as a dense vector of length `len`.
+pub fn dense(v: &Row, len: usize) -> Vec<BigRational> {
+    (0..len).map(|k| v.get(&k).cloned().unwrap_or_else(BigRational::zero)).collect()
+}
+
 /// `M c`, one entry per row of `rows`.
 pub fn apply(rows: &[Row], c: &[BigRational]) -> Vec<BigRational> {
     rows.iter().map(|r| r.iter().map(|(k, a)| a * &c[*k]).fold(BigRational::zero(), |s, t| s + t)).collect()
@@ -124,8 +129,7 @@ mod tests {
         let kernel = e.kernel();
         assert_eq!(kernel.len(), 2);
         for v in &kernel {
-            let dense: Vec<BigRational> =
-                (0..4).map(|k| v.get(&k).cloned().unwrap_or_else(BigRational::zero)).collect();
+            let dense = dense(v, 4);
             assert!(apply(&rows, &dense).iter().all(Zero::is_zero), "{dense:?}");
         }
     }

@@ -60,6 +60,41 @@ pub struct Synthesis {
     pub family: Family,
     /// The chosen member and its certificate, or why there is none.
     pub outcome: Outcome,
+    /// The input spec, as read.
+    input: Input,
+}
+
+/// A spec for synthesis, read once: its text, where it is, and the sizes of
+/// `x_ℓ` and `x_0`.
+#[derive(Clone, Debug)]
+struct Input {
+    path: PathBuf,
+    source: String,
+    n_ell: usize,
+    n_zero: usize,
+}
+
+impl Input {
+    /// Reads the spec at `path` and checks it with zero matrices in place of
+    /// `J` and `R`: the [`crate::spec::Spec`] of the system to synthesize for.
+    fn read(path: &Path) -> Result<(Input, crate::spec::Spec), Error> {
+        let source = std::fs::read_to_string(path).map_err(|e| Error::Read { path: path.to_path_buf(), source: e })?;
+        let (n_ell, n_zero) = input_shape(path, &source)?;
+        let zeros = |n: usize| vec![vec!["0".to_string(); n]; n];
+        let placeholders = [("J_ell", n_ell), ("R_ell", n_ell), ("J_zero", n_zero), ("R_zero", n_zero)]
+            .map(|(key, n)| text::toml_matrix(key, &zeros(n)))
+            .concat();
+        let spec = parse_with(path, &source, &placeholders)?;
+        Ok((Input { path: path.to_path_buf(), source, n_ell, n_zero }, spec))
+    }
+
+    /// The complete spec of member `c` of `family`: the input with the
+    /// member's `J`, `R` in `[design]`.
+    fn complete(&self, family: &Family, c: &[BigRational], states: &[String], degree: u32) -> Result<String, Error> {
+        let name = self.path.file_name().map_or_else(String::new, |f| f.to_string_lossy().into_owned());
+        complete(&name, &self.source, family, c, &Layout { states, n_ell: self.n_ell, n_zero: self.n_zero, degree })
+            .ok_or_else(|| Error::Synthesis(format!("{}: no [design] table header", self.path.display())))
+    }
 }
 
 /// The end of a synthesis.
@@ -92,6 +127,12 @@ impl Synthesis {
             Outcome::Chosen { controller, .. } => controller.holds() && !law_is_zero(controller),
             Outcome::Infeasible { .. } => false,
         }
+    }
+
+    /// The complete spec text of member `c` of the family, and the input's
+    /// path (which names it in errors).
+    pub(crate) fn spec_text(&self, c: &[BigRational]) -> Result<(String, &Path), Error> {
+        Ok((self.input.complete(&self.family, c, &self.states, self.degree)?, &self.input.path))
     }
 
     /// A readable name of unknown `k` (`J_ℓ[x1,x2]·x3²`).
@@ -135,13 +176,8 @@ pub fn synthesize(path: &Path, degree: u32) -> Result<Synthesis, Error> {
             DEGREES.end()
         )));
     }
-    let source = std::fs::read_to_string(path).map_err(|e| Error::Read { path: path.to_path_buf(), source: e })?;
-    let (n_ell, n_zero) = input_shape(path, &source)?;
-    let zeros = |n: usize| vec![vec!["0".to_string(); n]; n];
-    let placeholders = [("J_ell", n_ell), ("R_ell", n_ell), ("J_zero", n_zero), ("R_zero", n_zero)]
-        .map(|(key, n)| text::toml_matrix(key, &zeros(n)))
-        .concat();
-    let spec = parse_with(path, &source, &placeholders)?;
+    let (input, spec) = Input::read(path)?;
+    let (n_ell, n_zero) = (input.n_ell, input.n_zero);
     if !spec.file.parameters.iter().any(|p| p.name.get_ref() == GAIN && p.sign.get_ref().trim() == "> 0") {
         return Err(Error::Synthesis(format!(
             "{}: synthesis needs a parameter `{GAIN}` declared \"> 0\" (R_ℓ = γ·Hs·R̃)",
@@ -161,16 +197,13 @@ pub fn synthesize(path: &Path, degree: u32) -> Result<Synthesis, Error> {
     let outcome = match family.choose() {
         Choice::Infeasible { reason, farkas } => Outcome::Infeasible { reason, farkas },
         Choice::Member(member) => {
-            let input = path.file_name().map_or_else(String::new, |f| f.to_string_lossy().into_owned());
-            let spec_text =
-                complete(&input, &source, &family, &member, &Layout { states: &states, n_ell, n_zero, degree })
-                    .ok_or_else(|| Error::Synthesis(format!("{}: no [design] table header", path.display())))?;
+            let spec_text = input.complete(&family, &member, &states, degree)?;
             let spec = crate::spec::parse(path, spec_text.clone())?;
             let controller = crate::pipeline::from_spec(spec)?;
             Outcome::Chosen { member, spec: spec_text, controller: Box::new(controller) }
         }
     };
-    Ok(Synthesis { name, degree, states, family, outcome })
+    Ok(Synthesis { name, degree, states, family, outcome, input })
 }
 
 /// The sizes of `x_ℓ` and `x_0`, after checking that `[design]` leaves `J`
@@ -250,14 +283,6 @@ fn complete(input: &str, source: &str, family: &Family, c: &[BigRational], layou
     text::into_design(source, &lines).map(|(text, _)| text)
 }
 
-/// The complete spec text of member `c` of `s` (the input `source_text` at `path`).
-pub(crate) fn spec_text(s: &Synthesis, source_text: &str, path: &Path, c: &[BigRational]) -> Result<String, Error> {
-    let (n_ell, n_zero) = input_shape(path, source_text)?;
-    let input = path.file_name().map_or_else(String::new, |f| f.to_string_lossy().into_owned());
-    complete(&input, source_text, &s.family, c, &Layout { states: &s.states, n_ell, n_zero, degree: s.degree })
-        .ok_or_else(|| Error::Synthesis(format!("{}: no [design] table header", path.display())))
-}
-
 /// The coordinates in `family` (synthesized from the spec at `input`) of the
 /// `J`, `R` of the complete spec at `design`, or `None` when they are outside
 /// the ansatz (a `J` entry of higher degree, an `R_ℓ` that is not `γ·Hs`
@@ -266,13 +291,7 @@ pub(crate) fn spec_text(s: &Synthesis, source_text: &str, path: &Path, c: &[BigR
 /// — or it is an error. With [`Family::contains`] this decides whether a
 /// known design is a member.
 pub fn coordinates_of(family: &Family, input: &Path, design: &Path) -> Result<Option<Vec<BigRational>>, Error> {
-    let source = std::fs::read_to_string(input).map_err(|e| Error::Read { path: input.to_path_buf(), source: e })?;
-    let (n_ell, n_zero) = input_shape(input, &source)?;
-    let zeros = |n: usize| vec![vec!["0".to_string(); n]; n];
-    let placeholders = [("J_ell", n_ell), ("R_ell", n_ell), ("J_zero", n_zero), ("R_zero", n_zero)]
-        .map(|(key, n)| text::toml_matrix(key, &zeros(n)))
-        .concat();
-    let synthesized = parse_with(input, &source, &placeholders)?;
+    let (_, synthesized) = Input::read(input)?;
     let known = crate::spec::load(design)?;
     let unknowns = family.unknowns.clone();
     let (name_in, name_known) = (input.display().to_string(), design.display().to_string());
@@ -294,13 +313,4 @@ pub fn coordinates_of(family: &Family, input: &Path, design: &Path) -> Result<Op
         }
         Ok(ansatz::coordinates(&plant_b, &design_b, &unknowns))
     })?
-}
-
-/// Where `designer synthesize` writes: the complete spec and, optionally, the family.
-#[derive(Clone, Debug)]
-pub struct Outputs {
-    /// `--out`.
-    pub spec: PathBuf,
-    /// `--family`.
-    pub family: Option<PathBuf>,
 }
