@@ -20,7 +20,7 @@ fn verdicts(robot: fn() -> Robot, edit: fn(&mut Robot)) -> Vec<(&'static str, Ve
 
 #[test]
 fn the_unicycle_and_the_car_are_chained_forms_in_their_coordinates() {
-    for robot in [Robot::unicycle as fn() -> Robot, Robot::car] {
+    for robot in [Robot::unicycle as fn() -> Robot, Robot::car, Robot::car_trailer] {
         let v = verdicts(robot, |_| {});
         assert_eq!(v.len(), 2);
         for (id, verdict, detail) in &v {
@@ -78,4 +78,15 @@ fn numerically_the_transformed_velocity_is_the_chained_form() {
             assert!(((z1[k] - z0[k]) / h - chained[k]).abs() < 1e-3 * (1.0 + chained[k].abs()), "car ż{}", k + 1);
         }
     }
+}
+
+#[test]
+fn a_wrong_trailer_coordinate_is_caught_with_its_residual() {
+    // z4 = sin θ1 instead of tan θ1: ż5 = z4·w1 fails, and the residual is shown.
+    let v = verdicts(Robot::car_trailer, |r| r.z[3] = Frac::poly(r.ring.var(3)));
+    assert_eq!(v[0].1, Verdict::Fails, "{:?}", v[0]);
+    assert!(v[0].2.contains("Some"), "the residual is reported: {:?}", v[0]);
+    // A hitch term dropped from z1 (the car's axle instead of the trailer's).
+    let v = verdicts(Robot::car_trailer, |r| r.z[0] = Frac::poly(r.ring.var(0)));
+    assert_eq!(v[0].1, Verdict::Fails, "{:?}", v[0]);
 }

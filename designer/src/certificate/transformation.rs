@@ -55,7 +55,7 @@ fn inputs(robot: &Robot) -> Check {
         }
     }
     let [[a, b], [c, d]] = [0, 1].map(|i| [0, 1].map(|j| robot.input_map[i][j].clone()));
-    let det = a.mul(&d).sub(&b.mul(&c));
+    let det = robot.simplify(&a.mul(&d).sub(&b.mul(&c)));
     let det_num = robot.reduce(&det.num);
     let mut allowed = robot.nonzero.clone();
     allowed.extend((robot.ring.nstate()..robot.ring.nvars()).filter(|&v| robot.ring.assumption(v).is_some()));

@@ -12,8 +12,8 @@ use crate::robot::Robot;
 /// Flags of `designer robot`.
 #[derive(Debug, Args)]
 pub struct RobotArgs {
-    /// The model: unicycle (x, y, θ; inputs v, ω) or car (x, y, θ, φ; inputs v, φ̇; wheelbase L > 0).
-    #[arg(long, value_name = "MODEL", value_parser = ["unicycle", "car"])]
+    /// The model: unicycle (x, y, θ; inputs v, ω), car (x, y, θ, φ; inputs v, φ̇; wheelbase L > 0) or car-trailer (x, y, θ0, φ, θ1; inputs v, φ̇; wheelbase L, hitch d > 0).
+    #[arg(long, value_name = "MODEL", value_parser = ["unicycle", "car", "car-trailer"])]
     model: String,
 }
 

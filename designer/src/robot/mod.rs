@@ -1,5 +1,5 @@
 //! Wheeled robots in their own coordinates (issue 14): the kinematics of the
-//! unicycle and of the kinematic car as vector fields, their change of
+//! unicycle, of the kinematic car and of the car with a trailer as vector fields, their change of
 //! coordinates to the chained form and the map of their inputs — every
 //! quantity an exact rational function of the configuration, with each angle
 //! `θ` carried by two ring variables `c = cos θ`, `s = sin θ` modulo
@@ -13,6 +13,9 @@
 //! - **Kinematic car** with wheelbase `L > 0`, `ẋ = v·cos θ, ẏ = v·sin θ,
 //!   θ̇ = v·tan φ / L, φ̇ = ψ`: `z = (x, tan φ/(L·cos³θ), tan θ, y)`,
 //!   `w1 = v·cos θ`, `w2 = ż2`; on `|θ|, |φ| < π/2`.
+//! - **Car with one trailer** (hitch length `d > 0`, [`Robot::car_trailer`]):
+//!   order 5 from the trailer's axle `(x − d·cos θ1, y − d·sin θ1)`; on
+//!   `|θ1|, |θ0 − θ1|, |φ| < π/2`.
 
 use crate::algebra::{Assumption, Parameter, Poly, Ring, add, mul, neg, sub};
 
@@ -103,6 +106,7 @@ impl Robot {
         match name {
             "unicycle" => Some(Robot::unicycle()),
             "car" => Some(Robot::car()),
+            "car-trailer" => Some(Robot::car_trailer()),
             _ => None,
         }
     }
@@ -124,6 +128,19 @@ impl Robot {
     /// Gröbner basis), and powers of cosines stay monomials.
     pub fn reduce(&self, p: &Poly) -> Poly {
         self.relations().iter().fold(p.clone(), |acc, rel| acc.quot_rem(rel, false).1)
+    }
+
+    /// `f` with numerator and denominator reduced modulo the relations and
+    /// their greatest common divisor cancelled: the same function on the
+    /// configuration space (where the relations hold), fewer terms.
+    pub fn simplify(&self, f: &Frac) -> Frac {
+        let (num, den) = (self.reduce(&f.num), self.reduce(&f.den));
+        let g = num.gcd(&den);
+        if g.is_one() || num.is_zero() {
+            return Frac { num, den };
+        }
+        let div = |p: &Poly| p.try_div(&g).expect("the gcd divides");
+        Frac { num: div(&num), den: div(&den) }
     }
 
     /// The Lie derivative of the polynomial `p` along `g_j`: `∂p/∂q·g_j`, with
@@ -242,14 +259,95 @@ impl Robot {
             nonzero: vec![4, 7],
             ring: ring.clone(),
         };
-        // w1 = v·cos θ, w2 = ż2 = L_{g_v} z2 · v + L_{g_ψ} z2 · ψ.
-        let (a, b) = (robot.lie(0, &robot.z[1]), robot.lie(1, &robot.z[1]));
-        robot.input_map = vec![vec![Frac::poly(c.clone()), zero()], vec![a.clone(), b.clone()]];
-        // v = w1/cos θ, ψ = (w2 − a·v)/b.
-        let (w1, w2) = (Frac::poly(robot.ring.var(10)), Frac::poly(robot.ring.var(11)));
-        let v_of_w = Frac::ratio(w1.num.clone(), c.clone());
-        let psi = Frac::ratio(mul(&w2.sub(&a.mul(&v_of_w)).num, &b.den), mul(&w2.sub(&a.mul(&v_of_w)).den, &b.num));
-        robot.inverse_inputs = vec![v_of_w, psi];
+        robot.complete_inputs();
+        robot
+    }
+
+    /// The input map of a car-like robot whose first input `v` drives `z1`
+    /// and whose second `ψ` steers only `z2`: `w1 = ż1 = (L_v z1)·v`,
+    /// `w2 = ż2 = a·v + b·ψ` with `a = L_v z2`, `b = L_ψ z2`, and its inverse
+    /// `v = w1/(L_v z1)`, `ψ = (w2 − a·v)/b`.
+    fn complete_inputs(&mut self) {
+        let lv_z1 = self.simplify(&self.lie(0, &self.z[0]));
+        let (a, b) = (self.simplify(&self.lie(0, &self.z[1])), self.simplify(&self.lie(1, &self.z[1])));
+        let zero = Frac::poly(self.ring.zero());
+        self.input_map = vec![vec![lv_z1.clone(), zero], vec![a.clone(), b.clone()]];
+        let (w1, w2) = (Frac::poly(self.ring.var(self.chained_inputs[0])), Frac::poly(self.ring.var(self.chained_inputs[1])));
+        let v_of_w = self.simplify(&w1.mul(&Frac::ratio(lv_z1.den.clone(), lv_z1.num.clone())));
+        let psi = w2.sub(&a.mul(&v_of_w)).mul(&Frac::ratio(b.den.clone(), b.num.clone()));
+        self.inverse_inputs = vec![v_of_w, self.simplify(&psi)];
+    }
+
+    /// The kinematic car with wheelbase `L > 0` pulling one trailer hitched
+    /// at its rear axle, hitch length `d > 0` (Murray & Sastry 1993; Sørdalen
+    /// 1993): `ẋ = v·cos θ0, ẏ = v·sin θ0, θ̇0 = v·tan φ/L,
+    /// θ̇1 = v·sin(θ0 − θ1)/d, φ̇ = ψ`, with `(x, y)` the car's rear axle,
+    /// `θ0` its heading, `θ1` the trailer's. The configuration is carried as
+    /// `(x, y, θ1, Δ = θ0 − θ1, φ)`, so `cos θ0 = cos Δ·cos θ1 − sin Δ·sin θ1`,
+    /// `sin θ0 = sin Δ·cos θ1 + cos Δ·sin θ1`.
+    ///
+    /// Chained coordinates of order 5 from the trailer's axle `(x1, y1) =
+    /// (x − d·cos θ1, y − d·sin θ1)`, a flat output: `z1 = x1`, `z5 = y1`,
+    /// `z4 = tan θ1`, `z3 = tan Δ/(d·cos³θ1)`, `z2 = (L_v z3)/(L_v z1)`;
+    /// `w1 = ż1 = v·cos Δ·cos θ1`. On `|θ1|, |Δ|, |φ| < π/2`.
+    pub fn car_trailer() -> Robot {
+        let wheelbase = Parameter::new("L", Assumption::Positive, "`L > 0`: the wheelbase.");
+        let hitch = Parameter::new("d", Assumption::Positive, "`d > 0`: the hitch length.");
+        let ring = Robot::ring_of(
+            &[
+                "x", "y", "theta1", "s1", "c1", "delta", "sdelta", "cdelta", "phi", "sphi", "cphi", "v", "psi", "w1",
+                "w2",
+            ],
+            vec![wheelbase, hitch],
+        );
+        let v = |i| ring.var(i);
+        let (l, d) = (v(15), v(16));
+        let (s1, c1, sd, cd, sp, cp) = (v(3), v(4), v(6), v(7), v(9), v(10));
+        let zero = || Frac::poly(ring.zero());
+        let one = || Frac::poly(ring.constant(1.into()));
+        let cos0 = sub(&mul(&cd, &c1), &mul(&sd, &s1));
+        let sin0 = add(&mul(&sd, &c1), &mul(&cd, &s1));
+        let theta1_dot = Frac::ratio(sd.clone(), d.clone());
+        let g_v = vec![
+            Frac::poly(cos0),
+            Frac::poly(sin0),
+            theta1_dot.clone(),
+            Frac::ratio(sp.clone(), mul(&l, &cp)).sub(&theta1_dot),
+            zero(),
+        ];
+        let g_psi = vec![zero(), zero(), zero(), zero(), one()];
+        let c1_3 = mul(&mul(&c1, &c1), &c1);
+        let z3 = Frac::ratio(sd.clone(), mul(&mul(&d, &cd), &c1_3));
+        let mut robot = Robot {
+            name: "car-trailer",
+            title: "the kinematic car with one trailer ẋ = v·cos θ0, ẏ = v·sin θ0, θ̇0 = v·tan φ/L, \
+                    θ̇1 = v·sin(θ0 − θ1)/d, φ̇ = ψ"
+                .into(),
+            configuration: vec![0, 1, 2, 5, 8],
+            angles: vec![
+                Angle { theta: 2, cos: 4, sin: 3 },
+                Angle { theta: 5, cos: 7, sin: 6 },
+                Angle { theta: 8, cos: 10, sin: 9 },
+            ],
+            inputs: vec![11, 12],
+            chained_inputs: vec![13, 14],
+            fields: vec![g_v, g_psi],
+            z: vec![
+                Frac::poly(sub(&v(0), &mul(&d, &c1))),
+                zero(),
+                z3,
+                Frac::ratio(s1.clone(), c1.clone()),
+                Frac::poly(sub(&v(1), &mul(&d, &s1))),
+            ],
+            input_map: vec![],
+            inverse_inputs: vec![],
+            domain: "|θ1| < π/2, |θ0 − θ1| < π/2 and |φ| < π/2 (cos θ1, cos(θ0 − θ1), cos φ ≠ 0)".into(),
+            nonzero: vec![4, 7, 10],
+            ring: ring.clone(),
+        };
+        let (lv_z3, lv_z1) = (robot.lie(0, &robot.z[2]), robot.lie(0, &robot.z[0]));
+        robot.z[1] = robot.simplify(&lv_z3.mul(&Frac::ratio(lv_z1.den.clone(), lv_z1.num.clone())));
+        robot.complete_inputs();
         robot
     }
 }
