@@ -94,6 +94,18 @@ fn main() {
          #[macro_export]\nmacro_rules! for_each_c_order {{\n    ($callback:ident) => {{\n{each}    }};\n}}"
     )
     .unwrap();
+    // The robots' C twins (`designer robot --lang c`), which call the chained
+    // law of their order; tests/robot_controllers.rs declares their functions.
+    for robot in ["unicycle", "car", "car_trailer"] {
+        for stem in [format!("epd_{robot}"), format!("epd_{robot}f")] {
+            let file = dir.join(format!("{stem}.c"));
+            println!("cargo::rerun-if-changed={}", file.display());
+            println!("cargo::rerun-if-changed={}", dir.join(format!("{stem}.h")).display());
+            if file.exists() {
+                build.file(file);
+            }
+        }
+    }
     if !orders.is_empty() {
         build.compile("epd");
     }

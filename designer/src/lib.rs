@@ -63,7 +63,8 @@ mod work;
 pub use algebra::{Assumption, Parameter};
 pub use certificate::{Check, Verdict};
 pub use config::{
-    Certified, Config, Drift, Emission, File, Files, Lang, ORDERS, Source, default_c_dir, default_out_dir,
+    Certified, Config, Drift, Emission, File, Files, Lang, ORDERS, RobotController, Source, default_c_dir,
+    default_out_dir, design_robot,
 };
 pub use engine::lock_path;
 pub use error::{Error, Failure, LimitExceeded, SpecError, TemplateError};

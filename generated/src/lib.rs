@@ -28,9 +28,15 @@ pub mod brockett;
 #[rustfmt::skip]
 pub mod brockett_remark;
 #[rustfmt::skip]
+pub mod car;
+#[rustfmt::skip]
+pub mod car_trailer;
+#[rustfmt::skip]
 pub mod scaled_integrator;
 #[rustfmt::skip]
 pub mod swapped3;
+#[rustfmt::skip]
+pub mod unicycle;
 /// The orders compiled into this crate, ascending.
 #[rustfmt::skip]
 pub const ORDERS: &[usize] = &[3, 4, 5, 6, 7, 8];

@@ -17,6 +17,7 @@
 pub mod c;
 pub mod hand;
 pub mod module;
+pub mod robot;
 pub mod template;
 pub mod tokens;
 

@@ -42,6 +42,11 @@ pub struct Files {
 }
 
 impl Files {
+    /// Files of `lang`, in writing order.
+    pub(crate) fn new(lang: Lang, files: Vec<File>) -> Files {
+        Files { lang, files }
+    }
+
     /// The language of the files.
     pub fn lang(&self) -> Lang {
         self.lang

@@ -15,9 +15,11 @@ use std::path::{Path, PathBuf};
 
 mod emit;
 mod files;
+mod robot;
 
 pub use emit::{Certified, Lang, default_c_dir};
 pub use files::{File, Files};
+pub use robot::{RobotController, robot as design_robot};
 
 use crate::error::Error;
 use crate::pipeline::{self, Controller};

@@ -98,6 +98,28 @@ pub struct Robot {
     pub domain: String,
     /// The trigonometric values that must not vanish on the domain.
     pub nonzero: Vec<usize>,
+    /// How the emitted code names and computes what it reads.
+    pub code: Code,
+}
+
+/// The robot as the emitted controller sees it (`crate::codegen::robot`):
+/// the fields of its `Pose`, where each ring variable comes from, and the
+/// names of its inputs.
+#[derive(Clone, Debug)]
+pub struct Code {
+    /// The `Pose` fields, in order, with their docs.
+    pub pose: Vec<(&'static str, &'static str)>,
+    /// The physical parameters (the ring's parameters, in order): field name and doc.
+    pub params: Vec<(&'static str, &'static str)>,
+    /// Each ring variable the formulas read, as an expression over the pose
+    /// fields, the parameters and `w1`, `w2` (e.g. `c` ← `cos_theta`).
+    pub bindings: Vec<(usize, &'static str)>,
+    /// The physical inputs, as the result is documented (`v`, `omega`).
+    pub inputs: [&'static str; 2],
+    /// `(cos, sin)` pose fields of one angle: checked `cos² + sin² ≈ 1`.
+    pub unit: Vec<(&'static str, &'static str)>,
+    /// Ring variables that must be `> 0` on the domain, with the condition in words.
+    pub positive: Vec<(usize, &'static str)>,
 }
 
 impl Robot {
@@ -223,6 +245,31 @@ impl Robot {
             inverse_inputs: vec![Frac::poly(add(&v(8), &mul(&z3, &v(7)))), Frac::poly(v(7))],
             domain: "every configuration".into(),
             nonzero: vec![],
+            code: Code {
+                pose: vec![
+                    ("x", "`x`: position."),
+                    ("y", "`y`: position."),
+                    (
+                        "theta",
+                        "`θ`: heading, as a continuous angle (the law drives `z1 = θ` to 0, so `θ` and `θ + 2π` are different states).",
+                    ),
+                    ("cos_theta", "`cos θ`."),
+                    ("sin_theta", "`sin θ`."),
+                ],
+                params: vec![],
+                bindings: vec![
+                    (0, "x"),
+                    (1, "y"),
+                    (2, "theta"),
+                    (3, "sin_theta"),
+                    (4, "cos_theta"),
+                    (7, "w1"),
+                    (8, "w2"),
+                ],
+                inputs: ["v", "omega"],
+                unit: vec![("cos_theta", "sin_theta")],
+                positive: vec![],
+            },
             ring: ring.clone(),
         }
     }
@@ -257,6 +304,31 @@ impl Robot {
             inverse_inputs: vec![],
             domain: "|θ| < π/2 and |φ| < π/2 (cos θ ≠ 0, cos φ ≠ 0)".into(),
             nonzero: vec![4, 7],
+            code: Code {
+                pose: vec![
+                    ("x", "`x`: position of the rear axle."),
+                    ("y", "`y`: position of the rear axle."),
+                    ("cos_theta", "`cos θ`, of the heading `θ`."),
+                    ("sin_theta", "`sin θ`."),
+                    ("cos_phi", "`cos φ`, of the steering angle `φ`."),
+                    ("sin_phi", "`sin φ`."),
+                ],
+                params: vec![("wheelbase", "`L > 0`: the wheelbase.")],
+                bindings: vec![
+                    (0, "x"),
+                    (1, "y"),
+                    (3, "sin_theta"),
+                    (4, "cos_theta"),
+                    (6, "sin_phi"),
+                    (7, "cos_phi"),
+                    (10, "w1"),
+                    (11, "w2"),
+                    (12, "wheelbase"),
+                ],
+                inputs: ["v", "phi_dot"],
+                unit: vec![("cos_theta", "sin_theta"), ("cos_phi", "sin_phi")],
+                positive: vec![(4, "|θ| < π/2"), (7, "|φ| < π/2")],
+            },
             ring: ring.clone(),
         };
         robot.complete_inputs();
@@ -272,7 +344,8 @@ impl Robot {
         let (a, b) = (self.simplify(&self.lie(0, &self.z[1])), self.simplify(&self.lie(1, &self.z[1])));
         let zero = Frac::poly(self.ring.zero());
         self.input_map = vec![vec![lv_z1.clone(), zero], vec![a.clone(), b.clone()]];
-        let (w1, w2) = (Frac::poly(self.ring.var(self.chained_inputs[0])), Frac::poly(self.ring.var(self.chained_inputs[1])));
+        let (w1, w2) =
+            (Frac::poly(self.ring.var(self.chained_inputs[0])), Frac::poly(self.ring.var(self.chained_inputs[1])));
         let v_of_w = self.simplify(&w1.mul(&Frac::ratio(lv_z1.den.clone(), lv_z1.num.clone())));
         let psi = w2.sub(&a.mul(&v_of_w)).mul(&Frac::ratio(b.den.clone(), b.num.clone()));
         self.inverse_inputs = vec![v_of_w, self.simplify(&psi)];
@@ -343,6 +416,37 @@ impl Robot {
             inverse_inputs: vec![],
             domain: "|θ1| < π/2, |θ0 − θ1| < π/2 and |φ| < π/2 (cos θ1, cos(θ0 − θ1), cos φ ≠ 0)".into(),
             nonzero: vec![4, 7, 10],
+            code: Code {
+                pose: vec![
+                    ("x", "`x`: position of the car's rear axle."),
+                    ("y", "`y`: position of the car's rear axle."),
+                    ("cos_theta", "`cos θ0`, of the car's heading `θ0`."),
+                    ("sin_theta", "`sin θ0`."),
+                    ("cos_phi", "`cos φ`, of the steering angle `φ`."),
+                    ("sin_phi", "`sin φ`."),
+                    ("cos_theta1", "`cos θ1`, of the trailer's heading `θ1`."),
+                    ("sin_theta1", "`sin θ1`."),
+                ],
+                params: vec![("wheelbase", "`L > 0`: the wheelbase."), ("hitch", "`d > 0`: the hitch length.")],
+                bindings: vec![
+                    (0, "x"),
+                    (1, "y"),
+                    (3, "sin_theta1"),
+                    (4, "cos_theta1"),
+                    // sin(θ0 − θ1), cos(θ0 − θ1)
+                    (6, "sin_theta * cos_theta1 - cos_theta * sin_theta1"),
+                    (7, "cos_theta * cos_theta1 + sin_theta * sin_theta1"),
+                    (9, "sin_phi"),
+                    (10, "cos_phi"),
+                    (13, "w1"),
+                    (14, "w2"),
+                    (15, "wheelbase"),
+                    (16, "hitch"),
+                ],
+                inputs: ["v", "phi_dot"],
+                unit: vec![("cos_theta", "sin_theta"), ("cos_phi", "sin_phi"), ("cos_theta1", "sin_theta1")],
+                positive: vec![(4, "|θ1| < π/2"), (7, "|θ0 − θ1| < π/2"), (10, "|φ| < π/2")],
+            },
             ring: ring.clone(),
         };
         let (lv_z3, lv_z1) = (robot.lie(0, &robot.z[2]), robot.lie(0, &robot.z[0]));
