@@ -517,18 +517,59 @@ fn synthesize_writes_a_spec_only_when_it_certifies() {
     assert!(stderr(&o).contains("same file"), "{}", stderr(&o));
 }
 
-/// `designer robot`: the transformation certificate of each model (exit 0),
-/// an unknown model is one line and exit 2.
+/// `designer robot`: the transformation certificate of each model (exit 0)
+/// and its controller in the robot's coordinates, written to `--out-dir`
+/// (Rust: `<model>.rs` and `lib.rs`; C: four files) and compared by
+/// `--check`; bad input is one line and exit 2, nothing written.
 #[test]
-fn robot_prints_the_transformation_certificate() {
-    for (model, order) in [("unicycle", "order 3"), ("car", "order 4")] {
-        let o = designer(&["robot", "--model", model]);
+fn robot_certifies_and_writes_the_controller_in_its_coordinates() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    for (model, order, module) in
+        [("unicycle", "order 3", "unicycle"), ("car", "order 4", "car"), ("car-trailer", "order 5", "car_trailer")]
+    {
+        let o = designer(&["robot", "--model", model, "--out-dir", out]);
         assert_eq!(o.status.code(), Some(0), "{model}: {}", stderr(&o));
         let text = stdout(&o);
         assert!(text.contains(order) && text.contains("robot.chained") && text.contains("robot.inputs"), "{text}");
         assert!(!text.contains("FAILS") && !text.contains("NOT PROVEN"), "{text}");
+        let written = std::fs::read_to_string(dir.path().join(format!("{module}.rs"))).unwrap();
+        let checked_in = std::fs::read_to_string(
+            Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../generated/src/{module}.rs")),
+        )
+        .unwrap();
+        assert!(written == checked_in, "{module}.rs differs from generated/src");
+        let o = designer(&["robot", "--model", model, "--out-dir", out, "--lang", "c"]);
+        assert_eq!(o.status.code(), Some(0), "{model}: {}", stderr(&o));
+        for f in [
+            format!("epd_{module}.h"),
+            format!("epd_{module}.c"),
+            format!("epd_{module}f.h"),
+            format!("epd_{module}f.c"),
+        ] {
+            assert!(dir.path().join(&f).is_file(), "{f}");
+        }
+        let o = designer(&["robot", "--model", model, "--out-dir", out, "--check"]);
+        assert_eq!(o.status.code(), Some(0), "{model} --check: {}", stdout(&o));
     }
-    let o = designer(&["robot", "--model", "truck"]);
-    assert_eq!(o.status.code(), Some(2));
-    assert_eq!(stderr(&o).lines().count(), 1, "{}", stderr(&o));
+    let lib = std::fs::read_to_string(dir.path().join("lib.rs")).unwrap();
+    assert!(lib.contains("pub mod unicycle;") && lib.contains("pub mod car_trailer;"), "{lib}");
+    // A modified file is found by --check (exit 1, named).
+    std::fs::write(dir.path().join("car.rs"), "// edited\n").unwrap();
+    let o = designer(&["robot", "--model", "car", "--out-dir", out, "--check"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stdout(&o));
+    assert!(stdout(&o).contains("car.rs"), "{}", stdout(&o));
+    // Bad input: one line, exit 2, nothing written.
+    let empty = tempfile::tempdir().unwrap();
+    let missing = empty.path().join("absent");
+    for args in [
+        vec!["robot", "--model", "truck", "--out-dir", empty.path().to_str().unwrap()],
+        vec!["robot", "--model", "car", "--out-dir", missing.to_str().unwrap()],
+        vec!["robot", "--model", "car", "--lang", "fortran", "--out-dir", empty.path().to_str().unwrap()],
+    ] {
+        let o = designer(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert_eq!(stderr(&o).lines().count(), 1, "{args:?}: {}", stderr(&o));
+        assert_eq!(std::fs::read_dir(empty.path()).unwrap().count(), 0, "{args:?} wrote something");
+    }
 }

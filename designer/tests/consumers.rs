@@ -189,6 +189,17 @@ fn a_path_dependency_builds_and_runs() {
         .map(|l| l.trim_matches(['[', ']']).split(", ").map(|n| n.parse().unwrap()).collect())
         .expect("orders line");
     assert!(orders.contains(&6), "{orders:?}");
+    // generated::unicycle at the pose (X1, X2, X3): the chained law of order
+    // 3 composed with the textbook transformation, hand-written here.
+    let (x, y, th) = (X[0], X[1], X[2]);
+    let z = [th, x * th.cos() + y * th.sin(), x * th.sin() - y * th.cos()];
+    let w = Chained::new(3).unwrap().control(&z, GAMMA, BETA);
+    let expected = [w[1] + z[2] * w[0], w[0]];
+    let got = values(&out, "unicycle");
+    assert_eq!(got.len(), 2, "{out}");
+    for k in 0..2 {
+        assert!(close(got[k], expected[k], 1e-12), "unicycle u{}: {} vs {}", k + 1, got[k], expected[k]);
+    }
 }
 
 #[test]

@@ -1,6 +1,6 @@
 //! A crate that depends on `generated` by path.
 
-use generated::order6;
+use generated::{order6, unicycle};
 
 fn main() {
     let args: Vec<f64> = std::env::args().skip(1).map(|a| a.parse().expect("numbers")).collect();
@@ -14,4 +14,11 @@ fn main() {
     println!("control_f32 {:?} {:?}", v[0], v[1]);
     println!("lyapunov {:?}", order6::lyapunov(&x, &p));
     println!("orders {:?}", generated::ORDERS);
+    // The unicycle in its own coordinates, parked from (x, y, θ) = (x1, x2, x3).
+    let theta = x[2];
+    let pose = unicycle::Pose { x: x[0], y: x[1], theta, cos_theta: theta.cos(), sin_theta: theta.sin() };
+    match unicycle::control(&pose, &unicycle::Params { gamma: *gamma, beta: *beta }) {
+        Ok([v, omega]) => println!("unicycle {v:?} {omega:?}"),
+        Err(refusal) => println!("unicycle refused {refusal:?}"),
+    }
 }
