@@ -50,6 +50,7 @@ pub mod experiments;
 pub mod fuzzing;
 pub mod output;
 pub mod reference;
+pub mod robot;
 mod simulate;
 mod sweep;
 

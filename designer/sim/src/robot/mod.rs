@@ -1,0 +1,10 @@
+//! Wheeled robots in their own coordinates: the unicycle, the kinematic car
+//! and the car with one trailer, driven by the certified chained-form EPD
+//! laws through the textbook change of coordinates ([`reference`]), and for
+//! the unicycle two polar-coordinate baselines.
+
+pub mod model;
+pub mod reference;
+
+pub use model::{Domain, Robot, wrap};
+pub use reference::Gains;
