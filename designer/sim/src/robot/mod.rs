@@ -3,8 +3,13 @@
 //! laws through the textbook change of coordinates ([`reference`]), and for
 //! the unicycle two polar-coordinate baselines.
 
+pub mod baselines;
+pub mod integrate;
+pub mod law;
 pub mod model;
 pub mod reference;
+pub mod summary;
 
+pub use law::{Law, UnicycleLaw, epd};
 pub use model::{Domain, Robot, wrap};
 pub use reference::Gains;
