@@ -16,7 +16,7 @@ use std::ffi::OsString;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use clap::{Args, Parser, Subcommand, ValueEnum};
+use clap::{ArgGroup, Args, Parser, Subcommand, ValueEnum};
 
 use crate::error::{escalated, finite};
 use crate::simulate::limits::{show, value};
@@ -43,6 +43,7 @@ enum Command {
     Simulate(SimulateArgs),
     Sweep(SweepArgs),
     Experiments(ExperimentsArgs),
+    Parking(crate::robot::cli::ParkingArgs),
 }
 
 /// A command line refused, or an output that cannot be used: the one line
@@ -53,6 +54,9 @@ pub enum Error {
     /// What the numeric library refused, said in the terms of the flags.
     #[error("{}", message(.0))]
     Refused(#[from] crate::Error),
+    /// A robot flag refused (`--robot`, `--pose`, `--wheelbase`, `--hitch`, `--law`).
+    #[error("{0}")]
+    Robot(#[from] crate::robot::cli::Refusal),
     /// `--x0` has another number of entries than `--order` says.
     #[error("--x0 has {entries} entries but --order is {order}: give exactly {order} numbers")]
     X0Length {
@@ -299,6 +303,7 @@ fn run(command: Command) -> Result<ExitCode, Error> {
         Command::Simulate(args) => simulate(args),
         Command::Sweep(args) => sweep(args),
         Command::Experiments(args) => experiments(args),
+        Command::Parking(args) => crate::robot::cli::parking(args),
     }
 }
 
@@ -328,8 +333,8 @@ enum ImplementationArg {
 #[derive(Debug, Args)]
 struct LoopArgs {
     /// Order n of the chained form (3 ≤ n ≤ 400).
-    #[arg(long, value_name = "N", value_parser = parse_order, allow_negative_numbers = true)]
-    order: usize,
+    #[arg(long, value_name = "N", value_parser = parse_order, allow_negative_numbers = true, requires = "x0")]
+    order: Option<usize>,
     /// γ > 0, gain of the pumping-and-damping term.
     #[arg(long, value_name = "G", default_value_t = 1.0, allow_hyphen_values = true)]
     gamma: f64,
@@ -337,8 +342,8 @@ struct LoopArgs {
     #[arg(long, value_name = "B", default_value_t = 0.0, allow_hyphen_values = true)]
     beta: f64,
     /// Initial state, N comma-separated numbers, e.g. 3,2,2.
-    #[arg(long, value_name = "X1,X2,...", value_parser = parse_state, allow_hyphen_values = true)]
-    x0: State,
+    #[arg(long, value_name = "X1,X2,...", value_parser = parse_state, allow_hyphen_values = true, requires = "order")]
+    x0: Option<State>,
     /// Relative tolerance of the adaptive Dormand–Prince 5(4) steps.
     #[arg(long, value_name = "TOL", default_value_t = Tolerances::default().rtol)]
     rtol: f64,
@@ -353,11 +358,16 @@ struct LoopArgs {
     blow_up: f64,
 }
 
-/// Simulate the closed loop (EPD, or Pomet's / Astolfi's baseline) and plot it.
+/// Simulate the closed loop (EPD, or Pomet's / Astolfi's baseline) and plot it:
+/// the chained form (--order N --x0 …) or a wheeled robot in the plane
+/// (--robot unicycle|car|car-trailer --pose …).
 #[derive(Debug, Args)]
+#[command(group(ArgGroup::new("plant").required(true).args(["order", "robot"])))]
 pub struct SimulateArgs {
     #[command(flatten)]
     common: LoopArgs,
+    #[command(flatten)]
+    robot: crate::robot::cli::RobotArgs,
     /// Horizon T > 0 (the last row of trajectory.csv is at t = T).
     #[arg(long, value_name = "T", allow_hyphen_values = true)]
     t_end: f64,
@@ -389,6 +399,7 @@ pub struct SimulateArgs {
 
 /// Classify runs along a line (bisecting the boundary) or on a grid.
 #[derive(Debug, Args)]
+#[command(mut_arg("order", |a| a.required(true)), mut_arg("x0", |a| a.required(true)))]
 pub struct SweepArgs {
     #[command(flatten)]
     common: LoopArgs,
@@ -478,10 +489,14 @@ const GRID_FILES: [&str; 3] = ["sweep.csv", "sweep.svg", "sweep.png"];
 
 impl LoopArgs {
     fn setup(&self, t_end: f64) -> Result<Setup, Error> {
-        if self.x0.0.len() != self.order {
-            return Err(Error::X0Length { entries: self.x0.0.len(), order: self.order });
+        // clap requires both (sweep), or both unless --robot (simulate, which then never gets here).
+        let (Some(order), Some(State(x0))) = (self.order, &self.x0) else {
+            unreachable!("clap requires --order with --x0");
+        };
+        if x0.len() != order {
+            return Err(Error::X0Length { entries: x0.len(), order });
         }
-        let mut setup = Setup::epd(self.gamma, self.beta, &self.x0.0, t_end);
+        let mut setup = Setup::epd(self.gamma, self.beta, x0, t_end);
         setup.tolerances = Tolerances { rtol: self.rtol, atol: self.atol };
         setup.blow_up = self.blow_up;
         setup.implementation = match self.implementation {
@@ -498,6 +513,17 @@ impl LoopArgs {
 /// into `--out`, prints the summary. Exit code 1 when the run stopped before
 /// `--t-end` (what was integrated is written).
 pub fn simulate(args: SimulateArgs) -> Result<ExitCode, Error> {
+    if args.robot.robot.is_some() {
+        let c = &args.common;
+        let horizon = crate::robot::cli::Horizon {
+            gains: crate::robot::Gains { gamma: c.gamma, beta: c.beta },
+            t_end: args.t_end,
+            dt_out: args.dt_out,
+            tolerances: Tolerances { rtol: c.rtol, atol: c.atol },
+            out: &args.out,
+        };
+        return crate::robot::cli::simulate(&args.robot, horizon);
+    }
     let mut setup = args.common.setup(args.t_end)?;
     setup.kind = match args.controller {
         ControllerArg::Epd => Kind::Epd,
@@ -531,7 +557,7 @@ pub fn simulate(args: SimulateArgs) -> Result<ExitCode, Error> {
 pub fn sweep(args: SweepArgs) -> Result<ExitCode, Error> {
     let mut setup = args.common.setup(args.t_end)?;
     setup.dt_out = args.check_every;
-    let n = args.common.order;
+    let n = setup.order();
     let axis = Axis::parse(&args.vary, n).map_err(|source| Error::Axis { flag: "--vary", source })?;
     finite(Parameter::From(Interval::First), args.from)?;
     finite(Parameter::To(Interval::First), args.to)?;

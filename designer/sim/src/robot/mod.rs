@@ -4,9 +4,12 @@
 //! the unicycle two polar-coordinate baselines.
 
 pub mod baselines;
+pub mod cli;
 pub mod integrate;
 pub mod law;
 pub mod model;
+pub mod parking;
+pub mod plot;
 pub mod reference;
 pub mod summary;
 

@@ -17,7 +17,7 @@ use crate::error::Error;
 pub const SIZE: (u32, u32) = (1200, 900);
 
 /// The font family used everywhere.
-const FONT: &str = "sans-serif";
+pub(crate) const FONT: &str = "sans-serif";
 
 fn register_font() {
     static ONCE: Once = Once::new();
@@ -115,7 +115,7 @@ fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
 /// What drawing returns.
 pub type DrawResult<T> = Result<T, Box<dyn std::error::Error>>;
 
-fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel) -> DrawResult<()>
+pub(crate) fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel) -> DrawResult<()>
 where
     DB::ErrorType: 'static,
 {

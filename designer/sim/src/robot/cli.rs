@@ -1,0 +1,303 @@
+//! The robot half of `simulate` (`--robot`, `--pose`, `--wheelbase`,
+//! `--hitch`, `--law`) and the `parking` comparison: flags, checks that name
+//! the flag (one line, exit 2, nothing written), and the runs.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use clap::{Args, ValueEnum};
+
+use super::law::{UnicycleLaw, epd};
+use super::model::{Domain, Robot};
+use super::reference::Gains;
+use crate::error::{Error as LibError, Parameter, Reason, positive};
+use crate::{Tolerances, limits};
+
+/// `--robot`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum RobotArg {
+    /// ẋ = v cosθ, ẏ = v sinθ, θ̇ = ω; --pose x,y,theta.
+    Unicycle,
+    /// Kinematic car (needs --wheelbase); --pose x,y,theta,phi with |theta|, |phi| < π/2.
+    Car,
+    /// Car with one on-axle trailer (needs --wheelbase, --hitch); --pose x,y,theta0,phi,theta1.
+    CarTrailer,
+}
+
+/// `--law`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum LawArg {
+    /// EPD IDA-PBC through the chained form (the certified controller).
+    Epd,
+    /// Park & Kuipers' smooth polar law (ROS 2 graceful controller).
+    ParkKuipers,
+    /// Aicardi et al.'s discontinuous polar law.
+    Aicardi,
+}
+
+impl From<LawArg> for UnicycleLaw {
+    fn from(l: LawArg) -> UnicycleLaw {
+        match l {
+            LawArg::Epd => UnicycleLaw::Epd,
+            LawArg::ParkKuipers => UnicycleLaw::ParkKuipers,
+            LawArg::Aicardi => UnicycleLaw::Aicardi,
+        }
+    }
+}
+
+/// A pose given on the command line.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Pose(pub Vec<f64>);
+
+fn parse_pose(s: &str) -> Result<Pose, LibError> {
+    crate::cli::parse_vector(s).map(Pose)
+}
+
+/// The robot flags of `simulate` (with `--robot`, `--order`/`--x0` and the
+/// chained-form-only flags are refused).
+#[derive(Debug, Args)]
+pub struct RobotArgs {
+    /// Simulate a wheeled robot in its own coordinates instead of the chained form.
+    #[arg(
+        long,
+        value_enum,
+        value_name = "MODEL",
+        requires = "pose",
+        conflicts_with_all = ["order", "x0", "controller", "noise", "implementation"]
+    )]
+    pub robot: Option<RobotArg>,
+    /// Initial pose: x,y,theta (unicycle), x,y,theta,phi (car), x,y,theta0,phi,theta1 (car-trailer); metres and radians.
+    #[arg(long, value_name = "X,Y,THETA,...", value_parser = parse_pose, allow_hyphen_values = true, requires = "robot")]
+    pub pose: Option<Pose>,
+    /// Wheelbase L > 0 of car and car-trailer (m).
+    #[arg(long, value_name = "L", allow_hyphen_values = true, requires = "robot")]
+    pub wheelbase: Option<f64>,
+    /// Hitch length d > 0 of car-trailer: tractor rear axle to trailer axle (m).
+    #[arg(long, value_name = "D", allow_hyphen_values = true, requires = "robot")]
+    pub hitch: Option<f64>,
+    /// The unicycle's feedback law [default: epd].
+    #[arg(long, value_enum, requires = "robot")]
+    pub law: Option<LawArg>,
+}
+
+/// A robot command line refused: the one line naming the flag.
+#[derive(Debug, thiserror::Error)]
+pub enum Refusal {
+    /// A geometry flag missing.
+    #[error("--robot {robot} needs {flag}")]
+    Missing {
+        /// The robot.
+        robot: &'static str,
+        /// `--wheelbase` or `--hitch`.
+        flag: &'static str,
+    },
+    /// A flag that does not apply to this robot.
+    #[error("{flag} does not apply to --robot {robot} ({why})")]
+    NotFor {
+        /// The flag.
+        flag: &'static str,
+        /// The robot.
+        robot: &'static str,
+        /// Which robots it is for.
+        why: &'static str,
+    },
+    /// A geometry value not a positive finite number.
+    #[error("{flag} must be a finite number > 0, got {value}")]
+    NotPositive {
+        /// The flag.
+        flag: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// A pose that cannot be used.
+    #[error("--pose {0}")]
+    Pose(String),
+}
+
+fn pose_refusal(robot: Robot, e: Domain) -> Refusal {
+    Refusal::Pose(match e {
+        Domain::Length { expected, entries, .. } => format!(
+            "has {entries} entries but --robot {} takes {expected} ({})",
+            robot.name(),
+            robot.pose_names().join(",")
+        ),
+        Domain::NotFinite { entry, value } => format!("entry {entry} must be a finite number, got {value}"),
+        Domain::Outside { angle, value, .. } => format!(
+            "is outside the domain of --robot {}: |{angle}| must be < pi/2 (the chained form divides by its cosine), got {value}",
+            robot.name()
+        ),
+    })
+}
+
+fn geometry(flag: &'static str, value: Option<f64>, robot: &'static str) -> Result<f64, Refusal> {
+    let value = value.ok_or(Refusal::Missing { robot, flag })?;
+    if !(value.is_finite() && value > 0.0) {
+        return Err(Refusal::NotPositive { flag, value });
+    }
+    Ok(value)
+}
+
+impl RobotArgs {
+    /// The robot and its law, checked.
+    pub fn resolve(&self, gains: Gains) -> Result<Option<(Robot, UnicycleLaw, Vec<f64>)>, Refusal> {
+        let Some(model) = self.robot else { return Ok(None) };
+        let name = match model {
+            RobotArg::Unicycle => "unicycle",
+            RobotArg::Car => "car",
+            RobotArg::CarTrailer => "car-trailer",
+        };
+        let robot = match model {
+            RobotArg::Unicycle => Robot::Unicycle,
+            RobotArg::Car => Robot::Car { wheelbase: geometry("--wheelbase", self.wheelbase, name)? },
+            RobotArg::CarTrailer => Robot::CarTrailer {
+                wheelbase: geometry("--wheelbase", self.wheelbase, name)?,
+                hitch: geometry("--hitch", self.hitch, name)?,
+            },
+        };
+        if model == RobotArg::Unicycle && self.wheelbase.is_some() {
+            return Err(Refusal::NotFor { flag: "--wheelbase", robot: name, why: "it is for car and car-trailer" });
+        }
+        if model != RobotArg::CarTrailer && self.hitch.is_some() {
+            return Err(Refusal::NotFor { flag: "--hitch", robot: name, why: "it is for car-trailer" });
+        }
+        if model != RobotArg::Unicycle && self.law.is_some() {
+            return Err(Refusal::NotFor {
+                flag: "--law",
+                robot: name,
+                why: "the cars run EPD; the baselines are unicycle laws",
+            });
+        }
+        let law = self.law.map_or(UnicycleLaw::Epd, UnicycleLaw::from);
+        let pose = self.pose.as_ref().map(|p| p.0.clone()).unwrap_or_default();
+        robot.check(&pose).map_err(|e| pose_refusal(robot, e))?;
+        let _ = gains;
+        Ok(Some((robot, law, pose)))
+    }
+}
+
+/// What `simulate --robot` needs besides the robot flags.
+#[derive(Clone, Debug)]
+pub struct Horizon<'a> {
+    /// EPD gains.
+    pub gains: Gains,
+    /// `--t-end`.
+    pub t_end: f64,
+    /// `--dt-out`.
+    pub dt_out: f64,
+    /// `--rtol`, `--atol`.
+    pub tolerances: Tolerances,
+    /// `--out`.
+    pub out: &'a Path,
+}
+
+/// The files `simulate --robot` writes.
+pub const FILES: [&str; 3] = ["trajectory.csv", "trajectory.svg", "trajectory.png"];
+
+/// Checks the gains and the horizon as the chained simulation does (same errors, same flags).
+fn check_horizon(h: &Horizon, epd_law: bool) -> Result<(), LibError> {
+    if epd_law {
+        crate::error::finite(Parameter::Gamma, h.gains.gamma)?;
+        if h.gains.gamma <= 0.0 {
+            return Err(LibError::input(Parameter::Gamma, h.gains.gamma, Reason::NotPositive));
+        }
+        crate::error::finite(Parameter::Beta, h.gains.beta)?;
+        if h.gains.beta < 0.0 {
+            return Err(LibError::input(Parameter::Beta, h.gains.beta, Reason::Negative));
+        }
+    }
+    positive(Parameter::TEnd, h.t_end)?;
+    positive(Parameter::DtOut, h.dt_out)?;
+    positive(Parameter::Rtol, h.tolerances.rtol)?;
+    positive(Parameter::Atol, h.tolerances.atol)?;
+    let rows = limits::intervals(h.t_end, h.dt_out) + 1.0;
+    if rows > limits::MAX_ROWS {
+        return Err(LibError::TooManyRows { t_end: h.t_end, dt_out: h.dt_out, rows, limit: limits::MAX_ROWS });
+    }
+    Ok(())
+}
+
+/// `simulate --robot …`: checks everything (one line naming the flag, before
+/// anything runs or is written), integrates, writes `trajectory.csv`,
+/// `trajectory.svg` and `trajectory.png` (all or none), prints the summary.
+/// Exit code 1 when the run stopped before `--t-end`.
+pub fn simulate(args: &RobotArgs, h: Horizon) -> Result<ExitCode, crate::cli::Error> {
+    let (robot, choice, pose) = args.resolve(h.gains)?.expect("called with --robot");
+    check_horizon(&h, choice == UnicycleLaw::Epd)?;
+    crate::output::writable_files("--out", h.out, FILES).map_err(|e| crate::cli::Error::Refused(e.into()))?;
+    let law = if robot == Robot::Unicycle { choice.law(h.gains) } else { epd(robot, h.gains) };
+    let run = super::integrate::run(robot, &law, &pose, h.t_end, h.dt_out, h.tolerances);
+    let summary = super::summary::summarize(&run);
+    let pose_text: Vec<String> = pose.iter().map(f64::to_string).collect();
+    let title = format!("{} — {} — pose(0) = ({})", robot.name(), law.name(), pose_text.join(", "));
+    let figure = super::plot::render(&run, &title)?;
+    let [csv, svg, png] = FILES;
+    let mut batch = crate::output::Batch::new();
+    batch.add_stream("--out", h.out.join(csv), |w| super::summary::write_csv(&run, w));
+    batch.add("--out", h.out.join(svg), figure.svg);
+    batch.add("--out", h.out.join(png), figure.png);
+    let written = batch.commit().map_err(|e| crate::cli::Error::Refused(e.into()))?;
+    println!("{title}");
+    print!("{}", summary.text(robot));
+    for path in written {
+        println!("wrote {}", path.display());
+    }
+    if let Some((t, why)) = &summary.stop {
+        eprintln!("error: the run stopped at t = {t} before --t-end {}: {why}", h.t_end);
+        return Ok(ExitCode::from(1));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Park the unicycle from seeded start poses under EPD, Park–Kuipers and
+/// Aicardi, and write parking.csv and the table parking.md.
+#[derive(Debug, Args)]
+pub struct ParkingArgs {
+    /// Directory for parking.csv, parking.md, parking.svg and parking.png (must exist).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Horizon of every run (s).
+    #[arg(long, value_name = "T", default_value_t = super::parking::Config::default().t_end, allow_hyphen_values = true)]
+    pub t_end: f64,
+    /// Number of start poses (on a ring of radius 1–2 m around the goal, random headings).
+    #[arg(long, value_name = "N", default_value_t = super::parking::Config::default().count)]
+    pub count: usize,
+    /// Seed of the start poses.
+    #[arg(long, value_name = "S", default_value_t = super::parking::Config::default().seed)]
+    pub seed: u64,
+    /// γ > 0 of the EPD law.
+    #[arg(long, value_name = "G", default_value_t = 1.0, allow_hyphen_values = true)]
+    pub gamma: f64,
+}
+
+/// `parking …`.
+pub fn parking(args: ParkingArgs) -> Result<ExitCode, crate::cli::Error> {
+    let config = super::parking::Config {
+        t_end: args.t_end,
+        count: args.count,
+        seed: args.seed,
+        gains: Gains { gamma: args.gamma, beta: 0.0 },
+        dt_out: super::parking::Config::default().dt_out,
+    };
+    check_horizon(
+        &Horizon {
+            gains: config.gains,
+            t_end: config.t_end,
+            dt_out: config.dt_out,
+            tolerances: Tolerances::default(),
+            out: &args.out,
+        },
+        true,
+    )?;
+    if !(1..=super::parking::MAX_POSES).contains(&config.count) {
+        return Err(Refusal::NotPositive { flag: "--count", value: config.count as f64 }.into());
+    }
+    crate::output::writable_files("--out", &args.out, super::parking::FILES)
+        .map_err(|e| crate::cli::Error::Refused(e.into()))?;
+    let comparison = super::parking::compare(&config);
+    let written = comparison.write(&args.out)?;
+    print!("{}", comparison.markdown());
+    for path in written {
+        println!("wrote {}", path.display());
+    }
+    Ok(ExitCode::SUCCESS)
+}
