@@ -109,6 +109,14 @@ pub enum Refusal {
         /// Its value.
         value: f64,
     },
+    /// `parking --count` outside `1..=MAX_POSES`.
+    #[error("--count must be in 1..={max}, got {value}")]
+    Count {
+        /// The value.
+        value: usize,
+        /// [`super::parking::MAX_POSES`].
+        max: usize,
+    },
     /// A pose that cannot be used.
     #[error("--pose {0}")]
     Pose(String),
@@ -139,7 +147,7 @@ fn geometry(flag: &'static str, value: Option<f64>, robot: &'static str) -> Resu
 
 impl RobotArgs {
     /// The robot and its law, checked.
-    pub fn resolve(&self, gains: Gains) -> Result<Option<(Robot, UnicycleLaw, Vec<f64>)>, Refusal> {
+    pub fn resolve(&self) -> Result<Option<(Robot, UnicycleLaw, Vec<f64>)>, Refusal> {
         let Some(model) = self.robot else { return Ok(None) };
         let name = match model {
             RobotArg::Unicycle => "unicycle",
@@ -170,7 +178,6 @@ impl RobotArgs {
         let law = self.law.map_or(UnicycleLaw::Epd, UnicycleLaw::from);
         let pose = self.pose.as_ref().map(|p| p.0.clone()).unwrap_or_default();
         robot.check(&pose).map_err(|e| pose_refusal(robot, e))?;
-        let _ = gains;
         Ok(Some((robot, law, pose)))
     }
 }
@@ -221,7 +228,7 @@ fn check_horizon(h: &Horizon, epd_law: bool) -> Result<(), LibError> {
 /// `trajectory.svg` and `trajectory.png` (all or none), prints the summary.
 /// Exit code 1 when the run stopped before `--t-end`.
 pub fn simulate(args: &RobotArgs, h: Horizon) -> Result<ExitCode, crate::cli::Error> {
-    let (robot, choice, pose) = args.resolve(h.gains)?.expect("called with --robot");
+    let (robot, choice, pose) = args.resolve()?.expect("called with --robot");
     check_horizon(&h, choice == UnicycleLaw::Epd)?;
     crate::output::writable_files("--out", h.out, FILES).map_err(|e| crate::cli::Error::Refused(e.into()))?;
     let law = if robot == Robot::Unicycle { choice.law(h.gains) } else { epd(robot, h.gains) };
@@ -289,7 +296,7 @@ pub fn parking(args: ParkingArgs) -> Result<ExitCode, crate::cli::Error> {
         true,
     )?;
     if !(1..=super::parking::MAX_POSES).contains(&config.count) {
-        return Err(Refusal::NotPositive { flag: "--count", value: config.count as f64 }.into());
+        return Err(Refusal::Count { value: config.count, max: super::parking::MAX_POSES }.into());
     }
     crate::output::writable_files("--out", &args.out, super::parking::FILES)
         .map_err(|e| crate::cli::Error::Refused(e.into()))?;

@@ -153,7 +153,8 @@ impl Robot {
             Robot::CarTrailer { .. } => vec![("theta1", q[4]), ("theta - theta1", q[2] - q[4]), ("phi", q[3])],
         };
         for (angle, value) in angles {
-            if !(value.abs() < FRAC_PI_2) {
+            // Finite by the check above, so `>=` is the negation of `<`.
+            if value.abs() >= FRAC_PI_2 {
                 return Err(Domain::Outside { robot, angle, value });
             }
         }

@@ -222,15 +222,18 @@ impl Comparison {
             }
             out.push('\n');
         }
-        out.push_str(
+        let epd_parked = self.of(UnicycleLaw::Epd).filter(|e| e.summary.parked.is_some()).count();
+        out.push_str(&format!(
             "\nDefinitions: distance of (x, y) from the goal; heading error |wrap(θ)|; *time to 1 cm, 1°* is the \
              first row time from which both stay within the tolerance to the end of the run; path length of (x, y); \
-             a cusp is a sign change of v. EPD's approach is algebraic (V(t) decays like a power of t, so the \
-             distance shrinks roughly like t^(−1/2)): within the horizon it gets close but does not park to 1 cm; the \
-             polar laws converge exponentially. EPD's law is smooth (polynomial in (θ, x cos θ + y sin θ, x sin θ − y \
-             cos θ)), defined at the goal, and uses θ itself, so it has no angle wrap-around; Park–Kuipers is singular \
-             at the goal (handled by a final rotation in place below 1 mm), Aicardi's angles jump where they wrap.\n",
-        );
+             a cusp is a sign change of v.\n\nEPD's approach to the goal is algebraic, not exponential (the \
+             dissipation z2²(z3² + γ Hs²) vanishes with z2, so V(t) decays like a power of t); within {} s it parked \
+             to 1 cm, 1° from {epd_parked} of the {n} poses. The polar laws converge exponentially. EPD's law is \
+             smooth (polynomial in z = (θ, x cos θ + y sin θ, x sin θ − y cos θ)), defined at the goal, and uses θ \
+             itself, so it has no angle wrap-around (it unwinds whole turns instead); Park–Kuipers is singular at \
+             the goal (here: a final rotation in place below 1 mm), and Aicardi's angles jump where they wrap.\n",
+            c.t_end
+        ));
         out
     }
 

@@ -19,8 +19,15 @@ use crate::Figure;
 use crate::error::Error;
 use crate::simulate::plot::{Curve, DrawResult, Drawing, FONT, Panel, draw_panel, palette, render_drawing, thin};
 
-/// Polygons (closed) and segments of the robot at `q`, in plane coordinates.
-pub fn outline(robot: Robot, q: &[f64], size: f64) -> (Vec<Vec<(f64, f64)>>, Vec<[(f64, f64); 2]>) {
+/// A point of the plane.
+pub type Point = (f64, f64);
+
+/// The robot's outline: polygons (closed) and segments.
+pub type Outline = (Vec<Vec<Point>>, Vec<[Point; 2]>);
+
+/// The outline of the robot at `q`, in plane coordinates (`size`: the
+/// unicycle's length).
+pub fn outline(robot: Robot, q: &[f64], size: f64) -> Outline {
     // A point `(a, b)` in the body frame at (x, y) with heading th.
     let at = |x: f64, y: f64, th: f64, a: f64, b: f64| {
         let (s, c) = th.sin_cos();
@@ -29,7 +36,7 @@ pub fn outline(robot: Robot, q: &[f64], size: f64) -> (Vec<Vec<(f64, f64)>>, Vec
     let (x, y, th) = (q[0], q[1], q[2]);
     let mut polygons = Vec::new();
     let mut segments = Vec::new();
-    let car_box = |polygons: &mut Vec<Vec<(f64, f64)>>, segments: &mut Vec<[(f64, f64); 2]>, l: f64, phi: f64| {
+    let car_box = |polygons: &mut Vec<Vec<Point>>, segments: &mut Vec<[Point; 2]>, l: f64, phi: f64| {
         let w = 0.35 * l;
         polygons.push(vec![
             at(x, y, th, -0.25 * l, -w),
@@ -155,7 +162,7 @@ impl Drawing for Picture<'_> {
                 body
             };
             for p in polygons {
-                chart.draw_series(std::iter::once(Polygon::new(p.clone(), color.mix(0.2).filled())))?;
+                chart.draw_series(std::iter::once(Polygon::new(p.clone(), color.mix(0.1).filled())))?;
                 let mut closed = p.clone();
                 closed.push(p[0]);
                 chart.draw_series(std::iter::once(PathElement::new(closed, color.stroke_width(2))))?;
