@@ -35,6 +35,13 @@
 //!
 //! # The rest
 //!
+//! [`robot`] drives the unicycle, the kinematic car and the car with a
+//! trailer in their own coordinates: the textbook change of coordinates to
+//! chained form in `f64` ([`robot::reference`]), the certified EPD law
+//! composed with it ([`robot::epd`]), Park–Kuipers' and Aicardi et al.'s
+//! polar laws for the unicycle, the loop in the plane and its picture, and
+//! the parking comparison (`designer-sim simulate --robot …`, `parking`).
+//!
 //! [`experiments`] runs E1–E4 with the paper's parameters and writes
 //! `report.md` beside the figures; [`cli`] is the command line of
 //! `designer-sim` (and of `designer simulate|sweep|experiments`); [`output`]

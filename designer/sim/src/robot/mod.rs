@@ -1,6 +1,6 @@
 //! Wheeled robots in their own coordinates: the unicycle, the kinematic car
 //! and the car with one trailer, driven by the certified chained-form EPD
-//! laws through the textbook change of coordinates ([`reference`]), and for
+//! laws through the textbook change of coordinates ([`reference`](mod@reference)), and for
 //! the unicycle two polar-coordinate baselines.
 
 pub mod baselines;

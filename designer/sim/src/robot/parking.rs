@@ -16,7 +16,7 @@ use super::reference::Gains;
 use super::summary::{Summary, reached, summarize};
 use crate::Figure;
 use crate::error::Error;
-use crate::simulate::plot::{Curve, Panel, render, thin};
+use crate::simulate::plot::{Curve, Panel, render};
 
 /// At most this many start poses.
 pub const MAX_POSES: usize = 1000;
@@ -96,12 +96,31 @@ pub fn compare(config: &Config) -> Comparison {
             let pose = starts[index];
             let r =
                 run(Robot::Unicycle, &law.law(config.gains), &pose, config.t_end, config.dt_out, Default::default());
-            let path = thin(&r.rows, 1500).iter().map(|row| (row.q[0], row.q[1])).collect();
+            let path = thin_path(&r.rows, 2e-3);
             Entry { law, index, pose, summary: summarize(&r), path }
         })
         .collect();
     let laws = UnicycleLaw::ALL.iter().map(|l| (*l, l.law(config.gains).name().to_string())).collect();
     Comparison { config: *config, entries, laws }
+}
+
+/// The path `(x, y)` of `rows`, a point each time the robot has moved at
+/// least `step` from the last point kept (and the last one), so the picture
+/// follows the motion, not the clock.
+pub fn thin_path(rows: &[super::integrate::Row], step: f64) -> Vec<(f64, f64)> {
+    let mut path: Vec<(f64, f64)> = Vec::new();
+    for r in rows {
+        let p = (r.q[0], r.q[1]);
+        if path.last().is_none_or(|l| (p.0 - l.0).hypot(p.1 - l.1) >= step) {
+            path.push(p);
+        }
+    }
+    if let Some(r) = rows.last()
+        && path.last() != Some(&(r.q[0], r.q[1]))
+    {
+        path.push((r.q[0], r.q[1]));
+    }
+    path
 }
 
 fn median(mut v: Vec<f64>) -> Option<f64> {
@@ -171,8 +190,8 @@ impl Comparison {
             out.push_str(&format!("- `{}`: {name}\n", law.name()));
         }
         out.push_str(
-            "\n| law | parked (1 cm, 1°) | time to 1 cm, 1°: median / max (s) | within 10 cm, 5° | time to 10 cm, 5°: \
-             median / max (s) | path length: median / max (m) | peak speed: max (m/s) | cusps: total / max per run | \
+            "\n| law | parked (1 cm, 1°) | time to 1 cm, 1°: median of those parked / max (s) | within 10 cm, 5° | time to 10 cm, 5°: \
+             median of those within / max (s) | path length: median / max (m) | peak speed: max (m/s) | cusps: total / max per run | \
              final distance: median / max (m) |\n|---|---|---|---|---|---|---|---|---|\n",
         );
         for (law, _) in &self.laws {
@@ -243,7 +262,7 @@ impl Comparison {
             .laws
             .iter()
             .map(|(law, name)| Panel::Lines {
-                title: name.clone(),
+                title: name.split(" (").next().unwrap_or(name).to_string(),
                 x_label: "x (m)".into(),
                 y_label: "y (m)".into(),
                 curves: self
