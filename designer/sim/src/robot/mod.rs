@@ -1,7 +1,18 @@
 //! Wheeled robots in their own coordinates: the unicycle, the kinematic car
 //! and the car with one trailer, driven by the certified chained-form EPD
-//! laws through the textbook change of coordinates ([`reference`](mod@reference)), and for
-//! the unicycle two polar-coordinate baselines.
+//! laws through the textbook change of coordinates, and for the unicycle two
+//! polar-coordinate baselines.
+//!
+//! - [`model`]: [`Robot`], its pose order, kinematics, domain ([`Domain`]) and goal;
+//! - [`reference`](mod@reference): `z(q)`, `w = M(q)·u`, `u = M(q)⁻¹·w` hand-written
+//!   in `f64`, and [`reference::epd_control`], the EPD law composed from them
+//!   (the independent reference for the designer's generated robot modules);
+//! - [`law`]: [`Law`], a law as one value; [`epd`] is the single place the
+//!   EPD law of a robot is chosen; [`UnicycleLaw`] adds the baselines of
+//!   [`baselines`];
+//! - [`integrate`] the loop in the plane, [`summary`] what it measured and
+//!   `trajectory.csv`, [`plot`] its picture, [`parking`] the comparison,
+//!   [`cli`] the flags.
 
 pub mod baselines;
 pub mod cli;
