@@ -123,6 +123,36 @@ fn the_physical_law_is_the_chained_law_composed_with_the_transformation() {
     }
 }
 
+/// All three robots, the car with a trailer included: the generated law
+/// equals designer-sim's hand-written composition
+/// (`designer_sim::robot::reference::epd_control`: its own `f64` formulas for
+/// `z`, `z2` and the inverse input map, around `generated::orderN::control`)
+/// to 1e-12 at 1000 random poses in the domain.
+#[test]
+fn the_generated_law_is_designer_sims_reference_for_every_robot() {
+    use designer_sim::robot::{Gains, Robot, law::generated_control, reference::epd_control};
+    let mut rng = StdRng::seed_from_u64(17);
+    for _ in 0..SAMPLES {
+        let gains = Gains { gamma: rng.random_range(0.1f64..5.0), beta: rng.random_range(0.0f64..2.0) };
+        let (l, d) = (rng.random_range(0.5f64..2.0), rng.random_range(0.5f64..2.0));
+        let (x, y) = (rng.random_range(-2.0f64..2.0), rng.random_range(-2.0f64..2.0));
+        let (th, ph, th1) =
+            (rng.random_range(-0.8f64..0.8), rng.random_range(-0.8f64..0.8), rng.random_range(-0.8f64..0.8));
+        let th0 = th1 + rng.random_range(-0.8f64..0.8);
+        for (robot, q) in [
+            (Robot::Unicycle, vec![x, y, 3.0 * th]),
+            (Robot::Car { wheelbase: l }, vec![x, y, th, ph]),
+            (Robot::CarTrailer { wheelbase: l, hitch: d }, vec![x, y, th0, ph, th1]),
+        ] {
+            let got = generated_control(robot, &q, gains).expect("in the domain");
+            let expected = epd_control(robot, &q, gains).expect("in the domain");
+            for k in 0..2 {
+                assert!(close(got[k], expected[k], 1e-12), "{robot:?} {q:?} u{}: {} vs {}", k + 1, got[k], expected[k]);
+            }
+        }
+    }
+}
+
 /// The physical kinematics `q̇ = f(q, u)`, as `(ẋ, ẏ, θ̇0, φ̇, θ̇1)`.
 fn trailer_velocity(q: [f64; 5], u: [f64; 2], l: f64, d: f64) -> [f64; 5] {
     let [_, _, th0, ph, th1] = q;

@@ -134,6 +134,9 @@ fn pose_refusal(robot: Robot, e: Domain) -> Refusal {
             "is outside the domain of --robot {}: |{angle}| must be < pi/2 (the chained form divides by its cosine), got {value}",
             robot.name()
         ),
+        Domain::Refused { refusal, .. } => {
+            format!("is refused by the generated {} controller: {refusal}", robot.name())
+        }
     })
 }
 

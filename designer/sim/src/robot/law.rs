@@ -2,16 +2,17 @@
 //! the simulation, the summary and the comparison only ever call
 //! [`Law::control`].
 //!
-//! [`epd`] is the one place where the EPD law of a robot is chosen. Today it
-//! composes the hand-written transformation with the certified chained
-//! controller ([`super::reference::epd_control`]); the generated robot
-//! modules (`generated::unicycle::control`, …, same meaning: pose in, `(v, ω)`
-//! or `(v, ψ)` out, an error outside the domain) can replace that body, and
-//! the reference stays as the independent check in the tests.
+//! [`epd`] is the one place where the EPD law of a robot is chosen: the
+//! generated, certified robot modules (`generated::unicycle::control`,
+//! `generated::car::control`, `generated::car_trailer::control`: pose with
+//! its cosines and sines in, `(v, ω)` or `(v, ψ)` out, a `Refusal` outside
+//! the domain). The hand-written composition [`super::reference::epd_control`]
+//! is their independent check in the tests (`tests/robot_controllers.rs`).
 
 use super::baselines::{Aicardi, ParkKuipers};
 use super::model::{Domain, Robot};
-use super::reference::{self, Gains};
+use super::reference::Gains;
+use generated::{car, car_trailer, unicycle};
 
 /// The signature of a law: pose in, inputs `(v, ω)` or `(v, ψ)` out, or why
 /// the pose cannot be used (never a NaN from a finite pose in the domain).
@@ -53,8 +54,58 @@ impl Law {
 /// is chosen (see the module documentation).
 pub fn epd(robot: Robot, gains: Gains) -> Law {
     Law::new(format!("EPD IDA-PBC (gamma = {}, beta = {})", gains.gamma, gains.beta), move |q| {
-        reference::epd_control(robot, q, gains)
+        robot.check(q)?;
+        generated_control(robot, q, gains)
     })
+}
+
+/// `generated::<robot>::control` at the pose `q` (in the order of
+/// [`Robot::pose_names`]), the cosines and sines from `std`.
+pub fn generated_control(robot: Robot, q: &[f64], gains: Gains) -> Result<[f64; 2], Domain> {
+    let Gains { gamma, beta } = gains;
+    let refused = |refusal: &'static str| Domain::Refused { robot: robot.name(), refusal };
+    match robot {
+        Robot::Unicycle => {
+            let pose = unicycle::Pose { x: q[0], y: q[1], theta: q[2], cos_theta: q[2].cos(), sin_theta: q[2].sin() };
+            unicycle::control(&pose, &unicycle::Params { gamma, beta }).map_err(|r| refused(refusal_name(r as u8)))
+        }
+        Robot::Car { wheelbase } => {
+            let pose = car::Pose {
+                x: q[0],
+                y: q[1],
+                cos_theta: q[2].cos(),
+                sin_theta: q[2].sin(),
+                cos_phi: q[3].cos(),
+                sin_phi: q[3].sin(),
+            };
+            car::control(&pose, &car::Params { gamma, beta, wheelbase }).map_err(|r| refused(refusal_name(r as u8)))
+        }
+        Robot::CarTrailer { wheelbase, hitch } => {
+            let pose = car_trailer::Pose {
+                x: q[0],
+                y: q[1],
+                cos_theta: q[2].cos(),
+                sin_theta: q[2].sin(),
+                cos_phi: q[3].cos(),
+                sin_phi: q[3].sin(),
+                cos_theta1: q[4].cos(),
+                sin_theta1: q[4].sin(),
+            };
+            car_trailer::control(&pose, &car_trailer::Params { gamma, beta, wheelbase, hitch })
+                .map_err(|r| refused(refusal_name(r as u8)))
+        }
+    }
+}
+
+/// The generated modules' refusal codes (one enum per module, the same codes).
+fn refusal_name(code: u8) -> &'static str {
+    match code {
+        1 => "not finite",
+        2 => "not a cosine-sine pair",
+        3 => "a parameter out of range",
+        4 => "outside the domain",
+        _ => "the result overflows",
+    }
 }
 
 /// The laws of the unicycle parking task (`--law`).

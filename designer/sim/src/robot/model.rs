@@ -59,6 +59,14 @@ pub enum Domain {
         /// Its value.
         value: f64,
     },
+    /// The generated controller refused the pose (`generated::<robot>::Refusal`).
+    #[error("the generated {robot} controller refused the pose: {refusal}")]
+    Refused {
+        /// The robot's name.
+        robot: &'static str,
+        /// What it refused.
+        refusal: &'static str,
+    },
     /// An angle outside `(−π/2, π/2)`, where a cosine of the transformation vanishes.
     #[error("|{angle}| must be < pi/2 (the {robot} chained form divides by cos({angle})), got {value}")]
     Outside {
