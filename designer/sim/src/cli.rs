@@ -87,6 +87,14 @@ pub enum Error {
     /// `--grid` without `--out`.
     #[error("--out DIR is required with --grid (sweep.csv and the heat map go there)")]
     GridOut,
+    /// `--budget` beyond `--t-end`.
+    #[error("--budget {budget} is beyond --t-end {t_end}: the direct integration must reach the budget")]
+    BudgetBeyondHorizon {
+        /// `--budget`.
+        budget: f64,
+        /// `--t-end`.
+        t_end: f64,
+    },
 }
 
 impl Error {
@@ -116,6 +124,7 @@ fn flag(what: Parameter) -> String {
         Parameter::BlowUp => "--blow-up",
         Parameter::Band => "--band",
         Parameter::CheckEvery => "--check-every",
+        Parameter::Budget => "--budget",
         Parameter::TargetTol => "--target-tol",
         Parameter::SetTol => "--set-tol",
         Parameter::AwayTol => "--away-tol",
@@ -181,8 +190,8 @@ fn message(e: &crate::Error) -> String {
             show(*limit)
         ),
         E::TooManyChecks { t_end, factor, check_every, checks, limit } => format!(
-            "--t-end {}{} with --check-every {} is {} class checks per run; at most {} are allowed (raise \
-             --check-every or shorten --t-end)",
+            "--budget {}{} with --check-every {} is {} class checks per run; at most {} are allowed (raise \
+             --check-every or shorten --budget)",
             value(*t_end),
             escalated(*factor),
             value(*check_every),
@@ -407,10 +416,14 @@ pub struct SweepArgs {
     /// Line mode: bisect until the bracket is this narrow.
     #[arg(long, value_name = "W", default_value_t = 1e-4, allow_hyphen_values = true)]
     resolution: f64,
-    /// Horizon of each run; a run still undecided then is reported undecided.
-    #[arg(long, value_name = "T", default_value_t = 400.0, allow_hyphen_values = true)]
+    /// Time budget: *target* means √(Hs² + x3²) ≤ --target-tol by t = T [default: 400, or --t-end if shorter].
+    #[arg(long, value_name = "T", allow_hyphen_values = true)]
+    budget: Option<f64>,
+    /// Horizon of the direct integration (past the budget in windows [t, 2t]); a run in the slow regime is handed
+    /// to the reduced model, one still undecided at T is reported undecided.
+    #[arg(long, value_name = "T", default_value_t = crate::sweep::DEFAULT_T_END, allow_hyphen_values = true)]
     t_end: f64,
-    /// Check the class every this many seconds (a decided run stops there).
+    /// Check the class every this many seconds up to the budget (a decided run stops there).
     #[arg(long, value_name = "DT", default_value_t = 0.5, allow_hyphen_values = true)]
     check_every: f64,
     /// Target when √(2V) = √(Hs² + x3²) ≤ this.
@@ -525,9 +538,10 @@ pub fn simulate(args: SimulateArgs) -> Result<ExitCode, Error> {
     Ok(ExitCode::SUCCESS)
 }
 
-/// `sweep …`: a line sweep (scan, then bisect the boundary; the last line of
-/// stdout is `critical <axis> = <value>`, exit code 1 when there is no
-/// boundary), or with `--grid` a grid written as `sweep.csv` and a heat map.
+/// `sweep …`: a line sweep (scan, then bisect the practical and the
+/// asymptotic boundary; the closing lines are `bracket: …` for the practical
+/// one and `asymptotic bracket: …`, exit code 1 when there is neither), or
+/// with `--grid` a grid written as `sweep.csv` and a basin map.
 pub fn sweep(args: SweepArgs) -> Result<ExitCode, Error> {
     let mut setup = args.common.setup(args.t_end)?;
     setup.dt_out = args.check_every;
@@ -538,11 +552,16 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode, Error> {
     if args.from == args.to {
         return Err(Error::EmptyInterval { value: args.from });
     }
+    let budget = args.budget.unwrap_or(crate::sweep::DEFAULT_BUDGET.min(args.t_end));
     let horizon = Horizon {
         criteria: Criteria { target_tol: args.target_tol, set_tol: args.set_tol, away_tol: args.away_tol },
         check_every: args.check_every,
+        budget,
     };
     horizon.validate()?;
+    if budget > args.t_end && args.t_end.is_finite() {
+        return Err(Error::BudgetBeyondHorizon { budget, t_end: args.t_end });
+    }
     setup.validate()?;
     setup.law()?;
     match &args.grid {
@@ -574,29 +593,7 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode, Error> {
             for p in &points {
                 println!("{name} = {}: {}", p.value, p.verdict.line());
             }
-            if let Some(why) = &line.incomplete {
-                println!("note: {why}");
-            }
-            let c = &horizon.criteria;
-            println!(
-                "criteria: target when sqrt(Hs^2 + x3^2) <= {}; undesired set when |x2|, |w| <= {} and Hs, |x3| >= {}, \
-                 or (n = 4) when Hs(inf) >= {} is certified; horizon t = {} (x4, x16 for undecided runs)",
-                c.target_tol, c.set_tol, c.away_tol, c.away_tol, setup.t_end
-            );
-            match (line.bracket, line.critical()) {
-                (Some(((a, ca), (b, cb))), Some(critical)) => {
-                    println!("bracket: {name} in [{a}, {b}] ({} at {a}, {} at {b})", ca.word(), cb.word());
-                    println!("critical {name} = {critical}");
-                    Ok(ExitCode::SUCCESS)
-                }
-                _ => {
-                    eprintln!(
-                        "error: no change between target and undesired set along {name} in [{}, {}] (see the classes above)",
-                        args.from, args.to
-                    );
-                    Ok(ExitCode::from(1))
-                }
-            }
+            print_line_end(&line, &name, &horizon, setup.t_end, (args.from, args.to))
         }
         Some(grid_axis) => {
             let b_axis = Axis::parse(grid_axis, n).map_err(|source| Error::Axis { flag: "--grid", source })?;
@@ -637,6 +634,46 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode, Error> {
             Ok(ExitCode::SUCCESS)
         }
     }
+}
+
+/// The closing lines of a line sweep: notes, criteria, one bracket line per
+/// boundary found (`bracket:` is the practical one); exit code 1 when none.
+fn print_line_end(
+    line: &crate::Line,
+    name: &str,
+    horizon: &Horizon,
+    t_end: f64,
+    (from, to): (f64, f64),
+) -> Result<ExitCode, Error> {
+    for why in [&line.practical, &line.asymptotic].into_iter().flatten().filter_map(|b| b.incomplete.as_ref()) {
+        println!("note: {why}");
+    }
+    let c = &horizon.criteria;
+    let budget = horizon.budget.min(t_end);
+    println!(
+        "criteria: target when sqrt(Hs^2 + x3^2) <= {} by the budget t = {budget}, asymptotic when reached later \
+         (direct integration to t = {t_end}, the n = 4 proof, or the reduced slow model); undesired set when |x2|, \
+         |w| <= {} and Hs, |x3| >= {}, or (n = 4) when Hs(inf) >= {} is proven, or by the reduced slow model",
+        c.target_tol, c.set_tol, c.away_tol, c.away_tol
+    );
+    let show = |b: &crate::sweep::line::Boundary| {
+        let ((a, ca), (z, cz)) = (b.a, b.b);
+        format!("{name} in [{a}, {z}] ({} at {a}, {} at {z})", ca.word(), cz.word())
+    };
+    if let Some(b) = &line.practical {
+        println!("bracket: {}: the practical boundary, reaching the target by t = {budget}", show(b));
+    }
+    if let Some(b) = &line.asymptotic {
+        println!("asymptotic bracket: {}: the asymptotic boundary, reaching the target at all", show(b));
+    }
+    if line.practical.is_none() && line.asymptotic.is_none() {
+        eprintln!(
+            "error: no change of class (target by t = {budget}, at all, or not) along {name} in [{from}, {to}] (see the \
+             classes above)"
+        );
+        return Ok(ExitCode::from(1));
+    }
+    Ok(ExitCode::SUCCESS)
 }
 
 /// `experiments --out DIR`: E1–E4, every figure, a CSV per run and

@@ -274,6 +274,8 @@ pub enum Parameter {
     Band,
     /// The interval between a sweep's class checks.
     CheckEvery,
+    /// The time budget of a sweep.
+    Budget,
     /// The target tolerance of a sweep's classification.
     TargetTol,
     /// The undesired-set tolerance.
@@ -304,6 +306,7 @@ impl fmt::Display for Parameter {
             Parameter::BlowUp => f.write_str("the blow-up bound"),
             Parameter::Band => f.write_str("the settling band"),
             Parameter::CheckEvery => f.write_str("the check interval"),
+            Parameter::Budget => f.write_str("the time budget"),
             Parameter::TargetTol => f.write_str("the target tolerance"),
             Parameter::SetTol => f.write_str("the undesired-set tolerance"),
             Parameter::AwayTol => f.write_str("the away tolerance"),

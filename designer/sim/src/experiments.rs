@@ -99,32 +99,104 @@ pub fn e4(horizon: &Horizon, t_classify: f64) -> Result<Vec<(Outcome, Verdict)>,
         .iter()
         .map(|&(gamma, x4)| {
             let outcome = e4_setup(gamma, x4, E4_T).run()?;
-            let verdict = crate::sweep::classify::classify(
-                &e4_setup(gamma, x4, t_classify),
-                &horizon.criteria,
-                horizon.check_every,
-            )?;
+            let verdict = crate::sweep::classify::classify(&e4_setup(gamma, x4, t_classify), horizon)?;
             Ok((outcome, verdict))
         })
         .collect()
 }
 
-/// Horizon of E4's classifications and sweeps.
-pub const E4_SWEEP_T: f64 = 400.0;
+/// E4's budget: the paper's horizon (*target* means reached by it).
+pub const E4_SWEEP_T: f64 = crate::sweep::DEFAULT_BUDGET;
 
-/// E4's critical `x4(0)`: the line sweep of the paper's setting over `[0.5, 2]`.
-pub fn e4_critical(horizon: &Horizon) -> Result<Line, Error> {
-    crate::sweep::line::sweep(&e4_setup(E4_GAMMA, 0.5, E4_SWEEP_T), Axis::State(3), 0.5, 2.0, 9, 1e-4, horizon)
+/// Horizon of E4's direct integrations (past the budget).
+pub const E4_T_END: f64 = crate::sweep::DEFAULT_T_END;
+
+/// Resolution of E4's bisections.
+pub const E4_RESOLUTION: f64 = 1e-3;
+
+/// The `x4(0)` whose classes E4 reports (γ = 0.5).
+pub const E4_POINTS: [f64; 4] = [0.5, 0.95, 1.0, 2.0];
+
+/// The horizon of E4's sweeps: budget [`E4_SWEEP_T`].
+pub fn e4_horizon() -> Horizon {
+    Horizon { budget: E4_SWEEP_T, ..Horizon::default() }
 }
 
-/// E4's grid: `x4(0) ∈ [0.5, 3]` × `γ ∈ [0.5, 50]`.
+/// E4's two critical `x4(0)`: the line sweep of the paper's setting over `[0.5, 2]` to [`E4_RESOLUTION`].
+pub fn e4_critical(horizon: &Horizon) -> Result<Line, Error> {
+    let setup = e4_setup(E4_GAMMA, 0.5, E4_T_END);
+    crate::sweep::line::sweep(&setup, Axis::State(3), 0.5, 2.0, 9, E4_RESOLUTION, horizon)
+}
+
+/// The verdicts of [`E4_POINTS`] (γ = 0.5).
+pub fn e4_points(horizon: &Horizon) -> Result<Vec<(f64, Verdict)>, Error> {
+    E4_POINTS
+        .iter()
+        .map(|&x4| Ok((x4, crate::sweep::classify::classify(&e4_setup(E4_GAMMA, x4, E4_T_END), horizon)?)))
+        .collect()
+}
+
+/// E4's basin map: `x4(0) ∈ [0.5, 3]` × `γ ∈ [0.5, 50]`.
 pub fn e4_grid(horizon: &Horizon, steps: usize, progress: bool) -> Result<Grid, Error> {
     crate::sweep::grid::sweep(
-        &e4_setup(E4_GAMMA, 0.5, E4_SWEEP_T),
+        &e4_setup(E4_GAMMA, 0.5, E4_T_END),
         Range { axis: Axis::State(3), from: 0.5, to: 3.0, steps },
         Range { axis: Axis::Gamma, from: 0.5, to: 50.0, steps },
         horizon,
         progress,
+    )
+}
+
+/// The report's paragraph on E4's classification and boundaries.
+fn e4_method(horizon: &Horizon, line: &Line) -> String {
+    let c = &horizon.criteria;
+    let undecided = line.points.iter().filter(|p| p.verdict.class == Class::Undecided).count();
+    format!(
+        "Classification (`designer/sim/src/sweep/classify.rs`): *target* when √(Hs² + x3²) ≤ {} by the budget \
+         T = {E4_SWEEP_T} (direct integration, checked every {}); *asymptotic* when it is reached later — measured by \
+         the direct integration continued in windows [t, 2t] up to t = {E4_T_END}, or **proven** (n = 4: with \
+         c = x4 − x3x1, H_ℓ = ((x1 + x3x4)² + c²)/(2(1 + x3²)) + x2²/2 and ċ = x1x3x2² exactly, so \
+         \\|c\\| < √(2β) with x3 small enough forces Hs → 0), with the time estimated by the reduced slow model \
+         (`sweep/slow.rs`); *undesired* when the state sits at the set, or Hs(∞) ≥ {} is **proven** (the same split: \
+         \\|c\\| > √(2β) keeps Hs above c²/(2(1 + x3²)) − β), or the reduced model ends there; otherwise \
+         *undecided*. The line sweep over x4(0) ∈ [0.5, 2] (9 scan points, bisection of each boundary to \
+         {E4_RESOLUTION}) ran {} points, {undecided} of them undecided.\n\n\
+         Why this differs from the paper's \"between 0.9 and 1\": the paper reads its critical value off runs over a \
+         finite horizon. Runs that reach the target by T = {E4_SWEEP_T} stop just above 0.92 (the practical \
+         boundary); beyond it runs still reach the target, but only on a time scale of 10⁹ and more (the slow regime: \
+         x3 ~ 1e-6, x2 ≈ x3·w/(γHs)), up to the asymptotic boundary just above x4(0) = 1, where the frozen \
+         c = x4 − x3x1 ≈ x4 crosses √(2β) = 1 in the slow regime. x4(0) = 1 itself reaches the target, \
+         eventually.\n",
+        c.target_tol,
+        horizon.check_every,
+        c.away_tol,
+        line.points.len(),
+    )
+}
+
+/// The report's rows for E4's two boundaries.
+fn e4_boundary_rows(line: &Line) -> String {
+    let show = |b: &Option<crate::sweep::line::Boundary>| match b {
+        Some(b) => format!(
+            "x4(0) ∈ [{:.4}, {:.4}] ({} at {:.4}, {} at {:.4}){}",
+            b.a.0,
+            b.b.0,
+            b.a.1.word(),
+            b.a.0,
+            b.b.1.word(),
+            b.b.0,
+            b.incomplete.as_deref().map(|w| format!("; {w}")).unwrap_or_default()
+        ),
+        None => "none found".into(),
+    };
+    let inside = |b: &Option<crate::sweep::line::Boundary>| b.as_ref().is_some_and(|b| b.a.0 > 0.9 && b.b.0 < 1.0);
+    format!(
+        "| E4 | practical critical x4(0): reaches the target by T = {E4_SWEEP_T} (γ = 0.5) | between 0.9 and 1 | {} | {} |\n\
+         | E4 | asymptotic critical x4(0): reaches the target at all (γ = 0.5) | between 0.9 and 1 | {} | {} |",
+        show(&line.practical),
+        yes(inside(&line.practical)),
+        show(&line.asymptotic),
+        yes(inside(&line.asymptotic)),
     )
 }
 
@@ -368,8 +440,8 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
     files.push(("e3.png".into(), fig.png));
 
     // E4.
-    let horizon = Horizon::default();
-    let e4 = e4(&horizon, E4_SWEEP_T)?;
+    let horizon = e4_horizon();
+    let e4 = e4(&horizon, E4_T_END)?;
     let expected = [Class::Target, Class::Undesired, Class::Target, Class::Target];
     let mut panels = Vec::new();
     for ((o, v), want) in e4.iter().zip(expected) {
@@ -398,15 +470,22 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
     let fig = plot::render("E4: EPD IDA-PBC of the chained form, n = 4, β = 0.5", &panels)?;
     files.push(("e4.svg".into(), fig.svg.into_bytes()));
     files.push(("e4.png".into(), fig.png));
+    for (x4, v) in e4_points(&horizon)? {
+        let _ = writeln!(
+            table,
+            "| E4 | class of x(0) = (0.5, 1, 0.1, {x4}), γ = 0.5, budget T = {E4_SWEEP_T} | {} | {} | — |",
+            if x4 < 0.95 {
+                "target"
+            } else if x4 > 1.0 {
+                "undesired"
+            } else {
+                "— (between 0.9 and 1 is the boundary)"
+            },
+            v.line().replace('|', "\\|")
+        );
+    }
     let line = e4_critical(&horizon)?;
-    let critical = line.critical();
-    let _ = writeln!(
-        table,
-        "| E4 | critical x4(0) (γ = 0.5, bisection to 1e-4) | between 0.9 and 1 | {}{} | {} |",
-        critical.map_or_else(|| "none found".into(), |c| format!("{c:.5}")),
-        line.incomplete.as_deref().map(|w| format!(" ({w})")).unwrap_or_default(),
-        yes(critical.is_some_and(|c| c > 0.9 && c < 1.0))
-    );
+    let _ = writeln!(table, "{}", e4_boundary_rows(&line));
     let grid = e4_grid(&horizon, 16, progress)?;
     files.push(("e4-grid.csv".into(), grid.csv().into_bytes()));
     let fig = grid.heat_map("E4: where runs end, n = 4, β = 0.5, x(0) = (0.5, 1, 0.1, x4(0)), horizon 400")?;
@@ -445,24 +524,7 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
         let _ = writeln!(report, "| {seed} | {} | {} | {} | {ast} |", fmt(a.peak_state), fmt(*tail), fmt(a.effort));
     }
     let _ = writeln!(report, "\n## E4: the line sweep and the grid\n");
-    let c = &horizon.criteria;
-    let _ = writeln!(
-        report,
-        "Classification (horizon {E4_SWEEP_T}, checked every {}; an undecided run is repeated with the horizon ×4 \
-         and ×16 in the line sweep): *target* when √(Hs² + x3²) ≤ {} (then for ever, since V̇ ≤ 0); *undesired set* \
-         when \\|x2\\| ≤ {}, \\|x1 + x3·x4\\| ≤ {}, Hs ≥ {} and \\|x3\\| ≥ {}, or when it is certified that Hs(∞) ≥ {} \
-         (a bound on ∫x2² from E = (1 + x3²)x2² + (x1 + x3x4)², whose rate is exactly \
-         −2x2²[x2²x3² + γHs(1 + x3²) + (x1 + x3x4)x3x4]; see `designer/src/sweep/classify.rs`); otherwise *undecided*.\n",
-        horizon.check_every, c.target_tol, c.set_tol, c.set_tol, c.away_tol, c.away_tol, c.away_tol
-    );
-    if let Some(((a, ca), (b, cb))) = line.bracket {
-        let _ = writeln!(
-            report,
-            "Bisection bracket: x4(0) ∈ [{a:.6}, {b:.6}] ({} at {a:.6}, {} at {b:.6}).\n",
-            ca.word(),
-            cb.word()
-        );
-    }
+    let _ = writeln!(report, "{}", e4_method(&horizon, &line));
     let counts: Vec<String> = grid.counts().iter().map(|(c, k)| format!("{} {k}", c.word())).collect();
     let _ = writeln!(
         report,

@@ -60,9 +60,11 @@ pub use simulate::{
     BAND, BLOW_UP, Implementation, Kind, Law, Method, Noise, Outcome, Sample, Setup, Stop, Summary, Tolerances,
     Trajectory, limits,
 };
-pub use sweep::classify::classify;
+pub use sweep::classify::Evidence;
+pub use sweep::classify::{classify, classify_direct};
 pub use sweep::grid::sweep as sweep_grid;
 pub use sweep::line::sweep as sweep_line;
+pub use sweep::line::{Boundary, Edge};
 pub use sweep::{Axis, Class, Criteria, Grid, Horizon, Line, Point, Range, Verdict};
 
 /// The admissible orders `n` of the chained form, for the design (`designer

@@ -4,7 +4,7 @@
 
 use designer_sim::experiments::{self, E2_GAMMA, X0};
 use designer_sim::reference::Chained;
-use designer_sim::{Class, Error, Horizon, Implementation, Kind, Noise, Setup, classify};
+use designer_sim::{Class, Error, Implementation, Kind, Noise, Setup, classify};
 
 fn norm(x: &[f64]) -> f64 {
     x.iter().map(|v| v * v).sum::<f64>().sqrt()
@@ -70,18 +70,24 @@ fn e3_noise_is_seeded() {
 }
 
 #[test]
-fn e4_runs_end_where_the_paper_says_and_the_critical_value_is_bracketed() {
-    let h = Horizon::default();
-    let class = |gamma: f64, x4: f64| {
-        classify(&experiments::e4_setup(gamma, x4, 400.0), &h.criteria, h.check_every).unwrap().class
-    };
+fn e4_runs_end_where_the_paper_says_and_both_boundaries_are_bracketed() {
+    let h = experiments::e4_horizon();
+    let class =
+        |gamma: f64, x4: f64| classify(&experiments::e4_setup(gamma, x4, experiments::E4_T_END), &h).unwrap().class;
     assert_eq!(class(0.5, 0.5), Class::Target);
     assert_eq!(class(0.5, 2.0), Class::Undesired);
     assert_eq!(class(5.0, 1.0), Class::Target);
     assert_eq!(class(50.0, 1.0), Class::Target);
     let line = experiments::e4_critical(&h).unwrap();
-    let critical = line.critical().expect("a boundary");
-    assert!(critical > 0.9 && critical < 1.0, "critical x4(0) = {critical}");
+    let p = line.practical.expect("a practical boundary");
+    assert_eq!((p.a.1, p.incomplete), (Class::Target, None));
+    assert!(p.a.0 > 0.9 && p.b.0 < 1.0 && p.b.0 - p.a.0 <= experiments::E4_RESOLUTION, "{:?}", (p.a, p.b));
+    let a = line.asymptotic.expect("an asymptotic boundary");
+    assert_eq!((a.a.1, a.b.1, a.incomplete), (Class::Asymptotic, Class::Undesired, None));
+    assert!(a.a.0 > p.b.0 && a.b.0 - a.a.0 <= experiments::E4_RESOLUTION, "{:?}", (a.a, a.b));
+    let undecided: Vec<f64> =
+        line.points.iter().filter(|p| p.verdict.class == Class::Undecided).map(|p| p.value).collect();
+    assert!(undecided.is_empty(), "undecided x4(0): {undecided:?}");
 }
 
 #[test]

@@ -287,9 +287,17 @@ fn the_line_sweep_call_that_other_tools_rely_on() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     no_licence_box(&o);
     let text = stdout(&o);
-    let last = text.lines().last().unwrap();
-    let value: f64 = last.strip_prefix("critical x4(0) = ").expect(last).parse().unwrap();
-    assert!(value > 0.9 && value < 1.0, "the paper's bracket (0.9, 1): {value}");
+    let bracket = |prefix: &str| -> (f64, f64) {
+        let line = text.lines().find_map(|l| l.strip_prefix(prefix)).unwrap_or_else(|| panic!("{prefix}: {text}"));
+        let inside = &line[line.find('[').unwrap() + 1..line.find(']').unwrap()];
+        let (a, b) = inside.split_once(", ").unwrap();
+        (a.parse().unwrap(), b.parse().unwrap())
+    };
+    let (a, b) = bracket("bracket: x4(0) in ");
+    assert!(a > 0.9 && b < 1.0 && b - a <= 1e-4, "the practical boundary for the budget 400: [{a}, {b}]");
+    let (c, d) = bracket("asymptotic bracket: x4(0) in ");
+    assert!(c > b && d - c <= 1e-4, "the asymptotic boundary lies beyond the practical one: [{c}, {d}]");
+    assert!(!text.contains("critical"), "no midpoint line: {text}");
     assert!(text.contains("x4(0) = 0.5: target") && text.contains("x4(0) = 2: undesired"), "{text}");
 }
 
@@ -331,7 +339,7 @@ fn the_grid_sweep_writes_csv_and_a_heat_map() {
     assert_eq!(files(dir.path()), vec!["sweep.csv", "sweep.png", "sweep.svg"]);
     let csv = std::fs::read_to_string(dir.path().join("sweep.csv")).unwrap();
     let rows: Vec<&str> = csv.lines().collect();
-    assert_eq!(rows[0], "x4,gamma,class,t,Hs,x3,x2,w");
+    assert_eq!(rows[0], "x4,gamma,class,t,Hs,x3,x2,w,evidence");
     assert_eq!(rows.len(), 1 + 3 * 2);
     assert!(rows.iter().any(|r| r.starts_with("0.5,0.5,target,")), "{csv}");
     assert!(rows.iter().any(|r| r.starts_with("2,0.5,undesired,")), "{csv}");
@@ -427,7 +435,12 @@ fn extreme_numbers_are_refused_with_the_limit_named() {
             sweep(&["--gamma", "0.5", "--beta", "0.5", "--resolution", "1e-20", "--t-end", "5"]),
             "--resolution must be at least 1.7763568394002505e-15 on [0.5, 2]",
         ),
-        (sweep(&["--t-end", "1e9"]), "--t-end 1000000000 (× 16, the longest escalated horizon) with --check-every"),
+        (
+            sweep(&["--budget", "1e9", "--t-end", "1e9"]),
+            "--budget 1000000000 with --check-every 0.5 is 2000000000 class checks per run",
+        ),
+        (sweep(&["--budget", "500", "--t-end", "400"]), "--budget 500 is beyond --t-end 400"),
+        (sweep(&["--budget", "-1"]), "--budget must be > 0, got -1"),
         (sweep(&["--check-every", "1e-9"]), "class checks per run; at most 10000000"),
         (sweep(&["--from", "-1e308", "--to", "1e308"]), "the interval must be finite"),
         (
@@ -448,8 +461,8 @@ fn extreme_numbers_are_refused_with_the_limit_named() {
             "at most 1000000 cells, got 4294967296 x 4294967296",
         ),
         (
-            sweep(&["--grid", "gamma", "--grid-from", "1", "--grid-to", "2", "--t-end", "1e9", "--out", out]),
-            "--t-end 1000000000 with --check-every 0.5 is 2000000000 class checks per run",
+            sweep(&["--grid", "gamma", "--grid-from", "1", "--grid-to", "2", "--budget", "1e9", "--out", out]),
+            "--budget 1000000000 with --check-every 0.5 is 2000000000 class checks per run",
         ),
     ];
     for (args, needle) in &cases {

@@ -1,32 +1,31 @@
-//! Where a run ends: the target set, the undesired invariant set of
-//! Proposition 4, or (when the horizon is too short to tell) undecided.
+//! Where a run ends, and when: four classes, each with its evidence.
 //!
-//! - **target**: `√(2V) ≤ target_tol`, i.e. `|Hs| ≤ target_tol` and
-//!   `|x3| ≤ target_tol`. Since `V̇ = −Q ≤ 0` (eq. (dotv)) this then holds for
-//!   all later times: the run stops as soon as it is certified.
+//! - **target** (by the budget `T`): `√(2V) = √(Hs² + x3²) ≤ target_tol` at
+//!   some `t ≤ T` of the direct integration. Since `V̇ = −Q ≤ 0` (eq. (dotv))
+//!   this then holds for all later times.
+//! - **asymptotic**: the target is reached, but after `T`: measured by the
+//!   direct integration continued past `T` (up to the horizon `t_end`),
+//!   **proven** for n = 4 ([`certify::target`]), or decided by the reduced
+//!   slow model ([`slow::reduce`]) with the time it takes estimated.
 //! - **undesired set** `{x2 = 0, w = 0, x3 ≠ 0, Hs ≠ 0}` with
-//!   `w = x1 + x3x4 + … + x(n−1)xn` (READING.md): `|x2| ≤ set_tol`,
-//!   `|w| ≤ set_tol`, `Hs ≥ away_tol` and `|x3| ≥ away_tol`. Near the set,
-//!   `ẋ2 = x3·w − γHs·x2` and `ẇ = −x2·x3·(1 + O(x2))`, a linear system with
-//!   trace `−γHs` and determinant `x3²(1 + x3²) > 0`: for `Hs > 0` the set
-//!   attracts, so a run found there stays there (for `Hs < 0` it repels, and
-//!   such a run is not classified as ending there).
+//!   `w = x1 + x3x4 + … + x(n−1)xn` (READING.md): the state sits at it
+//!   (`|x2|, |w| ≤ set_tol`, `Hs, |x3| ≥ away_tol`; for `Hs > 0` the set
+//!   attracts: near it `ẋ2 = x3·w − γHs·x2`, `ẇ = −x2x3(1 + O(x2))`, trace
+//!   `−γHs`, determinant `x3²(1 + x3²) > 0`), or (n = 4) `Hs(∞) > target_tol`
+//!   is **proven** ([`certify::floor`], [`certify::not_reaching_target`]: then
+//!   the target tolerance is never met, and `Hs(∞) > 0` puts the limit in the
+//!   set), or the reduced model ends there.
+//! - **undecided**: none of these by the horizon — never guessed.
 //!
-//!   Convergence to the set is slow (the slow eigenvalue is about
-//!   `x3²/(γHs)`), so for n = 4 a run is also classified *undesired* as soon
-//!   as it is **certified** not to reach the target: with
-//!   `E = (1 + x3²)·x2² + w²` one has exactly, along the closed loop,
-//!   `Ė = −2x2²·[x2²x3² + γHs(1 + x3²) + w·x3·x4]`, and with `Hs(t) = Hs(T)·e^{−γI(t)}`,
-//!   `I(t) = ∫_T^t x2²`, `|x3(t)| ≤ |x3(T)|`, `|x4| ≤ √(2(Hs(T) + β))` and `|w| ≤ √E(T)`,
-//!   a bootstrap gives `I(∞) ≤ I*`: then `Hs(∞) ≥ Hs(T)·e^{−γI*} ≥ away_tol`
-//!   (and `|x3(∞)| ≥ |x3(T)|·e^{−I*} > 0`), so the run ends with `x2 → 0`
-//!   (`∫x2² < ∞`) and `Hs ≠ 0`: not at the target (see [`not_reaching_target`]).
-//! - **undecided**: neither by the horizon.
+//! The direct integration runs to `T` checking every `check_every`, then on
+//! in windows `[t, 2t]` (256 checks each) up to `t_end`; past `T` a run in
+//! the slow regime ([`slow::handover`]) is handed over to the reduced model.
 
+use super::{Horizon, certify, slow};
 use crate::error::Error;
 use crate::simulate::integrate::{Method, integrate_until_final};
 use crate::simulate::summary::{lyapunov, partial_energy};
-use crate::simulate::{Kind, Setup};
+use crate::simulate::{Kind, Law, Setup};
 
 /// The tolerances of the classification.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -48,23 +47,93 @@ impl Default for Criteria {
 /// The class of a run.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Class {
-    /// Reached the target set.
+    /// Reached the target set by the budget `T`.
     Target,
-    /// Ended in the undesired invariant set.
+    /// Reaches the target set, but only after the budget.
+    Asymptotic,
+    /// Ends in the undesired invariant set.
     Undesired,
-    /// The horizon was too short to tell.
+    /// Not decided.
     Undecided,
 }
 
 impl Class {
+    /// The four classes.
+    pub const ALL: [Class; 4] = [Class::Target, Class::Asymptotic, Class::Undesired, Class::Undecided];
+
     /// The word used in output.
     pub fn word(self) -> &'static str {
         match self {
             Class::Target => "target",
+            Class::Asymptotic => "asymptotic",
             Class::Undesired => "undesired",
             Class::Undecided => "undecided",
         }
     }
+
+    /// Whether the run reaches the target at all (by the budget or later).
+    pub fn reaches(self) -> bool {
+        matches!(self, Class::Target | Class::Asymptotic)
+    }
+}
+
+/// What a verdict rests on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Evidence {
+    /// The direct integration met the class test at the verdict's time.
+    Direct,
+    /// Proven (n = 4) from the integrated state at time `at`; `estimate`: the
+    /// reduced model's time for the target, when it applies.
+    Proof {
+        /// The proof used.
+        by: &'static str,
+        /// When its premises were met.
+        at: f64,
+        /// The reduced model's estimate of when `√(2V) ≤ target_tol`.
+        estimate: Option<f64>,
+    },
+    /// Decided by the reduced slow model, handed over at time `at`.
+    Reduced {
+        /// The handover time.
+        at: f64,
+    },
+    /// Nothing decided it.
+    None,
+}
+
+impl Evidence {
+    /// A short code for CSV files.
+    pub fn code(&self) -> &'static str {
+        match self {
+            Evidence::Direct => "direct",
+            Evidence::Proof { by, .. } => by,
+            Evidence::Reduced { .. } => "reduced",
+            Evidence::None => "none",
+        }
+    }
+
+    /// In words.
+    pub fn text(&self) -> String {
+        match self {
+            Evidence::Direct => "direct integration".into(),
+            Evidence::Proof { by: by @ "c target", at, estimate } => {
+                let est = estimate.map(|t| format!("; reduced model: reached at t ≈ {t:.3e}"));
+                let est = est.unwrap_or_else(|| "; time not estimated".into());
+                format!("proven ({by}) from the state at t = {}{est}", short(*at))
+            }
+            Evidence::Proof { by, at, .. } => {
+                let est = "";
+                format!("proven ({by}) from the state at t = {}{est}", short(*at))
+            }
+            Evidence::Reduced { at } => format!("reduced slow model, handed over at t = {}", short(*at)),
+            Evidence::None => "none".into(),
+        }
+    }
+}
+
+/// A time in a line: fixed below 10⁵, else `e` notation.
+fn short(t: f64) -> String {
+    if t < 1e5 { format!("{t:.3}") } else { format!("{t:.3e}") }
 }
 
 /// The verdict on one run, with the numbers it rests on.
@@ -72,7 +141,7 @@ impl Class {
 pub struct Verdict {
     /// The class.
     pub class: Class,
-    /// When it was decided (or the horizon).
+    /// When it was decided (for the reduced model: the estimated time; for undecided: the horizon).
     pub t: f64,
     /// `Hs` then.
     pub hs: f64,
@@ -82,30 +151,38 @@ pub struct Verdict {
     pub x2: f64,
     /// `w = x1 + x3x4 + … + x(n−1)xn` then.
     pub w: f64,
-    /// Set when the integration itself stopped early (blow-up): undecided.
+    /// What the class rests on.
+    pub evidence: Evidence,
+    /// Why it is undecided, when known (a blow-up, the reduced model leaving the slow regime).
     pub stopped: Option<String>,
 }
 
 impl Verdict {
     /// The CSV columns [`Verdict::csv_fields`] fills.
-    pub const CSV_COLUMNS: &'static str = "class,t,Hs,x3,x2,w";
+    pub const CSV_COLUMNS: &'static str = "class,t,Hs,x3,x2,w,evidence";
 
-    /// `class,t,Hs,x3,x2,w` of this verdict, for a CSV row.
-    pub fn csv_fields(&self) -> String {
-        format!("{},{},{},{},{},{}", self.class.word(), self.t, self.hs, self.x3, self.x2, self.w)
+    fn at(class: Class, t: f64, x: &[f64], beta: f64, evidence: Evidence) -> Verdict {
+        Verdict { class, t, hs: partial_energy(x) - beta, x3: x[2], x2: x[1], w: w(x), evidence, stopped: None }
     }
 
-    /// One line: class, time and the numbers.
+    /// `class,t,Hs,x3,x2,w,evidence` of this verdict, for a CSV row.
+    pub fn csv_fields(&self) -> String {
+        let (v, e) = (self, self.evidence.code());
+        format!("{},{},{},{},{},{},{e}", v.class.word(), v.t, v.hs, v.x3, v.x2, v.w)
+    }
+
+    /// One line: class, time, the numbers and the evidence.
     pub fn line(&self) -> String {
-        let stop = self.stopped.as_deref().map(|s| format!("; stopped: {s}")).unwrap_or_default();
+        let stop = self.stopped.as_deref().map(|s| format!("; {s}")).unwrap_or_default();
         format!(
-            "{} at t = {:.6} (Hs = {:.3e}, x3 = {:.3e}, x2 = {:.3e}, w = {:.3e}){stop}",
+            "{} at t = {} (Hs = {:.3e}, x3 = {:.3e}, x2 = {:.3e}, w = {:.3e}; {}){stop}",
             self.class.word(),
-            self.t,
+            short(self.t),
             self.hs,
             self.x3,
             self.x2,
-            self.w
+            self.w,
+            self.evidence.text()
         )
     }
 }
@@ -115,74 +192,183 @@ pub fn w(x: &[f64]) -> f64 {
     x[0] + (3..x.len()).map(|k| x[k - 1] * x[k]).sum::<f64>()
 }
 
-/// For n = 4: lower bounds `(Hs(∞), |x3(∞)|)` certified from the state `x`
-/// at some time (module documentation), if the bootstrap closes.
-pub fn not_reaching_target(x: &[f64], gamma: f64, beta: f64) -> Option<(f64, f64)> {
-    if x.len() != 4 {
-        return None;
-    }
-    let hs = partial_energy(x) - beta;
-    let (x2, x3) = (x[1], x[2].abs());
-    if hs <= 0.0 || x3 == 0.0 {
-        return None;
-    }
-    let e = (1.0 + x3 * x3) * x2 * x2 + w(x).powi(2);
-    let x4_max = (2.0 * (hs + beta)).sqrt();
-    let cross = e.sqrt() * x3 * x4_max;
-    let m = |i: f64| gamma * hs * (-gamma * i).exp() - cross;
-    if m(0.0) <= 0.0 {
-        return None;
-    }
-    // Candidate: twice the first estimate; it closes when E/(2m(I*)) < I*.
-    let candidate = e / m(0.0);
-    let closes = m(candidate) > 0.0 && e / (2.0 * m(candidate)) < candidate;
-    closes.then(|| (hs * (-gamma * candidate).exp(), x3 * (-candidate).exp()))
+/// Whether `√(2V) ≤ target_tol`.
+fn at_target(x: &[f64], beta: f64, c: &Criteria) -> bool {
+    (2.0 * lyapunov(x, beta)).sqrt() <= c.target_tol
 }
 
-/// The class of the state `x` (or `None`: not yet decided).
-pub fn decide(x: &[f64], gamma: f64, beta: f64, c: &Criteria) -> Option<Class> {
+/// Whether the state sits at the attracting part of the undesired set.
+fn at_set(x: &[f64], beta: f64, c: &Criteria) -> bool {
     let hs = partial_energy(x) - beta;
-    if (2.0 * lyapunov(x, beta)).sqrt() <= c.target_tol {
-        return Some(Class::Target);
-    }
-    if x[1].abs() <= c.set_tol && w(x).abs() <= c.set_tol && hs >= c.away_tol && x[2].abs() >= c.away_tol {
-        return Some(Class::Undesired);
-    }
-    if let Some((hs_inf, _)) = not_reaching_target(x, gamma, beta)
-        && hs_inf >= c.away_tol
-    {
-        return Some(Class::Undesired);
-    }
-    None
+    x[1].abs() <= c.set_tol && w(x).abs() <= c.set_tol && hs >= c.away_tol && x[2].abs() >= c.away_tol
 }
 
-/// Integrates `setup` (EPD) until its class is decided or the horizon is reached.
-/// Output rows every `check_every` seconds are where the class is checked.
-pub fn classify(setup: &Setup, criteria: &Criteria, check_every: f64) -> Result<Verdict, Error> {
+/// The n = 4 proof that `Hs(∞) > target_tol` (so `√(2V) > target_tol` for
+/// ever, and `Hs(∞) > 0` puts the limit in the undesired set), if one closes.
+fn undesired_proof(x: &[f64], gamma: f64, beta: f64, c: &Criteria) -> Option<&'static str> {
+    if certify::not_reaching_target(x, gamma, beta).is_some_and(|(h, _)| h > c.target_tol) {
+        return Some("E bootstrap");
+    }
+    certify::floor(x, gamma, beta).is_some_and(|h| h > c.target_tol).then_some("c floor")
+}
+
+/// The class of the state `x` found by the direct integration at or before
+/// the budget (`late = false`) or after it (`late = true`), or `None`.
+pub fn decide(x: &[f64], gamma: f64, beta: f64, c: &Criteria, late: bool) -> Option<(Class, Evidence)> {
+    if at_target(x, beta, c) {
+        return Some((if late { Class::Asymptotic } else { Class::Target }, Evidence::Direct));
+    }
+    if at_set(x, beta, c) {
+        return Some((Class::Undesired, Evidence::Direct));
+    }
+    undesired_proof(x, gamma, beta, c)
+        .map(|by| (Class::Undesired, Evidence::Proof { by, at: f64::NAN, estimate: None }))
+}
+
+/// Whether the direct integration past the budget stops at `x`.
+fn late_stop(x: &[f64], gamma: f64, beta: f64, c: &Criteria) -> bool {
+    decide(x, gamma, beta, c, true).is_some()
+        || certify::target(x, gamma, beta, c.target_tol)
+        || slow::handover(x, gamma, beta)
+}
+
+/// One direct leg `[t0, t1]` from `x`, checked every `dt`: the last time and state, or why it stopped.
+fn leg(
+    law: &Law,
+    setup: &Setup,
+    x: &[f64],
+    (t0, t1, dt): (f64, f64, f64),
+    done: &dyn Fn(&[f64]) -> bool,
+) -> Result<(f64, Vec<f64>), String> {
+    let method = Method::Adaptive { tolerances: setup.tolerances, dt_out: dt.min(t1 - t0) };
+    let run = integrate_until_final(law, x, t1 - t0, &method, setup.blow_up, &|_, x| done(x));
+    let last = run.samples.last().expect("a run has its initial row");
+    match run.stop {
+        Some(s) => Err(format!("stopped at t = {}: {}", t0 + s.t, s.reason)),
+        None => Ok((t0 + last.t, last.x.clone())),
+    }
+}
+
+/// Integrates `setup` (EPD) to the budget, then on to `setup.t_end`, and
+/// decides its class (module documentation).
+pub fn classify(setup: &Setup, horizon: &Horizon) -> Result<Verdict, Error> {
     if setup.kind != Kind::Epd {
         return Err(Error::NotEpd { kind: setup.kind });
     }
     setup.validate()?;
     let law = setup.law()?;
-    crate::sweep::Horizon { criteria: *criteria, check_every }.check_count(setup.t_end, 1.0)?;
-    let method = Method::Adaptive { tolerances: setup.tolerances, dt_out: check_every.min(setup.t_end) };
-    let (gamma, beta) = (setup.gamma, setup.beta);
-    let run = integrate_until_final(&law, &setup.x0, setup.t_end, &method, setup.blow_up, &|_, x| {
-        decide(x, gamma, beta, criteria).is_some()
-    });
-    let last = run.samples.last().expect("a run has its initial row");
-    let class = if run.stop.is_some() {
-        Class::Undecided
-    } else {
-        decide(&last.x, gamma, beta, criteria).unwrap_or(Class::Undecided)
+    let budget = horizon.budget.min(setup.t_end);
+    horizon.check_count(budget, 1.0)?;
+    let (g, b, c) = (setup.gamma, setup.beta, &horizon.criteria);
+    let undecided = |t: f64, x: &[f64], why: Option<String>| Verdict {
+        stopped: why,
+        ..Verdict::at(Class::Undecided, t, x, b, Evidence::None)
     };
-    Ok(Verdict {
-        class,
-        t: last.t,
-        hs: partial_energy(&last.x) - beta,
-        x3: last.x[2],
-        x2: last.x[1],
-        w: w(&last.x),
-        stopped: run.stop.map(|s| s.reason),
+    let early = |x: &[f64]| decide(x, g, b, c, false).is_some();
+    let (mut t, mut x) = match leg(&law, setup, &setup.x0, (0.0, budget, horizon.check_every), &early) {
+        Ok(end) => end,
+        Err(why) => return Ok(undecided(budget, &setup.x0, Some(why))),
+    };
+    let late = |x: &[f64]| late_stop(x, g, b, c);
+    (t, x) = match windows(&law, setup, (t, x), &late) {
+        Ok(end) => end,
+        Err((t, x, why)) => return Ok(undecided(t, &x, Some(why))),
+    };
+    let verdict = finish(t, &x, g, b, c, t <= budget).unwrap_or_else(|| undecided(t, &x, None));
+    match verdict.evidence {
+        Evidence::Proof { estimate: None, .. } if verdict.class == Class::Asymptotic => {
+            Ok(estimate(&law, setup, (t, x), c).unwrap_or(verdict))
+        }
+        _ => Ok(verdict),
+    }
+}
+
+/// The direct integration alone (the check for validating the reduced model):
+/// as [`classify`], but neither the target proof nor the reduced model is
+/// used, so a run is decided only by meeting the target tolerance, sitting at
+/// the set, or a proof of `Hs(∞) > target_tol` on its integrated state.
+pub fn classify_direct(setup: &Setup, horizon: &Horizon) -> Result<Verdict, Error> {
+    setup.validate()?;
+    let law = setup.law()?;
+    let budget = horizon.budget.min(setup.t_end);
+    horizon.check_count(budget, 1.0)?;
+    let (g, b, c) = (setup.gamma, setup.beta, &horizon.criteria);
+    let stop = |x: &[f64]| decide(x, g, b, c, false).is_some();
+    let undecided =
+        |t: f64, x: &[f64], why| Verdict { stopped: why, ..Verdict::at(Class::Undecided, t, x, b, Evidence::None) };
+    let (t, x) = match leg(&law, setup, &setup.x0, (0.0, budget, horizon.check_every), &stop) {
+        Ok(end) => end,
+        Err(why) => return Ok(undecided(budget, &setup.x0, Some(why))),
+    };
+    let (t, x) = match windows(&law, setup, (t, x), &stop) {
+        Ok(end) => end,
+        Err((t, x, why)) => return Ok(undecided(t, &x, Some(why))),
+    };
+    Ok(match decide(&x, g, b, c, t > budget) {
+        Some((class, Evidence::Proof { by, .. })) => {
+            Verdict::at(class, t, &x, b, Evidence::Proof { by, at: t, estimate: None })
+        }
+        Some((class, e)) => Verdict::at(class, t, &x, b, e),
+        None => undecided(t, &x, None),
     })
+}
+
+/// Where (time, state) and why a direct integration stopped early.
+type Broke = (f64, Vec<f64>, String);
+
+/// The direct integration past the budget, in windows `[t, 2t]` of 256 checks
+/// each, from `(t, x)` until `stop` or `setup.t_end`; or where and why it stopped.
+fn windows(
+    law: &Law,
+    setup: &Setup,
+    (mut t, mut x): (f64, Vec<f64>),
+    stop: &dyn Fn(&[f64]) -> bool,
+) -> Result<(f64, Vec<f64>), Broke> {
+    while !stop(&x) && t < setup.t_end {
+        let t1 = (2.0 * t).min(setup.t_end);
+        match leg(law, setup, &x, (t, t1, (t1 - t) / 256.0), stop) {
+            Ok(end) => (t, x) = end,
+            Err(why) => return Err((t, x, why)),
+        }
+    }
+    Ok((t, x))
+}
+
+/// After a proof of the target at `(t, x)`: the time it is reached, measured
+/// by continuing the direct integration, or estimated by the reduced model
+/// once the run is in the slow regime (`None`: neither by the horizon).
+fn estimate(law: &Law, setup: &Setup, (t, x): (f64, Vec<f64>), c: &Criteria) -> Option<Verdict> {
+    let (g, b) = (setup.gamma, setup.beta);
+    let stop = |x: &[f64]| at_target(x, b, c) || slow::handover(x, g, b);
+    let (t1, x1) = windows(law, setup, (t, x), &stop).ok()?;
+    if at_target(&x1, b, c) {
+        return Some(Verdict::at(Class::Asymptotic, t1, &x1, b, Evidence::Direct));
+    }
+    let r =
+        slow::handover(&x1, g, b).then(|| slow::reduce(&x1, t1, g, b, c)).filter(|r| r.fate == slow::Fate::Target)?;
+    Some(Verdict::at(Class::Asymptotic, r.t, &r.x, b, Evidence::Proof { by: "c target", at: t, estimate: Some(r.t) }))
+}
+
+/// The verdict at the end of the direct integration (time `t`, state `x`).
+fn finish(t: f64, x: &[f64], gamma: f64, beta: f64, c: &Criteria, early: bool) -> Option<Verdict> {
+    if let Some((class, evidence)) = decide(x, gamma, beta, c, !early) {
+        let evidence = match evidence {
+            Evidence::Proof { by, .. } => Evidence::Proof { by, at: t, estimate: None },
+            e => e,
+        };
+        return Some(Verdict::at(class, t, x, beta, evidence));
+    }
+    let reduced = slow::handover(x, gamma, beta).then(|| slow::reduce(x, t, gamma, beta, c));
+    if certify::target(x, gamma, beta, c.target_tol) {
+        let estimate = reduced.as_ref().filter(|r| r.fate == slow::Fate::Target).map(|r| r.t);
+        let evidence = Evidence::Proof { by: "c target", at: t, estimate };
+        return Some(Verdict::at(Class::Asymptotic, estimate.unwrap_or(t), x, beta, evidence));
+    }
+    let r = reduced?;
+    let class = match r.fate {
+        slow::Fate::Target => Class::Asymptotic,
+        slow::Fate::Undesired => Class::Undesired,
+        slow::Fate::Undecided => Class::Undecided,
+    };
+    Some(Verdict { stopped: r.why, ..Verdict::at(class, r.t, &r.x, beta, Evidence::Reduced { at: t }) })
 }

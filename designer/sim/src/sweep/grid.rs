@@ -1,12 +1,16 @@
 //! A grid sweep: two parameters, every cell classified in parallel (rayon)
 //! with a progress bar on stderr (indicatif), written as CSV and drawn as a
-//! heat map.
+//! basin map: the four classes coloured, the asymptotic boundary (reaches the
+//! target at all / undesired set) drawn as a dashed line along the cell
+//! edges, the practical boundary for the budget as a solid line over it.
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use rayon::prelude::*;
 
 use super::classify::{Class, Verdict, classify};
+use super::line::Edge;
 use super::{Axis, Horizon};
 use crate::error::{Error, Interval};
 use crate::simulate::plot::{DrawResult, Drawing};
@@ -42,6 +46,8 @@ pub struct Grid {
     pub b: Range,
     /// `cells[j][i]`: the verdict at `(a.values()[i], b.values()[j])`.
     pub cells: Vec<Vec<Verdict>>,
+    /// The budget the practical boundary is drawn for.
+    pub budget: f64,
 }
 
 /// Checks the size of a grid: each axis at least 2 values, at most
@@ -65,7 +71,7 @@ pub fn sweep(setup: &Setup, a: Range, b: Range, horizon: &Horizon, progress: boo
             return Err(Error::InfiniteInterval { interval, from: r.from, to: r.to });
         }
     }
-    horizon.check_count(setup.t_end, 1.0)?;
+    horizon.check_count(horizon.budget.min(setup.t_end), 1.0)?;
     let (av, bv) = (a.values(), b.values());
     for (&x, &y) in [(av[0], bv[0]), (av[av.len() - 1], bv[bv.len() - 1])].iter().map(|(x, y)| (x, y)) {
         b.axis.apply(&a.axis.apply(setup, x), y).validate()?;
@@ -84,14 +90,14 @@ pub fn sweep(setup: &Setup, a: Range, b: Range, horizon: &Horizon, progress: boo
     let verdicts: Vec<Verdict> = cells
         .par_iter()
         .map(|&(i, j)| {
-            let v = classify(&b.axis.apply(&a.axis.apply(setup, av[i]), bv[j]), &horizon.criteria, horizon.check_every);
+            let v = classify(&b.axis.apply(&a.axis.apply(setup, av[i]), bv[j]), horizon);
             bar.inc(1);
             v
         })
         .collect::<Result<_, Error>>()?;
     bar.finish_and_clear();
     let cells = verdicts.chunks(av.len()).map(|row| row.to_vec()).collect();
-    Ok(Grid { a, b, cells })
+    Ok(Grid { a, b, cells, budget: horizon.budget.min(setup.t_end) })
 }
 
 impl Grid {
@@ -108,9 +114,42 @@ impl Grid {
     }
 
     /// How many cells of each class.
-    pub fn counts(&self) -> [(Class, usize); 3] {
+    pub fn counts(&self) -> [(Class, usize); 4] {
         let count = |c| self.cells.iter().flatten().filter(|v| v.class == c).count();
-        [Class::Target, Class::Undesired, Class::Undecided].map(|c| (c, count(c)))
+        Class::ALL.map(|c| (c, count(c)))
+    }
+
+    /// The cell edges across which `edge` changes side (both sides known), as
+    /// segments in the axes' coordinates.
+    pub fn boundary(&self, edge: Edge) -> Vec<[(f64, f64); 2]> {
+        let (av, bv) = (self.a.values(), self.b.values());
+        let side = |i: usize, j: usize| edge.side(&self.cells[j][i], self.budget);
+        let differ = |p: Option<bool>, q: Option<bool>| p.is_some() && q.is_some() && p != q;
+        let mid = |v: &[f64], i: usize| 0.5 * (v[i] + v[i + 1]);
+        let edge_of = |v: &[f64], i: usize| {
+            let h = if v.len() > 1 { 0.5 * (v[1] - v[0]) } else { 0.5 };
+            if i == 0 {
+                v[0] - h
+            } else if i == v.len() {
+                v[v.len() - 1] + h
+            } else {
+                mid(v, i - 1)
+            }
+        };
+        let mut out = Vec::new();
+        for j in 0..bv.len() {
+            for i in 0..av.len() {
+                if i + 1 < av.len() && differ(side(i, j), side(i + 1, j)) {
+                    let x = mid(&av, i);
+                    out.push([(x, edge_of(&bv, j)), (x, edge_of(&bv, j + 1))]);
+                }
+                if j + 1 < bv.len() && differ(side(i, j), side(i, j + 1)) {
+                    let y = mid(&bv, j);
+                    out.push([(edge_of(&av, i), y), (edge_of(&av, i + 1), y)]);
+                }
+            }
+        }
+        out
     }
 
     /// The heat map (SVG, PNG).
@@ -144,6 +183,7 @@ impl Drawing for Grid {
             .draw()?;
         let color = |c: Class| match c {
             Class::Target => RGBColor(0, 158, 115),
+            Class::Asymptotic => RGBColor(86, 180, 233),
             Class::Undesired => RGBColor(213, 94, 0),
             Class::Undecided => RGBColor(170, 170, 170),
         };
@@ -153,13 +193,29 @@ impl Drawing for Grid {
                 chart.draw_series(std::iter::once(Rectangle::new(rect, color(v.class).filled())))?;
             }
         }
-        for c in [Class::Target, Class::Undesired, Class::Undecided] {
+        for c in Class::ALL {
             let col = color(c);
+            let label = if c == Class::Target { format!("target by T = {}", self.budget) } else { c.word().into() };
             chart
                 .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())?
-                .label(c.word())
+                .label(label)
                 .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 14, y + 6)], col.filled()));
         }
+        let dashed = self
+            .boundary(Edge::Asymptotic)
+            .into_iter()
+            .map(|[p, q]| DashedPathElement::new(vec![p, q], 6, 4, ShapeStyle::from(&BLACK).stroke_width(2)));
+        chart.draw_series(dashed)?.label("asymptotic boundary").legend(|(x, y)| {
+            DashedPathElement::new(vec![(x, y), (x + 14, y)], 3, 2, ShapeStyle::from(&BLACK).stroke_width(2))
+        });
+        let solid = self
+            .boundary(Edge::Practical)
+            .into_iter()
+            .map(|[p, q]| PathElement::new(vec![p, q], ShapeStyle::from(&WHITE).stroke_width(3)));
+        chart
+            .draw_series(solid)?
+            .label(format!("practical boundary (T = {})", self.budget))
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 14, y)], ShapeStyle::from(&WHITE).stroke_width(3)));
         chart
             .configure_series_labels()
             .label_font(("sans-serif", 16))

@@ -1,10 +1,15 @@
 //! A line sweep: vary one parameter between two values, classify a coarse
-//! scan in parallel, then bisect the first change from one decided class to
-//! the other (target ↔ undesired set, skipping undecided scan points between
-//! them) down to a resolution. A run that is undecided at the horizon is run
-//! again with the horizon ×4 and ×16 ([`ESCALATION`]); if it is still
-//! undecided it is never guessed: the bisection ends and the bracket so far is
-//! reported.
+//! scan in parallel, then bisect two boundaries down to a resolution:
+//!
+//! - the **practical** one ([`Edge::Practical`]): between runs that reach the
+//!   target by the budget `T` and runs that do not (asymptotic, undesired, or
+//!   undecided after having been integrated past `T`: they did not reach it
+//!   by `T`, whatever they do later);
+//! - the **asymptotic** one ([`Edge::Asymptotic`]): between runs that reach
+//!   the target at all (by `T` or later) and runs that end in the undesired set.
+//!
+//! An undecided point is never guessed: the scan skips it, and a bisection
+//! that meets one stops and reports the bracket so far, and why.
 
 use rayon::prelude::*;
 
@@ -22,45 +27,69 @@ pub struct Point {
     pub verdict: Verdict,
 }
 
+/// Which boundary.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Edge {
+    /// Reaches the target by the budget, or not.
+    Practical,
+    /// Reaches the target at all, or ends in the undesired set.
+    Asymptotic,
+}
+
+impl Edge {
+    /// The side of a verdict: `Some(true)` inside (reaches), `Some(false)`
+    /// outside, `None` unknown.
+    pub fn side(self, v: &Verdict, budget: f64) -> Option<bool> {
+        match (self, v.class) {
+            (Edge::Practical, Class::Target) => Some(true),
+            (Edge::Practical, Class::Undecided) => (v.t >= budget).then_some(false),
+            (Edge::Practical, _) => Some(false),
+            (Edge::Asymptotic, Class::Undecided) => None,
+            (Edge::Asymptotic, c) => Some(c.reaches()),
+        }
+    }
+
+    /// How the boundary is named in output.
+    pub fn name(self) -> &'static str {
+        match self {
+            Edge::Practical => "practical",
+            Edge::Asymptotic => "asymptotic",
+        }
+    }
+}
+
+/// A bracketed boundary.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Boundary {
+    /// Which one.
+    pub edge: Edge,
+    /// The end of the bracket nearer the first value of the scan, and its class.
+    pub a: (f64, Class),
+    /// The other end, and its class.
+    pub b: (f64, Class),
+    /// Why the bisection ended before the resolution (an undecided midpoint).
+    pub incomplete: Option<String>,
+}
+
 /// The result of a line sweep.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Line {
     /// Every point classified, in the order they were run.
     pub points: Vec<Point>,
-    /// The final bracket `(a, b)` of the boundary and the classes at its ends,
-    /// if the scan found a change between decided classes.
-    pub bracket: Option<((f64, Class), (f64, Class))>,
-    /// Why the bisection ended before the resolution (an undecided midpoint).
-    pub incomplete: Option<String>,
+    /// The practical boundary (budget), if the scan found a change.
+    pub practical: Option<Boundary>,
+    /// The asymptotic boundary, if the scan found a change.
+    pub asymptotic: Option<Boundary>,
 }
-
-impl Line {
-    /// The critical value: the middle of the final bracket.
-    pub fn critical(&self) -> Option<f64> {
-        self.bracket.map(|((a, _), (b, _))| 0.5 * (a + b))
-    }
-}
-
-/// Factors by which the horizon of an undecided run is lengthened, in turn.
-pub const ESCALATION: [f64; 2] = [4.0, 16.0];
 
 fn run(setup: &Setup, axis: Axis, v: f64, horizon: &Horizon) -> Result<Point, Error> {
-    let at = axis.apply(setup, v);
-    let mut verdict = classify(&at, &horizon.criteria, horizon.check_every)?;
-    for factor in ESCALATION {
-        if verdict.class != Class::Undecided || verdict.stopped.is_some() {
-            break;
-        }
-        let longer = Setup { t_end: setup.t_end * factor, ..at.clone() };
-        verdict = classify(&longer, &horizon.criteria, horizon.check_every)?;
-    }
-    Ok(Point { value: v, verdict })
+    Ok(Point { value: v, verdict: classify(&axis.apply(setup, v), horizon)? })
 }
 
 /// Checks the counts a line sweep derives from its arguments (see
 /// [`crate::simulate::limits`]): `2 ≤ scan ≤ MAX_SCAN`, a finite interval, a
 /// resolution no finer than [`limits::finest_resolution`], and at most
-/// [`limits::MAX_ROWS`] class checks per run at the longest escalated horizon.
+/// [`limits::MAX_ROWS`] class checks per run up to the budget.
 pub fn check(setup: &Setup, from: f64, to: f64, scan: usize, resolution: f64, horizon: &Horizon) -> Result<(), Error> {
     if !(2..=limits::MAX_SCAN).contains(&scan) {
         return Err(Error::ScanPoints { scan, limit: limits::MAX_SCAN });
@@ -72,15 +101,58 @@ pub fn check(setup: &Setup, from: f64, to: f64, scan: usize, resolution: f64, ho
     if !(resolution >= finest && resolution.is_finite()) {
         return Err(Error::ResolutionTooFine { resolution, finest, from, to });
     }
-    horizon.check_count(setup.t_end, ESCALATION[ESCALATION.len() - 1])
+    horizon.check_count(horizon.budget.min(setup.t_end), 1.0)
 }
 
-/// Sweeps `axis` over `[from, to]`: `scan` points in parallel, then bisection
-/// to `resolution` (at most [`limits::MAX_BISECTION_STEPS`] steps per edge).
-/// The arguments are checked first: `2 ≤ scan ≤` [`limits::MAX_SCAN`], a
-/// finite interval, a resolution no finer than [`limits::finest_resolution`],
-/// and at most [`limits::MAX_ROWS`] class checks per run at the longest
-/// escalated horizon.
+/// Bisects `edge` between scan points `i` and `j` (sides differ) to `resolution`.
+fn bisect(
+    setup: &Setup,
+    axis: Axis,
+    (edge, resolution, horizon): (Edge, f64, &Horizon),
+    (a, b): (&Point, &Point),
+) -> Result<(Boundary, Vec<Point>), Error> {
+    let budget = horizon.budget.min(setup.t_end);
+    let inside_a = edge.side(&a.verdict, budget);
+    let (mut lo, mut hi) = ((a.value, a.verdict.class), (b.value, b.verdict.class));
+    let mut points = Vec::new();
+    let mut incomplete = None;
+    for _ in 0..limits::MAX_BISECTION_STEPS {
+        if (hi.0 - lo.0).abs() <= resolution {
+            break;
+        }
+        // Halves first: the same value as (lo + hi)/2, without overflow.
+        let mid = 0.5 * lo.0 + 0.5 * hi.0;
+        let p = run(setup, axis, mid, horizon)?;
+        let side = edge.side(&p.verdict, budget);
+        let class = p.verdict.class;
+        points.push(p);
+        match side {
+            None => {
+                incomplete = Some(format!(
+                    "the {} boundary's bisection met an undecided run at {} = {mid} and stopped there",
+                    edge.name(),
+                    axis.name()
+                ));
+                break;
+            }
+            s if s == inside_a => lo = (mid, class),
+            _ => hi = (mid, class),
+        }
+    }
+    Ok((Boundary { edge, a: lo, b: hi, incomplete }, points))
+}
+
+/// The first pair of neighbouring decided scan points on different sides of `edge`.
+fn change(points: &[Point], edge: Edge, budget: f64) -> Option<(usize, usize)> {
+    let decided: Vec<(usize, bool)> =
+        points.iter().enumerate().filter_map(|(i, p)| edge.side(&p.verdict, budget).map(|s| (i, s))).collect();
+    decided.windows(2).find(|w| w[0].1 != w[1].1).map(|w| (w[0].0, w[1].0))
+}
+
+/// Sweeps `axis` over `[from, to]`: `scan` points in parallel, then both
+/// boundaries bisected (in parallel) to `resolution` (at most
+/// [`limits::MAX_BISECTION_STEPS`] steps each). The arguments are checked
+/// first ([`check`]).
 pub fn sweep(
     setup: &Setup,
     axis: Axis,
@@ -97,54 +169,22 @@ pub fn sweep(
     axis.apply(setup, to).validate()?;
     let mut points: Vec<Point> =
         values.par_iter().map(|&v| run(setup, axis, v, horizon)).collect::<Result<Vec<_>, Error>>()?;
-    // The first decided point, then the first point of the other decided class after it.
-    let decided: Vec<usize> = (0..points.len()).filter(|&i| points[i].verdict.class != Class::Undecided).collect();
-    let change = decided.windows(2).find(|w| points[w[0]].verdict.class != points[w[1]].verdict.class);
-    let Some(&[i, j]) = change else {
-        return Ok(Line { points, bracket: None, incomplete: None });
+    let budget = horizon.budget.min(setup.t_end);
+    let edge = |edge: Edge| -> Result<Option<(Boundary, Vec<Point>)>, Error> {
+        change(&points, edge, budget)
+            .map(|(i, j)| bisect(setup, axis, (edge, resolution, horizon), (&points[i], &points[j])))
+            .transpose()
     };
-    let (a, ca) = (points[i].value, points[i].verdict.class);
-    let (b, cb) = (points[j].value, points[j].verdict.class);
-    // Edge of class `ca` coming from `a`: `lo` is `ca`, `hi` is not.
-    let bisect =
-        |mut lo: f64, mut hi: f64, class: Class, points: &mut Vec<Point>| -> Result<(f64, f64, Class), Error> {
-            let mut beyond = points.iter().find(|p| p.value == hi).map_or(Class::Undecided, |p| p.verdict.class);
-            for _ in 0..limits::MAX_BISECTION_STEPS {
-                if (hi - lo).abs() <= resolution {
-                    break;
-                }
-                // Halves first: the same value as (lo + hi)/2, without overflow.
-                let mid = 0.5 * lo + 0.5 * hi;
-                let p = run(setup, axis, mid, horizon)?;
-                let c = p.verdict.class;
-                points.push(p);
-                if c == class {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                    beyond = c;
-                }
-            }
-            Ok((lo, hi, beyond))
-        };
-    let (a_edge, a_beyond, beyond) = bisect(a, b, ca, &mut points)?;
-    let mut incomplete = None;
-    let b_edge = if beyond == cb {
-        a_beyond
-    } else {
-        // An undecided band: find the edge of `cb` coming from `b` too.
-        let (lo, hi, _) = bisect(b, a_beyond, cb, &mut points)?;
-        incomplete = Some(format!(
-            "runs with {} in ({a_beyond}, {hi}) are undecided even at t = {} (the approach is very slow near the \
-             boundary); the critical value is the middle of the bracket",
-            axis.name(),
-            setup.t_end * ESCALATION[ESCALATION.len() - 1],
-        ));
-        let _ = lo;
-        hi
+    let (practical, asymptotic) = rayon::join(|| edge(Edge::Practical), || edge(Edge::Asymptotic));
+    let (practical, asymptotic) = (practical?, asymptotic?);
+    let mut keep = |found: Option<(Boundary, Vec<Point>)>| {
+        found.map(|(boundary, more)| {
+            points.extend(more);
+            boundary
+        })
     };
-    let (a, b) = (a_edge, b_edge);
-    Ok(Line { points, bracket: Some(((a, ca), (b, cb))), incomplete })
+    let (practical, asymptotic) = (keep(practical), keep(asymptotic));
+    Ok(Line { points, practical, asymptotic })
 }
 
 #[cfg(test)]
@@ -165,9 +205,32 @@ mod tests {
         assert!(matches!(check(&setup, 0.5, 2.0, 9, finest * 0.99, &h), Err(Error::ResolutionTooFine { .. })));
         let wide = check(&setup, -1e308, 1e308, 9, 1e300, &h);
         assert!(matches!(wide, Err(Error::InfiniteInterval { interval: Interval::First, .. })), "{wide:?}");
-        let long = Setup { t_end: 1e6, ..setup };
-        let e = check(&long, 0.5, 2.0, 9, 1e-4, &h).unwrap_err();
-        assert!(matches!(e, Error::TooManyChecks { factor: 16.0, .. }), "{e:?}");
+        let long = Setup { t_end: 1e8, ..setup };
+        let e = check(&long, 0.5, 2.0, 9, 1e-4, &Horizon { budget: 1e7, ..h }).unwrap_err();
+        assert!(matches!(e, Error::TooManyChecks { factor: 1.0, .. }), "{e:?}");
         assert!(e.to_string().contains("class checks per run"), "{e}");
+        assert!(check(&long, 0.5, 2.0, 9, 1e-4, &h).is_ok(), "the checks past the budget are 256 per window");
+    }
+
+    #[test]
+    fn the_sides_of_the_two_edges() {
+        let v = |class, t| Verdict {
+            class,
+            t,
+            hs: 0.0,
+            x3: 0.0,
+            x2: 0.0,
+            w: 0.0,
+            evidence: crate::sweep::classify::Evidence::None,
+            stopped: None,
+        };
+        let (p, a) = (Edge::Practical, Edge::Asymptotic);
+        assert_eq!(p.side(&v(Class::Target, 10.0), 400.0), Some(true));
+        assert_eq!(p.side(&v(Class::Asymptotic, 1e9), 400.0), Some(false));
+        assert_eq!(p.side(&v(Class::Undecided, 1e5), 400.0), Some(false), "integrated past T without reaching");
+        assert_eq!(p.side(&v(Class::Undecided, 10.0), 400.0), None, "stopped before T");
+        assert_eq!(a.side(&v(Class::Asymptotic, 1e9), 400.0), Some(true));
+        assert_eq!(a.side(&v(Class::Undesired, 1e3), 400.0), Some(false));
+        assert_eq!(a.side(&v(Class::Undecided, 1e5), 400.0), None);
     }
 }

@@ -1,12 +1,17 @@
 //! Where does the local result of Proposition 4 stop working? Runs are
-//! classified ([`classify`]) as reaching the target, ending in the undesired
-//! invariant set, or undecided; a [`line`] bisects the boundary along one
-//! parameter, a [`grid`] classifies every cell of a two-parameter grid in
-//! parallel. Numeric only (no Symbolica), so the cells run on all cores.
+//! classified ([`classify`]) as reaching the target by a time budget, reaching
+//! it only later ([`certify`] proves it for n = 4, the reduced model of
+//! [`slow`] decides it), ending in the undesired invariant set, or undecided;
+//! a [`line`] bisects both boundaries (practical: by the budget; asymptotic:
+//! at all) along one parameter, a [`grid`] classifies every cell of a
+//! two-parameter grid in parallel. Numeric only (no Symbolica), so the cells
+//! run on all cores.
 
+pub mod certify;
 pub mod classify;
 pub mod grid;
 pub mod line;
+pub mod slow;
 
 pub use classify::{Class, Criteria, Verdict};
 pub use grid::{Grid, Range};
@@ -69,22 +74,31 @@ impl Axis {
     }
 }
 
+/// The default budget: the paper's horizon for E4.
+pub const DEFAULT_BUDGET: f64 = 400.0;
+
+/// The default horizon of the direct integration (past the budget, in windows `[t, 2t]`).
+pub const DEFAULT_T_END: f64 = 1e9;
+
 /// How long and how often a sweep looks.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Horizon {
     /// Classification tolerances.
     pub criteria: Criteria,
-    /// Interval between the checks of the class.
+    /// Interval between the checks of the class up to the budget.
     pub check_every: f64,
+    /// The time budget `T`: *target* means reached by `T`.
+    pub budget: f64,
 }
 
 impl Horizon {
-    /// Checks the values: the check interval and the three tolerances `> 0`
-    /// and finite (else [`Reason::NotPositive`]).
+    /// Checks the values: the check interval, the budget and the three
+    /// tolerances `> 0` and finite (else [`Reason::NotPositive`]).
     pub fn validate(&self) -> Result<(), Error> {
         let c = &self.criteria;
         for (what, v) in [
             (Parameter::CheckEvery, self.check_every),
+            (Parameter::Budget, self.budget),
             (Parameter::TargetTol, c.target_tol),
             (Parameter::SetTol, c.set_tol),
             (Parameter::AwayTol, c.away_tol),
@@ -96,9 +110,9 @@ impl Horizon {
         Ok(())
     }
 
-    /// Refuses runs of horizon `t_end × factor` (`factor`: the longest
-    /// escalation of a line sweep, 1 otherwise) with more than
-    /// [`limits::MAX_ROWS`] class checks each.
+    /// Refuses runs of horizon `t_end × factor` with more than
+    /// [`limits::MAX_ROWS`] class checks each (the checks every
+    /// `check_every` up to the budget).
     pub fn check_count(&self, t_end: f64, factor: f64) -> Result<(), Error> {
         let checks = limits::intervals(t_end * factor, self.check_every.min(t_end * factor));
         if checks > limits::MAX_ROWS {
@@ -116,7 +130,7 @@ impl Horizon {
 
 impl Default for Horizon {
     fn default() -> Self {
-        Horizon { criteria: Criteria::default(), check_every: 0.5 }
+        Horizon { criteria: Criteria::default(), check_every: 0.5, budget: DEFAULT_BUDGET }
     }
 }
 
