@@ -66,6 +66,49 @@ pub fn e2_decay() -> Result<Vec<(f64, f64)>, Error> {
         .collect()
 }
 
+/// E2's algebraic decay, fitted and derived.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Decay {
+    /// The fitted exponent `p` of `|x| ≈ C·t^p` (least squares of `ln|x|` on `ln t` over `t ∈ [t0, t1]`).
+    pub exponent: f64,
+    /// The fitted `C`.
+    pub prefactor: f64,
+    /// The fit window.
+    pub window: (f64, f64),
+    /// The derived `C = |λ|^(−1/2)` (see [`e2_rate`]).
+    pub derived_prefactor: f64,
+}
+
+/// E2's rate: `|x(t)|` of the EPD run (γ = 1, β = 0) on `[E2_LONG[1], E2_LONG[2]]`, fitted by a
+/// power law, beside the derivation. For n = 3, `Hs = K|x3|^γ` exactly (`K = Hs(0)/|x3(0)|`); with
+/// γ = 1 and the time `dτ = Hs·dt` the loop is linear, `x1' = −x2/K`, `x2' = x1/K − x2`, whose slow
+/// eigenvalue is `λ = (−1 + √(1 − 4/K²))/2`; so `Hs ∝ e^{2λτ}`, `dτ/dt = Hs` gives
+/// `Hs ≈ 1/(2|λ|t)` and `|x| ≈ √(2Hs) ≈ (|λ|t)^{−1/2}`: exponent −1/2, prefactor `|λ|^{−1/2}`.
+pub fn e2_rate() -> Result<Decay, Error> {
+    let (t0, t1) = (E2_LONG[1], E2_LONG[2]);
+    let mut s = Setup::epd(E2_GAMMA, 0.0, &X0, t1);
+    s.dt_out = 1.0;
+    let rows = s.run()?.trajectory.samples;
+    let pts: Vec<(f64, f64)> = rows
+        .iter()
+        .filter(|r| r.t >= t0)
+        .map(|r| (r.t.ln(), crate::simulate::integrate::norm(&r.x).ln()))
+        .collect();
+    let n = pts.len() as f64;
+    let (mx, my) = (pts.iter().map(|p| p.0).sum::<f64>() / n, pts.iter().map(|p| p.1).sum::<f64>() / n);
+    let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    let sxx: f64 = pts.iter().map(|p| (p.0 - mx).powi(2)).sum();
+    let exponent = sxy / sxx;
+    let k = 0.5 * (X0[0] * X0[0] + X0[1] * X0[1]) / X0[2].abs();
+    let lambda = 0.5 * (1.0 - (1.0 - 4.0 / (k * k)).sqrt());
+    Ok(Decay {
+        exponent,
+        prefactor: (my - exponent * mx).exp(),
+        window: (t0, t1),
+        derived_prefactor: lambda.powf(-0.5),
+    })
+}
+
 /// First output time after which `|x|` stays within `band·|x(0)|`.
 pub fn time_to_band(o: &Outcome, band: f64) -> Option<f64> {
     let s = &o.trajectory.samples;
@@ -136,41 +179,57 @@ pub fn e4_points(horizon: &Horizon) -> Result<Vec<(f64, Verdict)>, Error> {
         .collect()
 }
 
-/// E4's basin map: `x4(0) ∈ [0.5, 3]` × `γ ∈ [0.5, 50]`.
-pub fn e4_grid(horizon: &Horizon, steps: usize, progress: bool) -> Result<Grid, Error> {
+/// E4's basin map size: values of `x4(0)` and of `γ`.
+pub const E4_GRID: (usize, usize) = (61, 34);
+
+/// E4's basin map: `x4(0) ∈ [0.5, 2]` × `γ ∈ [0.5, 50]`, `steps` values each.
+pub fn e4_grid(horizon: &Horizon, steps: (usize, usize), progress: bool) -> Result<Grid, Error> {
     crate::sweep::grid::sweep(
         &e4_setup(E4_GAMMA, 0.5, E4_T_END),
-        Range { axis: Axis::State(3), from: 0.5, to: 3.0, steps },
-        Range { axis: Axis::Gamma, from: 0.5, to: 50.0, steps },
+        Range { axis: Axis::State(3), from: 0.5, to: 2.0, steps: steps.0 },
+        Range { axis: Axis::Gamma, from: 0.5, to: 50.0, steps: steps.1 },
         horizon,
         progress,
     )
 }
 
 /// The report's paragraph on E4's classification and boundaries.
-fn e4_method(horizon: &Horizon, line: &Line) -> String {
+fn e4_method(horizon: &Horizon, line: &Line, points: &[(f64, Verdict)]) -> String {
     let c = &horizon.criteria;
-    let undecided = line.points.iter().filter(|p| p.verdict.class == Class::Undecided).count();
+    let undecided: Vec<String> =
+        line.points.iter().filter(|p| p.verdict.class == Class::Undecided).map(|p| p.value.to_string()).collect();
+    let edge = |b: &Option<crate::sweep::line::Boundary>| {
+        b.as_ref().map_or_else(|| "not found".to_string(), |b| format!("[{:.4}, {:.4}]", b.a.0, b.b.0))
+    };
+    let late: Vec<String> = points
+        .iter()
+        .filter(|(_, v)| v.class == Class::Asymptotic)
+        .map(|(x4, v)| format!("x4(0) = {x4} at t ≈ {}", fmt(v.t)))
+        .collect();
     format!(
         "Classification (`designer/sim/src/sweep/classify.rs`): *target* when √(Hs² + x3²) ≤ {} by the budget \
          T = {E4_SWEEP_T} (direct integration, checked every {}); *asymptotic* when it is reached later — measured by \
-         the direct integration continued in windows [t, 2t] up to t = {E4_T_END}, or **proven** (n = 4: with \
+         the direct integration continued in windows [t, 2t] up to t = {E4_T_END:e}, or **proven** (n = 4: with \
          c = x4 − x3x1, H_ℓ = ((x1 + x3x4)² + c²)/(2(1 + x3²)) + x2²/2 and ċ = x1x3x2² exactly, so \
          \\|c\\| < √(2β) with x3 small enough forces Hs → 0), with the time estimated by the reduced slow model \
-         (`sweep/slow.rs`); *undesired* when the state sits at the set, or Hs(∞) ≥ {} is **proven** (the same split: \
-         \\|c\\| > √(2β) keeps Hs above c²/(2(1 + x3²)) − β), or the reduced model ends there; otherwise \
-         *undecided*. The line sweep over x4(0) ∈ [0.5, 2] (9 scan points, bisection of each boundary to \
-         {E4_RESOLUTION}) ran {} points, {undecided} of them undecided.\n\n\
-         Why this differs from the paper's \"between 0.9 and 1\": the paper reads its critical value off runs over a \
-         finite horizon. Runs that reach the target by T = {E4_SWEEP_T} stop just above 0.92 (the practical \
-         boundary); beyond it runs still reach the target, but only on a time scale of 10⁹ and more (the slow regime: \
-         x3 ~ 1e-6, x2 ≈ x3·w/(γHs)), up to the asymptotic boundary just above x4(0) = 1, where the frozen \
-         c = x4 − x3x1 ≈ x4 crosses √(2β) = 1 in the slow regime. x4(0) = 1 itself reaches the target, \
-         eventually.\n",
+         (`sweep/slow.rs`, a numerical decision); *undesired* when the state sits at the set, or Hs(∞) > {} is \
+         **proven** (the same split: \\|c\\| > √(2β) keeps Hs above about c²/(2(1 + x3²)) − β), or the reduced model \
+         ends there; otherwise *undecided*. The line sweep over x4(0) ∈ [0.5, 2] (9 scan points, bisection of each \
+         boundary to {E4_RESOLUTION}) ran {} points; undecided: {}.\n\n\
+         Where this differs from the paper's \"between 0.9 and 1\", and why: there are two boundaries, not one. \
+         Runs that reach the target by T = {E4_SWEEP_T} end at the practical boundary x4(0) ∈ {} (inside the paper's \
+         interval: the paper read its critical value off runs over a finite horizon). Beyond it runs still reach \
+         the target, but late ({}): x3 is by then ~1e-6 and x2 follows its quasi-steady value x3·w/(γHs), so Hs \
+         decays on a time scale of 1/x2². They do so up to the asymptotic boundary x4(0) ∈ {}, outside the \
+         paper's interval, where the nearly frozen c = x4 − x3x1 crosses √(2β) = 1.\n",
         c.target_tol,
         horizon.check_every,
-        c.away_tol,
+        c.target_tol,
         line.points.len(),
+        if undecided.is_empty() { "none".to_string() } else { undecided.join(", ") },
+        edge(&line.practical),
+        if late.is_empty() { "none of the reported points".to_string() } else { late.join(", ") },
+        edge(&line.asymptotic),
     )
 }
 
@@ -347,10 +406,21 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
     let shown: Vec<String> = decay.iter().map(|(t, v)| format!("\\|x({t})\\| = {}", fmt(*v))).collect();
     let _ = writeln!(
         table,
-        "| E2 | EPD (γ = {E2_GAMMA}, β = 0), \\|x(0)\\| = {} | x → 0 | {}: it tends to 0, but slowly (about t^−½: the damping x2² vanishes with the state) | {} |",
+        "| E2 | EPD (γ = {E2_GAMMA}, β = 0), \\|x(0)\\| = {} | x → 0 | {}: it tends to 0, but algebraically (the damping x2² vanishes with the state; the rate is in the next row) | {} |",
         fmt(n0),
         shown.join(", "),
         yes(shrinking)
+    );
+    let rate = e2_rate()?;
+    let _ = writeln!(
+        table,
+        "| E2 | EPD's rate of approach (γ = 1, β = 0): fit \\|x\\| ≈ C·t^p over t ∈ [{}, {}] | — (not stated) | p = {:.4}, C = {:.4}; derived (Hs = K\\|x3\\| exactly, linear in dτ = Hs·dt): p = −1/2, C = \\|λ\\|^−½ = {:.4} | {} |",
+        rate.window.0,
+        rate.window.1,
+        rate.exponent,
+        rate.prefactor,
+        rate.derived_prefactor,
+        yes((rate.exponent + 0.5).abs() < 0.02 && (rate.prefactor / rate.derived_prefactor - 1.0).abs() < 0.05)
     );
     let comparison = e2_comparison(&epd, &pomet);
     let wins = comparison.iter().filter(|c| c.3).count();
@@ -470,7 +540,8 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
     let fig = plot::render("E4: EPD IDA-PBC of the chained form, n = 4, β = 0.5", &panels)?;
     files.push(("e4.svg".into(), fig.svg.into_bytes()));
     files.push(("e4.png".into(), fig.png));
-    for (x4, v) in e4_points(&horizon)? {
+    let e4_classes = e4_points(&horizon)?;
+    for (x4, v) in e4_classes.iter().map(|(x, v)| (*x, v)) {
         let _ = writeln!(
             table,
             "| E4 | class of x(0) = (0.5, 1, 0.1, {x4}), γ = 0.5, budget T = {E4_SWEEP_T} | {} | {} | — |",
@@ -486,9 +557,9 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
     }
     let line = e4_critical(&horizon)?;
     let _ = writeln!(table, "{}", e4_boundary_rows(&line));
-    let grid = e4_grid(&horizon, 16, progress)?;
+    let grid = e4_grid(&horizon, E4_GRID, progress)?;
     files.push(("e4-grid.csv".into(), grid.csv().into_bytes()));
-    let fig = grid.heat_map("E4: where runs end, n = 4, β = 0.5, x(0) = (0.5, 1, 0.1, x4(0)), horizon 400")?;
+    let fig = grid.heat_map("E4 basins: n = 4, β = 0.5, x(0) = (0.5, 1, 0.1, x4(0)), budget T = 400")?;
     files.push(("e4-grid.svg".into(), fig.svg.into_bytes()));
     files.push(("e4-grid.png".into(), fig.png));
 
@@ -524,11 +595,12 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
         let _ = writeln!(report, "| {seed} | {} | {} | {} | {ast} |", fmt(a.peak_state), fmt(*tail), fmt(a.effort));
     }
     let _ = writeln!(report, "\n## E4: the line sweep and the grid\n");
-    let _ = writeln!(report, "{}", e4_method(&horizon, &line));
+    let _ = writeln!(report, "{}", e4_method(&horizon, &line, &e4_classes));
     let counts: Vec<String> = grid.counts().iter().map(|(c, k)| format!("{} {k}", c.word())).collect();
     let _ = writeln!(
         report,
-        "Grid x4(0) ∈ [0.5, 3] × γ ∈ [0.5, 50], {}×{} cells: {} (`e4-grid.csv`, `e4-grid.png`).\n",
+        "Basin map x4(0) ∈ [0.5, 2] × γ ∈ [0.5, 50], {}×{} cells: {} (`e4-grid.csv`, `e4-grid.png`: the four classes \
+         coloured, the practical boundary for T = {E4_SWEEP_T} solid white, the asymptotic one dashed black).\n",
         grid.a.steps,
         grid.b.steps,
         counts.join(", ")
