@@ -89,11 +89,8 @@ pub fn e2_rate() -> Result<Decay, Error> {
     let mut s = Setup::epd(E2_GAMMA, 0.0, &X0, t1);
     s.dt_out = 1.0;
     let rows = s.run()?.trajectory.samples;
-    let pts: Vec<(f64, f64)> = rows
-        .iter()
-        .filter(|r| r.t >= t0)
-        .map(|r| (r.t.ln(), crate::simulate::integrate::norm(&r.x).ln()))
-        .collect();
+    let pts: Vec<(f64, f64)> =
+        rows.iter().filter(|r| r.t >= t0).map(|r| (r.t.ln(), crate::simulate::integrate::norm(&r.x).ln())).collect();
     let n = pts.len() as f64;
     let (mx, my) = (pts.iter().map(|p| p.0).sum::<f64>() / n, pts.iter().map(|p| p.1).sum::<f64>() / n);
     let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
@@ -596,6 +593,18 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
     }
     let _ = writeln!(report, "\n## E4: the line sweep and the grid\n");
     let _ = writeln!(report, "{}", e4_method(&horizon, &line, &e4_classes));
+    let (av, bv) = (grid.a.values(), grid.b.values());
+    for (j, row) in grid.cells.iter().enumerate() {
+        for (i, v) in row.iter().enumerate().filter(|(_, v)| v.class == Class::Undecided) {
+            let _ = writeln!(
+                report,
+                "Undecided cell x4(0) = {:.4}, γ = {:.4}: {} (it is left undecided, not guessed).\n",
+                av[i],
+                bv[j],
+                v.line().replace('|', "\\|")
+            );
+        }
+    }
     let counts: Vec<String> = grid.counts().iter().map(|(c, k)| format!("{} {k}", c.word())).collect();
     let _ = writeln!(
         report,

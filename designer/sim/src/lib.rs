@@ -24,14 +24,15 @@
 //!
 //! For n ≥ 4 an EPD run either reaches the target (`H_ℓ → β`, `x3 → 0`) or
 //! ends in the undesired invariant set `{x2 = 0, x1 + x3x4 + … = 0, x3 ≠ 0,
-//! Hs ≠ 0}` of Proposition 4. [`classify`] integrates until the final state
-//! is *certified* in one [`Class`] — target when `√(Hs² + x3²)` is small
-//! (then for ever, since `V̇ ≤ 0`), undesired when the state sits at the
-//! attracting part of the set or (n = 4) when a bound on `∫x2²` proves `Hs(∞)`
-//! stays away from 0 — and otherwise says *undecided*, never guessing.
-//! [`sweep_line`] scans one parameter ([`Axis`]) in parallel and bisects the
-//! boundary between the classes; [`sweep_grid`] classifies a two-parameter
-//! grid and draws it as a heat map.
+//! Hs ≠ 0}` of Proposition 4. [`classify`] sorts a run into one [`Class`] —
+//! *target* (reached by a time budget, measured), *asymptotic* (reached only
+//! later: measured, proven for n = 4, or decided by the reduced slow model),
+//! *undesired*, or *undecided* — and says what the class rests on
+//! ([`Evidence`]); it never guesses. [`sweep_line`] scans one parameter
+//! ([`Axis`]) in parallel and bisects two boundaries ([`Edge`]): the practical
+//! one for the budget and the asymptotic one; [`sweep_grid`] classifies a
+//! two-parameter grid and draws it as a basin map. [`classify_direct`] is the
+//! direct integration alone, the check on the reduced model.
 //!
 //! # The rest
 //!

@@ -148,3 +148,11 @@ fn lyapunov_never_increases_along_simulated_trajectories() {
         assert!(v.last().unwrap() < &v[0], "{x0:?}: V decreased overall");
     }
 }
+
+/// E2's decay is algebraic with the derived exponent −1/2 and prefactor |λ|^(−1/2).
+#[test]
+fn e2_decays_as_the_derived_power_law() {
+    let d = experiments::e2_rate().unwrap();
+    assert!((d.exponent + 0.5).abs() < 0.01, "fitted exponent {}", d.exponent);
+    assert!((d.prefactor / d.derived_prefactor - 1.0).abs() < 0.02, "{} against {}", d.prefactor, d.derived_prefactor);
+}

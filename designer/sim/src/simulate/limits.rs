@@ -11,7 +11,7 @@
 
 /// At most this many rows of `trajectory.csv` (`--t-end / --dt-out`, plus the
 /// row at `t = 0`), and at most this many class checks per sweep run
-/// (`--t-end / --check-every`, with the line mode's longest escalated horizon).
+/// up to the budget (`--budget / --check-every`).
 pub const MAX_ROWS: f64 = 1e7;
 
 /// At most this many numbers in `trajectory.csv` (rows × columns, `n + 5`

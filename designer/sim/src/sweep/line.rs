@@ -152,7 +152,9 @@ fn change(points: &[Point], edge: Edge, budget: f64) -> Option<(usize, usize)> {
 /// Sweeps `axis` over `[from, to]`: `scan` points in parallel, then both
 /// boundaries bisected (in parallel) to `resolution` (at most
 /// [`limits::MAX_BISECTION_STEPS`] steps each). The arguments are checked
-/// first ([`check`]).
+/// first: `2 ≤ scan ≤` [`limits::MAX_SCAN`], a finite interval, a resolution
+/// no finer than [`limits::finest_resolution`], and at most
+/// [`limits::MAX_ROWS`] class checks per run up to the budget.
 pub fn sweep(
     setup: &Setup,
     axis: Axis,
