@@ -66,6 +66,46 @@ pub fn e2_decay() -> Result<Vec<(f64, f64)>, Error> {
         .collect()
 }
 
+/// E2's algebraic decay, fitted and derived.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Decay {
+    /// The fitted exponent `p` of `|x| ≈ C·t^p` (least squares of `ln|x|` on `ln t` over `t ∈ [t0, t1]`).
+    pub exponent: f64,
+    /// The fitted `C`.
+    pub prefactor: f64,
+    /// The fit window.
+    pub window: (f64, f64),
+    /// The derived `C = |λ|^(−1/2)` (see [`e2_rate`]).
+    pub derived_prefactor: f64,
+}
+
+/// E2's rate: `|x(t)|` of the EPD run (γ = 1, β = 0) on `[E2_LONG[1], E2_LONG[2]]`, fitted by a
+/// power law, beside the derivation. For n = 3, `Hs = K|x3|^γ` exactly (`K = Hs(0)/|x3(0)|`); with
+/// γ = 1 and the time `dτ = Hs·dt` the loop is linear, `x1' = −x2/K`, `x2' = x1/K − x2`, whose slow
+/// eigenvalue is `λ = (−1 + √(1 − 4/K²))/2`; so `Hs ∝ e^{2λτ}`, `dτ/dt = Hs` gives
+/// `Hs ≈ 1/(2|λ|t)` and `|x| ≈ √(2Hs) ≈ (|λ|t)^{−1/2}`: exponent −1/2, prefactor `|λ|^{−1/2}`.
+pub fn e2_rate() -> Result<Decay, Error> {
+    let (t0, t1) = (E2_LONG[1], E2_LONG[2]);
+    let mut s = Setup::epd(E2_GAMMA, 0.0, &X0, t1);
+    s.dt_out = 1.0;
+    let rows = s.run()?.trajectory.samples;
+    let pts: Vec<(f64, f64)> =
+        rows.iter().filter(|r| r.t >= t0).map(|r| (r.t.ln(), crate::simulate::integrate::norm(&r.x).ln())).collect();
+    let n = pts.len() as f64;
+    let (mx, my) = (pts.iter().map(|p| p.0).sum::<f64>() / n, pts.iter().map(|p| p.1).sum::<f64>() / n);
+    let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    let sxx: f64 = pts.iter().map(|p| (p.0 - mx).powi(2)).sum();
+    let exponent = sxy / sxx;
+    let k = 0.5 * (X0[0] * X0[0] + X0[1] * X0[1]) / X0[2].abs();
+    let lambda = 0.5 * (1.0 - (1.0 - 4.0 / (k * k)).sqrt());
+    Ok(Decay {
+        exponent,
+        prefactor: (my - exponent * mx).exp(),
+        window: (t0, t1),
+        derived_prefactor: lambda.powf(-0.5),
+    })
+}
+
 /// First output time after which `|x|` stays within `band·|x(0)|`.
 pub fn time_to_band(o: &Outcome, band: f64) -> Option<f64> {
     let s = &o.trajectory.samples;
@@ -99,32 +139,120 @@ pub fn e4(horizon: &Horizon, t_classify: f64) -> Result<Vec<(Outcome, Verdict)>,
         .iter()
         .map(|&(gamma, x4)| {
             let outcome = e4_setup(gamma, x4, E4_T).run()?;
-            let verdict = crate::sweep::classify::classify(
-                &e4_setup(gamma, x4, t_classify),
-                &horizon.criteria,
-                horizon.check_every,
-            )?;
+            let verdict = crate::sweep::classify::classify(&e4_setup(gamma, x4, t_classify), horizon)?;
             Ok((outcome, verdict))
         })
         .collect()
 }
 
-/// Horizon of E4's classifications and sweeps.
-pub const E4_SWEEP_T: f64 = 400.0;
+/// E4's budget: the paper's horizon (*target* means reached by it).
+pub const E4_SWEEP_T: f64 = crate::sweep::DEFAULT_BUDGET;
 
-/// E4's critical `x4(0)`: the line sweep of the paper's setting over `[0.5, 2]`.
-pub fn e4_critical(horizon: &Horizon) -> Result<Line, Error> {
-    crate::sweep::line::sweep(&e4_setup(E4_GAMMA, 0.5, E4_SWEEP_T), Axis::State(3), 0.5, 2.0, 9, 1e-4, horizon)
+/// Horizon of E4's direct integrations (past the budget).
+pub const E4_T_END: f64 = crate::sweep::DEFAULT_T_END;
+
+/// Resolution of E4's bisections.
+pub const E4_RESOLUTION: f64 = 1e-3;
+
+/// The `x4(0)` whose classes E4 reports (γ = 0.5).
+pub const E4_POINTS: [f64; 4] = [0.5, 0.95, 1.0, 2.0];
+
+/// The horizon of E4's sweeps: budget [`E4_SWEEP_T`].
+pub fn e4_horizon() -> Horizon {
+    Horizon { budget: E4_SWEEP_T, ..Horizon::default() }
 }
 
-/// E4's grid: `x4(0) ∈ [0.5, 3]` × `γ ∈ [0.5, 50]`.
-pub fn e4_grid(horizon: &Horizon, steps: usize, progress: bool) -> Result<Grid, Error> {
+/// E4's two critical `x4(0)`: the line sweep of the paper's setting over `[0.5, 2]` to [`E4_RESOLUTION`].
+pub fn e4_critical(horizon: &Horizon) -> Result<Line, Error> {
+    let setup = e4_setup(E4_GAMMA, 0.5, E4_T_END);
+    crate::sweep::line::sweep(&setup, Axis::State(3), 0.5, 2.0, 9, E4_RESOLUTION, horizon)
+}
+
+/// The verdicts of [`E4_POINTS`] (γ = 0.5).
+pub fn e4_points(horizon: &Horizon) -> Result<Vec<(f64, Verdict)>, Error> {
+    E4_POINTS
+        .iter()
+        .map(|&x4| Ok((x4, crate::sweep::classify::classify(&e4_setup(E4_GAMMA, x4, E4_T_END), horizon)?)))
+        .collect()
+}
+
+/// E4's basin map size: values of `x4(0)` and of `γ`.
+pub const E4_GRID: (usize, usize) = (61, 34);
+
+/// E4's basin map: `x4(0) ∈ [0.5, 2]` × `γ ∈ [0.5, 50]`, `steps` values each.
+pub fn e4_grid(horizon: &Horizon, steps: (usize, usize), progress: bool) -> Result<Grid, Error> {
     crate::sweep::grid::sweep(
-        &e4_setup(E4_GAMMA, 0.5, E4_SWEEP_T),
-        Range { axis: Axis::State(3), from: 0.5, to: 3.0, steps },
-        Range { axis: Axis::Gamma, from: 0.5, to: 50.0, steps },
+        &e4_setup(E4_GAMMA, 0.5, E4_T_END),
+        Range { axis: Axis::State(3), from: 0.5, to: 2.0, steps: steps.0 },
+        Range { axis: Axis::Gamma, from: 0.5, to: 50.0, steps: steps.1 },
         horizon,
         progress,
+    )
+}
+
+/// The report's paragraph on E4's classification and boundaries.
+fn e4_method(horizon: &Horizon, line: &Line, points: &[(f64, Verdict)]) -> String {
+    let c = &horizon.criteria;
+    let undecided: Vec<String> =
+        line.points.iter().filter(|p| p.verdict.class == Class::Undecided).map(|p| p.value.to_string()).collect();
+    let edge = |b: &Option<crate::sweep::line::Boundary>| {
+        b.as_ref().map_or_else(|| "not found".to_string(), |b| format!("[{:.4}, {:.4}]", b.a.0, b.b.0))
+    };
+    let late: Vec<String> = points
+        .iter()
+        .filter(|(_, v)| v.class == Class::Asymptotic)
+        .map(|(x4, v)| format!("x4(0) = {x4} at t ≈ {}", fmt(v.t)))
+        .collect();
+    format!(
+        "Classification (`designer/sim/src/sweep/classify.rs`): *target* when √(Hs² + x3²) ≤ {} by the budget \
+         T = {E4_SWEEP_T} (direct integration, checked every {}); *asymptotic* when it is reached later — measured by \
+         the direct integration continued in windows [t, 2t] up to t = {E4_T_END:e}, or **proven** (n = 4: with \
+         c = x4 − x3x1, H_ℓ = ((x1 + x3x4)² + c²)/(2(1 + x3²)) + x2²/2 and ċ = x1x3x2² exactly, so \
+         \\|c\\| < √(2β) with x3 small enough forces Hs → 0), with the time estimated by the reduced slow model \
+         (`sweep/slow.rs`, a numerical decision); *undesired* when the state sits at the set, or Hs(∞) > {} is \
+         **proven** (the same split: \\|c\\| > √(2β) keeps Hs above about c²/(2(1 + x3²)) − β), or the reduced model \
+         ends there; otherwise *undecided*. The line sweep over x4(0) ∈ [0.5, 2] (9 scan points, bisection of each \
+         boundary to {E4_RESOLUTION}) ran {} points; undecided: {}.\n\n\
+         Where this differs from the paper's \"between 0.9 and 1\", and why: there are two boundaries, not one. \
+         Runs that reach the target by T = {E4_SWEEP_T} end at the practical boundary x4(0) ∈ {} (inside the paper's \
+         interval: the paper read its critical value off runs over a finite horizon). Beyond it runs still reach \
+         the target, but late ({}): x3 is by then ~1e-6 and x2 follows its quasi-steady value x3·w/(γHs), so Hs \
+         decays on a time scale of 1/x2². They do so up to the asymptotic boundary x4(0) ∈ {}, outside the \
+         paper's interval, where the nearly frozen c = x4 − x3x1 crosses √(2β) = 1.\n",
+        c.target_tol,
+        horizon.check_every,
+        c.target_tol,
+        line.points.len(),
+        if undecided.is_empty() { "none".to_string() } else { undecided.join(", ") },
+        edge(&line.practical),
+        if late.is_empty() { "none of the reported points".to_string() } else { late.join(", ") },
+        edge(&line.asymptotic),
+    )
+}
+
+/// The report's rows for E4's two boundaries.
+fn e4_boundary_rows(line: &Line) -> String {
+    let show = |b: &Option<crate::sweep::line::Boundary>| match b {
+        Some(b) => format!(
+            "x4(0) ∈ [{:.4}, {:.4}] ({} at {:.4}, {} at {:.4}){}",
+            b.a.0,
+            b.b.0,
+            b.a.1.word(),
+            b.a.0,
+            b.b.1.word(),
+            b.b.0,
+            b.incomplete.as_deref().map(|w| format!("; {w}")).unwrap_or_default()
+        ),
+        None => "none found".into(),
+    };
+    let inside = |b: &Option<crate::sweep::line::Boundary>| b.as_ref().is_some_and(|b| b.a.0 > 0.9 && b.b.0 < 1.0);
+    format!(
+        "| E4 | practical critical x4(0): reaches the target by T = {E4_SWEEP_T} (γ = 0.5) | between 0.9 and 1 | {} | {} |\n\
+         | E4 | asymptotic critical x4(0): reaches the target at all (γ = 0.5) | between 0.9 and 1 | {} | {} |",
+        show(&line.practical),
+        yes(inside(&line.practical)),
+        show(&line.asymptotic),
+        yes(inside(&line.asymptotic)),
     )
 }
 
@@ -275,10 +403,21 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
     let shown: Vec<String> = decay.iter().map(|(t, v)| format!("\\|x({t})\\| = {}", fmt(*v))).collect();
     let _ = writeln!(
         table,
-        "| E2 | EPD (γ = {E2_GAMMA}, β = 0), \\|x(0)\\| = {} | x → 0 | {}: it tends to 0, but slowly (about t^−½: the damping x2² vanishes with the state) | {} |",
+        "| E2 | EPD (γ = {E2_GAMMA}, β = 0), \\|x(0)\\| = {} | x → 0 | {}: it tends to 0, but algebraically (the damping x2² vanishes with the state; the rate is in the next row) | {} |",
         fmt(n0),
         shown.join(", "),
         yes(shrinking)
+    );
+    let rate = e2_rate()?;
+    let _ = writeln!(
+        table,
+        "| E2 | EPD's rate of approach (γ = 1, β = 0): fit \\|x\\| ≈ C·t^p over t ∈ [{}, {}] | — (not stated) | p = {:.4}, C = {:.4}; derived (Hs = K\\|x3\\| exactly, linear in dτ = Hs·dt): p = −1/2, C = \\|λ\\|^−½ = {:.4} | {} |",
+        rate.window.0,
+        rate.window.1,
+        rate.exponent,
+        rate.prefactor,
+        rate.derived_prefactor,
+        yes((rate.exponent + 0.5).abs() < 0.02 && (rate.prefactor / rate.derived_prefactor - 1.0).abs() < 0.05)
     );
     let comparison = e2_comparison(&epd, &pomet);
     let wins = comparison.iter().filter(|c| c.3).count();
@@ -368,8 +507,8 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
     files.push(("e3.png".into(), fig.png));
 
     // E4.
-    let horizon = Horizon::default();
-    let e4 = e4(&horizon, E4_SWEEP_T)?;
+    let horizon = e4_horizon();
+    let e4 = e4(&horizon, E4_T_END)?;
     let expected = [Class::Target, Class::Undesired, Class::Target, Class::Target];
     let mut panels = Vec::new();
     for ((o, v), want) in e4.iter().zip(expected) {
@@ -398,18 +537,26 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
     let fig = plot::render("E4: EPD IDA-PBC of the chained form, n = 4, β = 0.5", &panels)?;
     files.push(("e4.svg".into(), fig.svg.into_bytes()));
     files.push(("e4.png".into(), fig.png));
+    let e4_classes = e4_points(&horizon)?;
+    for (x4, v) in e4_classes.iter().map(|(x, v)| (*x, v)) {
+        let _ = writeln!(
+            table,
+            "| E4 | class of x(0) = (0.5, 1, 0.1, {x4}), γ = 0.5, budget T = {E4_SWEEP_T} | {} | {} | — |",
+            if x4 < 0.95 {
+                "target"
+            } else if x4 > 1.0 {
+                "undesired"
+            } else {
+                "— (between 0.9 and 1 is the boundary)"
+            },
+            v.line().replace('|', "\\|")
+        );
+    }
     let line = e4_critical(&horizon)?;
-    let critical = line.critical();
-    let _ = writeln!(
-        table,
-        "| E4 | critical x4(0) (γ = 0.5, bisection to 1e-4) | between 0.9 and 1 | {}{} | {} |",
-        critical.map_or_else(|| "none found".into(), |c| format!("{c:.5}")),
-        line.incomplete.as_deref().map(|w| format!(" ({w})")).unwrap_or_default(),
-        yes(critical.is_some_and(|c| c > 0.9 && c < 1.0))
-    );
-    let grid = e4_grid(&horizon, 16, progress)?;
+    let _ = writeln!(table, "{}", e4_boundary_rows(&line));
+    let grid = e4_grid(&horizon, E4_GRID, progress)?;
     files.push(("e4-grid.csv".into(), grid.csv().into_bytes()));
-    let fig = grid.heat_map("E4: where runs end, n = 4, β = 0.5, x(0) = (0.5, 1, 0.1, x4(0)), horizon 400")?;
+    let fig = grid.heat_map("E4 basins: n = 4, β = 0.5, x(0) = (0.5, 1, 0.1, x4(0)), budget T = 400")?;
     files.push(("e4-grid.svg".into(), fig.svg.into_bytes()));
     files.push(("e4-grid.png".into(), fig.png));
 
@@ -445,28 +592,24 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
         let _ = writeln!(report, "| {seed} | {} | {} | {} | {ast} |", fmt(a.peak_state), fmt(*tail), fmt(a.effort));
     }
     let _ = writeln!(report, "\n## E4: the line sweep and the grid\n");
-    let c = &horizon.criteria;
-    let _ = writeln!(
-        report,
-        "Classification (horizon {E4_SWEEP_T}, checked every {}; an undecided run is repeated with the horizon ×4 \
-         and ×16 in the line sweep): *target* when √(Hs² + x3²) ≤ {} (then for ever, since V̇ ≤ 0); *undesired set* \
-         when \\|x2\\| ≤ {}, \\|x1 + x3·x4\\| ≤ {}, Hs ≥ {} and \\|x3\\| ≥ {}, or when it is certified that Hs(∞) ≥ {} \
-         (a bound on ∫x2² from E = (1 + x3²)x2² + (x1 + x3x4)², whose rate is exactly \
-         −2x2²[x2²x3² + γHs(1 + x3²) + (x1 + x3x4)x3x4]; see `designer/src/sweep/classify.rs`); otherwise *undecided*.\n",
-        horizon.check_every, c.target_tol, c.set_tol, c.set_tol, c.away_tol, c.away_tol, c.away_tol
-    );
-    if let Some(((a, ca), (b, cb))) = line.bracket {
-        let _ = writeln!(
-            report,
-            "Bisection bracket: x4(0) ∈ [{a:.6}, {b:.6}] ({} at {a:.6}, {} at {b:.6}).\n",
-            ca.word(),
-            cb.word()
-        );
+    let _ = writeln!(report, "{}", e4_method(&horizon, &line, &e4_classes));
+    let (av, bv) = (grid.a.values(), grid.b.values());
+    for (j, row) in grid.cells.iter().enumerate() {
+        for (i, v) in row.iter().enumerate().filter(|(_, v)| v.class == Class::Undecided) {
+            let _ = writeln!(
+                report,
+                "Undecided cell x4(0) = {:.4}, γ = {:.4}: {} (it is left undecided, not guessed).\n",
+                av[i],
+                bv[j],
+                v.line().replace('|', "\\|")
+            );
+        }
     }
     let counts: Vec<String> = grid.counts().iter().map(|(c, k)| format!("{} {k}", c.word())).collect();
     let _ = writeln!(
         report,
-        "Grid x4(0) ∈ [0.5, 3] × γ ∈ [0.5, 50], {}×{} cells: {} (`e4-grid.csv`, `e4-grid.png`).\n",
+        "Basin map x4(0) ∈ [0.5, 2] × γ ∈ [0.5, 50], {}×{} cells: {} (`e4-grid.csv`, `e4-grid.png`: the four classes \
+         coloured, the practical boundary for T = {E4_SWEEP_T} solid white, the asymptotic one dashed black).\n",
         grid.a.steps,
         grid.b.steps,
         counts.join(", ")
