@@ -28,6 +28,17 @@ mod c {
         pub fn epd_unicyclef_control(q: *const unicycle::single::Pose, gamma: f32, beta: f32, u: *mut f32) -> c_int;
         pub fn epd_car_control(q: *const car::Pose, gamma: f64, beta: f64, l: f64, u: *mut f64) -> c_int;
         pub fn epd_car_chained_coordinates(q: *const car::Pose, gamma: f64, beta: f64, l: f64, z: *mut f64) -> c_int;
+        pub fn epd_car_inputs(q: *const car::Pose, gamma: f64, beta: f64, l: f64, w: *const f64, u: *mut f64) -> c_int;
+        pub fn epd_car_lyapunov(q: *const car::Pose, gamma: f64, beta: f64, l: f64, v: *mut f64) -> c_int;
+        pub fn epd_car_check(q: *const car::Pose, gamma: f64, beta: f64, l: f64) -> c_int;
+        pub fn epd_car_trailer_chained_coordinates(
+            q: *const car_trailer::Pose,
+            gamma: f64,
+            beta: f64,
+            l: f64,
+            d: f64,
+            z: *mut f64,
+        ) -> c_int;
         pub fn epd_carf_control(q: *const car::single::Pose, gamma: f32, beta: f32, l: f32, u: *mut f32) -> c_int;
         pub fn epd_car_trailer_control(
             q: *const car_trailer::Pose,
@@ -150,6 +161,21 @@ fn the_generated_law_is_designer_sims_reference_for_every_robot() {
                 assert!(close(got[k], expected[k], 1e-12), "{robot:?} {q:?} u{}: {} vs {}", k + 1, got[k], expected[k]);
             }
         }
+    }
+}
+
+/// A cosine–sine pair slightly off the unit circle (a table or CORDIC
+/// value, 1e-7 here) is scaled back before the formulas — which are reduced
+/// modulo `cos² + sin² = 1` — read it: the law is the exact pair's to 1e-12.
+#[test]
+fn a_pair_off_the_unit_circle_is_put_back_on_it() {
+    let p = car::Params { gamma: 1.5, beta: 0.2, wheelbase: 0.8 };
+    let exact = car_pose(0.7, -0.4, 0.6, 0.5);
+    let off =
+        car::Pose { cos_theta: exact.cos_theta * (1.0 + 1e-7), sin_theta: exact.sin_theta * (1.0 + 1e-7), ..exact };
+    let (a, b) = (car::control(&exact, &p).unwrap(), car::control(&off, &p).unwrap());
+    for k in 0..2 {
+        assert!(close(a[k], b[k], 1e-12), "u{}: {} vs {}", k + 1, a[k], b[k]);
     }
 }
 
@@ -289,6 +315,11 @@ fn every_refusal_is_where_the_docs_say() {
         car_trailer::inputs(&trailer_pose(0.0, 0.0, 0.0, 0.0, 0.0), &pt, &[f64::NAN, 0.0]),
         Err(car_trailer::Refusal::NotFinite)
     );
+    // cos θ = 1e-120 passes the unit and domain checks, but cos³θ underflows:
+    // z2 would be 0/0, and chained_coordinates says so instead.
+    let q = car::Pose { cos_theta: 1e-120, sin_theta: 1.0, sin_phi: 0.0, cos_phi: 1.0, ..ok };
+    assert_eq!(car::chained_coordinates(&q, &p), Err(Refusal::Overflow));
+    assert_eq!(car::control(&q, &p), Err(Refusal::Overflow));
     // Overflow: finite arguments whose result is not.
     assert_eq!(
         unicycle::control(&unicycle_pose(1e200, 1e200, 0.5), &unicycle::Params { gamma: 1.0, beta: 0.0 }),
@@ -302,6 +333,7 @@ fn the_c_twins_return_what_rust_returns_bit_for_bit() {
     let bits = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
     let bits32 = |a: &[f32], b: &[f32]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
     let code = |r: Result<(), i32>| r.err().unwrap_or(0);
+    let mut refusals = std::collections::BTreeMap::new();
     for i in 0..SAMPLES {
         let (gamma, beta) = (rng.random_range(0.1f64..5.0), rng.random_range(0.0f64..2.0));
         let (x, y) = (rng.random_range(-3.0f64..3.0), rng.random_range(-3.0f64..3.0));
@@ -336,19 +368,45 @@ fn the_c_twins_return_what_rust_returns_bit_for_bit() {
         let s = unsafe { c::epd_unicyclef_control(&qf, pf.gamma, pf.beta, u.as_mut_ptr()) };
         assert_eq!(s, code(r.map(|_| ()).map_err(|e| e as i32)));
         assert!(r.is_err() || bits32(&r.unwrap(), &u), "unicycle f32");
-        // Car.
-        let q = car_pose(x, y, th, ph);
-        let p = car::Params { gamma, beta, wheelbase: l };
+        // Car, now and then with a special value in one argument: NaN, ±inf,
+        // a pair off the unit circle, a cosine that underflows when cubed,
+        // γ, β or L out of range, a position so large the result overflows.
+        let mut q = car_pose(x, y, th, ph);
+        let mut p = car::Params { gamma, beta, wheelbase: l };
+        match i % 11 {
+            1 => q.x = f64::NAN,
+            2 => q.sin_phi = f64::INFINITY,
+            3 => q.cos_theta *= 1.01,
+            4 => (q.cos_theta, q.sin_theta) = (1e-120, 1.0),
+            5 => p.gamma = 0.0,
+            6 => p.beta = -1.0,
+            7 => p.wheelbase = f64::NEG_INFINITY,
+            8 => q.y = 1e300,
+            _ => {}
+        }
+        let (gamma, beta, l) = (p.gamma, p.beta, p.wheelbase);
         let r = car::control(&q, &p);
         let mut u = [0.0; 2];
         let s = unsafe { c::epd_car_control(&q, gamma, beta, l, u.as_mut_ptr()) };
-        assert_eq!(s, code(r.map(|_| ()).map_err(|e| e as i32)), "car {q:?}");
+        assert_eq!(s, code(r.map(|_| ()).map_err(|e| e as i32)), "car {q:?} {p:?}");
         assert!(r.is_err() || bits(&r.unwrap(), &u), "car {q:?}: {r:?} vs {u:?}");
+        *refusals.entry(s).or_insert(0) += 1;
         let r = car::chained_coordinates(&q, &p);
         let mut z = [0.0; 4];
         let s = unsafe { c::epd_car_chained_coordinates(&q, gamma, beta, l, z.as_mut_ptr()) };
-        assert_eq!(s, code(r.map(|_| ()).map_err(|e| e as i32)));
+        assert_eq!(s, code(r.map(|_| ()).map_err(|e| e as i32)), "car z {q:?} {p:?}");
         assert!(r.is_err() || bits(&r.unwrap(), &z));
+        let w = [x - y, 0.5 * th];
+        let r = car::inputs(&q, &p, &w);
+        let s = unsafe { c::epd_car_inputs(&q, gamma, beta, l, w.as_ptr(), u.as_mut_ptr()) };
+        assert_eq!(s, code(r.map(|_| ()).map_err(|e| e as i32)), "car inputs {q:?} {p:?}");
+        assert!(r.is_err() || bits(&r.unwrap(), &u));
+        let r = car::lyapunov(&q, &p);
+        let mut v = 0.0;
+        let s = unsafe { c::epd_car_lyapunov(&q, gamma, beta, l, &mut v) };
+        assert_eq!(s, code(r.map(|_| ()).map_err(|e| e as i32)), "car V {q:?} {p:?}");
+        assert!(r.is_err() || r.unwrap().to_bits() == v.to_bits());
+        assert_eq!(unsafe { c::epd_car_check(&q, gamma, beta, l) }, code(car::check(&q, &p).map_err(|e| e as i32)));
         let qf = car::single::Pose {
             x: x as f32,
             y: y as f32,
@@ -393,5 +451,12 @@ fn the_c_twins_return_what_rust_returns_bit_for_bit() {
         let s = unsafe { c::epd_car_trailerf_control(&qf, pf.gamma, pf.beta, pf.wheelbase, pf.hitch, u.as_mut_ptr()) };
         assert_eq!(s, code(r.map(|_| ()).map_err(|e| e as i32)));
         assert!(r.is_err() || bits32(&r.unwrap(), &u), "trailer f32");
+        let r = car_trailer::chained_coordinates(&q, &p);
+        let mut z = [0.0; 5];
+        let s = unsafe { c::epd_car_trailer_chained_coordinates(&q, p.gamma, p.beta, l, d, z.as_mut_ptr()) };
+        assert_eq!(s, code(r.map(|_| ()).map_err(|e| e as i32)), "trailer z {q:?}");
+        assert!(r.is_err() || bits(&r.unwrap(), &z));
     }
+    // Every status code was met (0 and the five refusals), in C and Rust alike.
+    assert_eq!(refusals.keys().copied().collect::<Vec<_>>(), vec![0, 1, 2, 3, 4, 5], "{refusals:?}");
 }

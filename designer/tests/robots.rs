@@ -6,6 +6,7 @@
 //! transformed velocity of the physical kinematics is the chained form's.
 
 use designer::Verdict;
+use designer::internal::algebra::{mul, sub};
 use designer::internal::certificate::transformation::transformation;
 use designer::internal::engine;
 use designer::internal::robot::{Frac, Robot};
@@ -20,9 +21,16 @@ fn verdicts(robot: fn() -> Robot, edit: fn(&mut Robot)) -> Vec<(&'static str, Ve
 
 #[test]
 fn the_unicycle_and_the_car_are_chained_forms_in_their_coordinates() {
+    // Every name is a model of the order it says.
+    engine::run(|| {
+        for name in Robot::NAMES {
+            let robot = Robot::by_name(name).expect("a model");
+            assert_eq!((robot.name, Robot::order_of(name)), (name, Some(robot.z.len())));
+        }
+    });
     for robot in [Robot::unicycle as fn() -> Robot, Robot::car, Robot::car_trailer] {
         let v = verdicts(robot, |_| {});
-        assert_eq!(v.len(), 2);
+        assert_eq!(v.len(), 4);
         for (id, verdict, detail) in &v {
             assert_eq!(*verdict, Verdict::Holds, "{id}: {detail}");
         }
@@ -82,11 +90,32 @@ fn numerically_the_transformed_velocity_is_the_chained_form() {
 
 #[test]
 fn a_wrong_trailer_coordinate_is_caught_with_its_residual() {
-    // z4 = sin θ1 instead of tan θ1: ż5 = z4·w1 fails, and the residual is shown.
+    // z4 = sin θ1 instead of tan θ1: ż4 = z3·w1 fails (and ż5 = z4·w1), with the residual shown.
     let v = verdicts(Robot::car_trailer, |r| r.z[3] = Frac::poly(r.ring.var(3)));
     assert_eq!(v[0].1, Verdict::Fails, "{:?}", v[0]);
-    assert!(v[0].2.contains("Some"), "the residual is reported: {:?}", v[0]);
+    assert!(
+        v[0].2.contains("and 1 more") && v[0].2.contains("Some(\"ż4 − (chained form) = -c1"),
+        "ż4's residual: {:?}",
+        v[0]
+    );
     // A hitch term dropped from z1 (the car's axle instead of the trailer's).
     let v = verdicts(Robot::car_trailer, |r| r.z[0] = Frac::poly(r.ring.var(0)));
     assert_eq!(v[0].1, Verdict::Fails, "{:?}", v[0]);
+}
+
+#[test]
+fn a_denominator_that_vanishes_in_the_domain_or_a_singular_jacobian_is_not_proven() {
+    // z4 = s1·(2c1 − 1)/(c1·(2c1 − 1)) is tan θ1 where it is defined, but
+    // divides by zero at θ1 = π/3: robot.denominators must not hold.
+    let v = verdicts(Robot::car_trailer, |r| {
+        let (s1, c1) = (r.ring.var(3), r.ring.var(4));
+        let two_c1_minus_1 = sub(&mul(&c1, &r.ring.constant(2.into())), &r.ring.constant(1.into()));
+        r.z[3] = Frac::ratio(mul(&s1, &two_c1_minus_1), mul(&c1, &two_c1_minus_1));
+    });
+    assert_eq!(v[2].0, "robot.denominators");
+    assert_eq!(v[2].1, Verdict::NotProven, "{:?}", v[2]);
+    // z3 = z2 (x cos θ + y sin θ twice): ∂z/∂q is singular, robot.jacobian fails.
+    let v = verdicts(Robot::unicycle, |r| r.z[2] = r.z[1].clone());
+    assert_eq!(v[3].0, "robot.jacobian");
+    assert_eq!(v[3].1, Verdict::Fails, "{:?}", v[3]);
 }

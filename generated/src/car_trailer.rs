@@ -27,6 +27,8 @@
 //!
 //! - robot.chained: ż = chained form of order 5 in w = M(q)·u, modulo cos² + sin² = 1 — holds
 //! - robot.inputs: w = M(q)·u is invertible on the domain, with u(q, w) = M(q)⁻¹·w — holds
+//! - robot.denominators: every denominator of z, of the kinematics, of M and of M⁻¹ is nonzero on the domain — holds
+//! - robot.jacobian: det ∂z/∂q is nonzero on the domain: z is a local diffeomorphism there — holds
 //! - the chained law: every condition of module [`chained`]'s certificate
 /// The order of the chained form the pose is mapped to.
 pub const ORDER: usize = 5;
@@ -41,7 +43,7 @@ pub enum Refusal {
     Parameter = 3,
     /// The pose is outside the domain where the transformation is valid.
     OutsideDomain = 4,
-    /// The result overflowed.
+    /// The result overflowed (or underflowed to `0/0` at the domain's edge).
     Overflow = 5,
 }
 /// Largest `|cos² + sin² − 1|` accepted for a cosine–sine pair: loose enough for table or CORDIC values, tight enough to refuse what is not the pair of one angle (a raw angle, a zero).
@@ -126,6 +128,23 @@ pub fn check(q: &Pose, p: &Params) -> Result<(), Refusal> {
     }
     Ok(())
 }
+/// Each cosine–sine pair scaled back to the unit circle by one Newton step,
+/// `k = (3 − (c² + s²))/2`: an error `e` of `c² + s² − 1` becomes `O(e²)`, so the
+/// formulas (reduced modulo `c² + s² = 1`) compute the certified function.
+#[inline]
+fn unit(q: &Pose) -> Pose {
+    let mut q = *q;
+    let k = (3.0 - (q.cos_theta * q.cos_theta + q.sin_theta * q.sin_theta)) * 0.5;
+    q.cos_theta *= k;
+    q.sin_theta *= k;
+    let k = (3.0 - (q.cos_phi * q.cos_phi + q.sin_phi * q.sin_phi)) * 0.5;
+    q.cos_phi *= k;
+    q.sin_phi *= k;
+    let k = (3.0 - (q.cos_theta1 * q.cos_theta1 + q.sin_theta1 * q.sin_theta1)) * 0.5;
+    q.cos_theta1 *= k;
+    q.sin_theta1 *= k;
+    q
+}
 #[inline]
 fn z_of(q: &Pose, p: &Params) -> [f64; ORDER] {
     let _ = (q, p);
@@ -197,7 +216,14 @@ fn u_of(q: &Pose, p: &Params, w: &[f64; 2]) -> [f64; 2] {
 #[inline]
 pub fn chained_coordinates(q: &Pose, p: &Params) -> Result<[f64; ORDER], Refusal> {
     check(q, p)?;
-    Ok(z_of(q, p))
+    let z = z_of(&unit(q), p);
+    if z[0].is_finite() && z[1].is_finite() && z[2].is_finite() && z[3].is_finite()
+        && z[4].is_finite()
+    {
+        Ok(z)
+    } else {
+        Err(Refusal::Overflow)
+    }
 }
 /// The robot's inputs `[v, phi_dot] = M(q)⁻¹·w` for the chained inputs `w`.
 #[inline]
@@ -206,12 +232,13 @@ pub fn inputs(q: &Pose, p: &Params, w: &[f64; 2]) -> Result<[f64; 2], Refusal> {
     if !(w[0].is_finite() && w[1].is_finite()) {
         return Err(Refusal::NotFinite);
     }
-    finite(u_of(q, p, w))
+    finite(u_of(&unit(q), p, w))
 }
 /// The law in the robot's coordinates: `[v, phi_dot] = M(q)⁻¹·k(z(q))`.
 #[inline]
 pub fn control(q: &Pose, p: &Params) -> Result<[f64; 2], Refusal> {
     check(q, p)?;
+    let q = &unit(q);
     let z = z_of(q, p);
     let w = chained::control(
         &z,
@@ -227,7 +254,7 @@ pub fn control(q: &Pose, p: &Params) -> Result<[f64; 2], Refusal> {
 pub fn lyapunov(q: &Pose, p: &Params) -> Result<f64, Refusal> {
     check(q, p)?;
     let v = chained::lyapunov(
-        &z_of(q, p),
+        &z_of(&unit(q), p),
         &chained::Params {
             gamma: p.gamma,
             beta: p.beta,
@@ -334,6 +361,24 @@ pub mod single {
         }
         Ok(())
     }
+    /// Each cosine–sine pair scaled back to the unit circle by one Newton step,
+    /// `k = (3 − (c² + s²))/2`: an error `e` of `c² + s² − 1` becomes `O(e²)`, so the
+    /// formulas (reduced modulo `c² + s² = 1`) compute the certified function.
+    #[inline]
+    fn unit(q: &Pose) -> Pose {
+        let mut q = *q;
+        let k = (3.0 - (q.cos_theta * q.cos_theta + q.sin_theta * q.sin_theta)) * 0.5;
+        q.cos_theta *= k;
+        q.sin_theta *= k;
+        let k = (3.0 - (q.cos_phi * q.cos_phi + q.sin_phi * q.sin_phi)) * 0.5;
+        q.cos_phi *= k;
+        q.sin_phi *= k;
+        let k = (3.0 - (q.cos_theta1 * q.cos_theta1 + q.sin_theta1 * q.sin_theta1))
+            * 0.5;
+        q.cos_theta1 *= k;
+        q.sin_theta1 *= k;
+        q
+    }
     #[inline]
     fn z_of(q: &Pose, p: &Params) -> [f32; ORDER] {
         let _ = (q, p);
@@ -416,7 +461,14 @@ pub mod single {
         p: &Params,
     ) -> Result<[f32; ORDER], super::Refusal> {
         check(q, p)?;
-        Ok(z_of(q, p))
+        let z = z_of(&unit(q), p);
+        if z[0].is_finite() && z[1].is_finite() && z[2].is_finite() && z[3].is_finite()
+            && z[4].is_finite()
+        {
+            Ok(z)
+        } else {
+            Err(super::Refusal::Overflow)
+        }
     }
     /// The robot's inputs `[v, phi_dot] = M(q)⁻¹·w` for the chained inputs `w`.
     #[inline]
@@ -429,12 +481,13 @@ pub mod single {
         if !(w[0].is_finite() && w[1].is_finite()) {
             return Err(super::Refusal::NotFinite);
         }
-        finite(u_of(q, p, w))
+        finite(u_of(&unit(q), p, w))
     }
     /// The law in the robot's coordinates: `[v, phi_dot] = M(q)⁻¹·k(z(q))`.
     #[inline]
     pub fn control(q: &Pose, p: &Params) -> Result<[f32; 2], super::Refusal> {
         check(q, p)?;
+        let q = &unit(q);
         let z = z_of(q, p);
         let w = super::chained::single::control(
             &z,
@@ -450,7 +503,7 @@ pub mod single {
     pub fn lyapunov(q: &Pose, p: &Params) -> Result<f32, super::Refusal> {
         check(q, p)?;
         let v = super::chained::single::lyapunov(
-            &z_of(q, p),
+            &z_of(&unit(q), p),
             &super::chained::single::Params {
                 gamma: p.gamma,
                 beta: p.beta,

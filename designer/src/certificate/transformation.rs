@@ -7,15 +7,98 @@
 //!   reduces to 0;
 //! - `robot.inputs`: `M(q)·u(q, w) = w` for the stated inverse, and `det M`
 //!   is `± const·` a product of the domain's nonvanishing quantities
-//!   (`cos θ`, `cos φ`, `L > 0`), so `M` is invertible on the whole domain.
+//!   (`cos θ`, `cos φ`, `L > 0`), so `M` is invertible on the whole domain;
+//! - `robot.denominators`: every denominator of `z`, of the vector fields, of
+//!   `M` and of its inverse is such a product, so nothing divides by zero on
+//!   the domain (the identities above are identities of functions there);
+//! - `robot.jacobian`: `det ∂z/∂q` is such a product too, so `z` is a local
+//!   diffeomorphism at every configuration of the domain.
 
 use super::Check;
-use crate::algebra::{Poly, display};
+use crate::algebra::{Assumption, Poly, PolyMatrix, display, mul};
 use crate::robot::{Frac, Robot};
 
 /// The checks of `robot`'s transformation.
 pub fn transformation(robot: &Robot) -> Vec<Check> {
-    vec![chained(robot), inputs(robot)]
+    vec![chained(robot), inputs(robot), denominators(robot), jacobian(robot)]
+}
+
+/// The ring variables nonzero on the domain: the listed cosines and the
+/// parameters declared positive.
+fn allowed(robot: &Robot) -> Vec<usize> {
+    let mut allowed = robot.nonzero.clone();
+    let r = &robot.ring;
+    allowed.extend((r.nstate()..r.nvars()).filter(|&v| r.assumption(v) == Some(Assumption::Positive)));
+    allowed
+}
+
+fn denominators(robot: &Robot) -> Check {
+    let check = Check::new(
+        "robot.denominators",
+        "issue 14: domain of the transformation",
+        "every denominator of z, of the kinematics, of M and of M⁻¹ is nonzero on the domain".to_string(),
+    );
+    let allowed = allowed(robot);
+    let named = |stem: &str, fracs: &[Frac]| -> Vec<(String, Frac)> {
+        fracs.iter().enumerate().map(|(k, f)| (format!("{stem}{}", k + 1), f.clone())).collect()
+    };
+    let mut all = named("z", &robot.z);
+    for (j, g) in robot.fields.iter().enumerate() {
+        all.extend(named(&format!("g{}·", j + 1), g));
+    }
+    for (i, row) in robot.input_map.iter().enumerate() {
+        all.extend(named(&format!("M{}", i + 1), row));
+    }
+    all.extend(named("u", &robot.inverse_inputs));
+    for (label, f) in &all {
+        let den = robot.reduce(&f.den);
+        if !nonvanishing(&den, &allowed) {
+            return check.not_proven(format!(
+                "the denominator of {label}, {}, is not shown to be nonzero on {}",
+                display(&den, 4),
+                robot.domain
+            ));
+        }
+    }
+    check.holds(format!("all {} denominators are products of quantities nonzero on {}", all.len(), robot.domain))
+}
+
+fn jacobian(robot: &Robot) -> Check {
+    let check = Check::new(
+        "robot.jacobian",
+        "issue 14: change of coordinates",
+        "det ∂z/∂q is nonzero on the domain: z is a local diffeomorphism there".to_string(),
+    );
+    let n = robot.configuration.len();
+    if robot.z.len() != n {
+        return check.fails(format!("z has {} components for {n} coordinates", robot.z.len()), String::new());
+    }
+    // Row k of ∂z/∂q over one common denominator d_k: P[k][j] = ∂z_k/∂q_j · d_k.
+    let mut rows = Vec::with_capacity(n);
+    let mut scale = robot.ring.constant(1.into());
+    for z in &robot.z {
+        let entries: Vec<Frac> = (0..n).map(|j| robot.simplify(&robot.partial(j, z))).collect();
+        let d = entries.iter().fold(robot.ring.constant(1.into()), |d, e| {
+            let g = d.gcd(&e.den);
+            mul(&d, &e.den.try_div(&g).expect("the gcd divides"))
+        });
+        rows.push(entries.iter().map(|e| mul(&e.num, &d.try_div(&e.den).expect("a multiple"))).collect::<Vec<Poly>>());
+        scale = mul(&scale, &d);
+    }
+    let det = robot.simplify(&Frac::ratio(PolyMatrix::from_rows(rows, n).determinant(), scale));
+    let allowed = allowed(robot);
+    let shown = |p: &Poly| display(p, 3);
+    if det.num.is_zero() {
+        check.fails("det ∂z/∂q is identically 0".to_string(), "0".to_string())
+    } else if nonvanishing(&det.num, &allowed) && nonvanishing(&det.den, &allowed) {
+        check.holds(format!("det ∂z/∂q = ({}) / ({}), nonzero on {}", shown(&det.num), shown(&det.den), robot.domain))
+    } else {
+        check.not_proven(format!(
+            "det ∂z/∂q = ({}) / (…) is not shown to be nonzero on {}",
+            display(&det.num, 4),
+            robot.domain
+        ))
+    }
 }
 
 fn chained(robot: &Robot) -> Check {
@@ -57,8 +140,7 @@ fn inputs(robot: &Robot) -> Check {
     let [[a, b], [c, d]] = [0, 1].map(|i| [0, 1].map(|j| robot.input_map[i][j].clone()));
     let det = robot.simplify(&a.mul(&d).sub(&b.mul(&c)));
     let det_num = robot.reduce(&det.num);
-    let mut allowed = robot.nonzero.clone();
-    allowed.extend((robot.ring.nstate()..robot.ring.nvars()).filter(|&v| robot.ring.assumption(v).is_some()));
+    let allowed = allowed(robot);
     // The denominator is a product of the fields' denominators: ± const · such a monomial.
     let den_ok = nonvanishing(&robot.reduce(&det.den), &allowed);
     if det_num.is_zero() {

@@ -17,7 +17,7 @@ use crate::error::Error;
 #[derive(Debug, Args)]
 pub struct RobotArgs {
     /// The model: unicycle (x, y, θ; inputs v, ω), car (x, y, θ, φ; inputs v, φ̇; wheelbase L > 0) or car-trailer (x, y, θ0, φ, θ1; inputs v, φ̇; wheelbase L, hitch d > 0).
-    #[arg(long, value_name = "MODEL", value_parser = ["unicycle", "car", "car-trailer"])]
+    #[arg(long, value_name = "MODEL", value_parser = clap::builder::PossibleValuesParser::new(crate::robot::Robot::NAMES))]
     model: String,
     /// Directory for the controller [default: generated/src of the workspace; with --lang c, generated/c].
     #[arg(long, value_name = "DIR")]

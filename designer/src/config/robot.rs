@@ -33,15 +33,18 @@ pub fn module_name(robot: &str) -> String {
 
 /// Certifies `model` and, if every condition holds, emits its code in `lang`
 /// (for Rust also the `lib.rs` of `dir` declaring it, unless `dir` has a
-/// `lib.rs` of its own). `None` for an unknown model.
+/// `lib.rs` of its own; for C also the chained law's `epd_orderN` files its
+/// files include, so the pair written together is the certified one).
+/// `None` for an unknown model.
 pub fn robot(model: &str, lang: Lang, dir: &Path) -> Result<Option<RobotController>, Error> {
-    let Some(name) = ["unicycle", "car", "car-trailer"].into_iter().find(|m| *m == model) else {
+    let Some(name) = Robot::NAMES.into_iter().find(|m| *m == model) else {
         return Ok(None);
     };
-    let order = crate::engine::try_run(move || Robot::by_name(name).map(|r| r.z.len()).unwrap_or(3))?;
+    let order = Robot::order_of(name).expect("a known model");
     let chained = Config::new(order).design()?;
     let chained_holds = chained.holds();
-    let chained_rs = if chained_holds { Some(chained.files(Lang::Rust)?) } else { None };
+    // Rust embeds the chained module; C includes and ships its files.
+    let chained_files = if chained_holds { Some((chained.files(Lang::Rust)?, chained.files(Lang::C)?)) } else { None };
     let dir = dir.to_path_buf();
     let (report, holds, files) = crate::engine::try_run(move || -> Result<_, Error> {
         let robot = Robot::by_name(name).expect("a known model");
@@ -57,7 +60,7 @@ pub fn robot(model: &str, lang: Lang, dir: &Path) -> Result<Option<RobotControll
         if !holds {
             return Ok((text, false, None));
         }
-        let chained_rs = chained_rs.expect("the chained law holds");
+        let (chained_rs, chained_c) = chained_files.expect("the chained law holds");
         let chained_text = &chained_rs.get(&format!("order{order}.rs")).expect("orderN.rs").text;
         let about = About { robot: &robot, certificate: certificate_lines(&checks), chained: chained_text };
         let module = module_name(name);
@@ -73,7 +76,12 @@ pub fn robot(model: &str, lang: Lang, dir: &Path) -> Result<Option<RobotControll
                 }
                 files
             }
-            Lang::C => emit::c(&about)?.into_iter().map(|(name, text)| File { name, text }).collect(),
+            Lang::C => {
+                let mut files: Vec<File> =
+                    emit::c(&about)?.into_iter().map(|(name, text)| File { name, text }).collect();
+                files.extend(chained_c);
+                files
+            }
         };
         Ok((text, true, Some(Files::new(lang, files))))
     })??;

@@ -75,7 +75,7 @@ pub struct Angle {
 /// coordinates `z(q)` and the input map `w = M(q)·u` with its inverse.
 #[derive(Clone, Debug)]
 pub struct Robot {
-    /// `unicycle`, `car`.
+    /// `unicycle`, `car`, `car-trailer`.
     pub name: &'static str,
     /// What it is, for reports.
     pub title: String,
@@ -127,6 +127,19 @@ pub struct Code {
 }
 
 impl Robot {
+    /// The models' names, as `designer robot --model` takes them.
+    pub const NAMES: [&'static str; 3] = ["unicycle", "car", "car-trailer"];
+
+    /// The order of the chained form of the model `name`.
+    pub fn order_of(name: &str) -> Option<usize> {
+        match name {
+            "unicycle" => Some(3),
+            "car" => Some(4),
+            "car-trailer" => Some(5),
+            _ => None,
+        }
+    }
+
     /// The models by name.
     pub fn by_name(name: &str) -> Option<Robot> {
         match name {
@@ -169,20 +182,32 @@ impl Robot {
         Frac { num: div(&num), den: div(&den) }
     }
 
-    /// The Lie derivative of the polynomial `p` along `g_j`: `∂p/∂q·g_j`, with
-    /// `d cos θ = −sin θ·dθ`, `d sin θ = cos θ·dθ`.
+    /// `∂p/∂q_k` for the configuration coordinate `q_k`, with
+    /// `d cos θ = −sin θ·dθ`, `d sin θ = cos θ·dθ` when `q_k` is an angle.
+    fn partial_poly(&self, k: usize, p: &Poly) -> Poly {
+        let q = self.configuration[k];
+        let d = p.derivative(q);
+        match self.angles.iter().find(|a| a.theta == q) {
+            Some(a) => {
+                let r = &self.ring;
+                add(&d, &sub(&mul(&p.derivative(a.sin), &r.var(a.cos)), &mul(&p.derivative(a.cos), &r.var(a.sin))))
+            }
+            None => d,
+        }
+    }
+
+    /// `∂f/∂q_k` (the quotient rule over [`Robot::partial_poly`]).
+    pub fn partial(&self, k: usize, f: &Frac) -> Frac {
+        let (dn, dd) = (self.partial_poly(k, &f.num), self.partial_poly(k, &f.den));
+        Frac { num: sub(&mul(&dn, &f.den), &mul(&f.num, &dd)), den: mul(&f.den, &f.den) }
+    }
+
+    /// The Lie derivative of the polynomial `p` along `g_j`: `∂p/∂q·g_j`.
     fn lie_poly(&self, j: usize, p: &Poly) -> Frac {
         let g = &self.fields[j];
-        let mut total = Frac::poly(p.zero());
-        for (k, &q) in self.configuration.iter().enumerate() {
-            let mut d = p.derivative(q);
-            if let Some(a) = self.angles.iter().find(|a| a.theta == q) {
-                let r = &self.ring;
-                d = add(&d, &sub(&mul(&p.derivative(a.sin), &r.var(a.cos)), &mul(&p.derivative(a.cos), &r.var(a.sin))));
-            }
-            total = total.add(&Frac::poly(d).mul(&g[k]));
-        }
-        total
+        (0..self.configuration.len())
+            .map(|k| Frac::poly(self.partial_poly(k, p)).mul(&g[k]))
+            .fold(Frac::poly(p.zero()), |a, b| a.add(&b))
     }
 
     /// The Lie derivative of `f` along `g_j`.

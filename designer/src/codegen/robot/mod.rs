@@ -218,7 +218,26 @@ pub(super) struct Formulas {
     pub(super) u_head: (String, String),
 }
 
+/// Refuses a robot whose code description does not guard exactly the
+/// certified domain: the variables checked `> 0` must be the ones the
+/// certificate assumes nonzero (`Robot::nonzero`).
+fn guarded(robot: &Robot) -> Result<(), TemplateError> {
+    let mut positive: Vec<usize> = robot.code.positive.iter().map(|(v, _)| *v).collect();
+    let mut nonzero = robot.nonzero.clone();
+    positive.sort_unstable();
+    nonzero.sort_unstable();
+    if positive == nonzero {
+        Ok(())
+    } else {
+        Err(TemplateError::Parse {
+            name: "robot",
+            message: format!("{}: the emitted domain checks do not match the certified domain", robot.name),
+        })
+    }
+}
+
 pub(super) fn formulas(robot: &Robot, lang: Lang) -> Result<Formulas, TemplateError> {
+    guarded(robot)?;
     let z: Vec<&Frac> = robot.z.iter().collect();
     let u: Vec<&Frac> = robot.inverse_inputs.iter().collect();
     Ok(Formulas {

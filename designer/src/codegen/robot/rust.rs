@@ -15,14 +15,10 @@ pub fn rust(about: &About) -> Result<String, TemplateError> {
         "/// The order of the chained form the pose is mapped to.\npub const ORDER: usize = {n};\n"
     ));
     text.push_str(REFUSAL);
-    text.push_str(&rust_items(robot, Float::Double)?);
+    text.push_str(&rust_items(robot, Float::Double, "chained", "Refusal")?);
     text.push_str("/// The same controller in single precision (`f32`): identical formulas and operation order.\npub mod single {\n");
     text.push_str("/// The order of the chained form the pose is mapped to.\npub const ORDER: usize = super::ORDER;\n");
-    text.push_str(
-        &rust_items(robot, Float::Single)?
-            .replace("chained::", "super::chained::single::")
-            .replace("Refusal", "super::Refusal"),
-    );
+    text.push_str(&rust_items(robot, Float::Single, "super::chained::single", "super::Refusal")?);
     text.push_str("}\n");
     text.push_str(&crate::codegen::module::wrap(about.chained, "chained")?);
     let file = syn::parse_file(&text).map_err(|e| TemplateError::Parse { name: "robot", message: e.to_string() })?;
@@ -40,7 +36,7 @@ pub enum Refusal {
     Parameter = 3,
     /// The pose is outside the domain where the transformation is valid.
     OutsideDomain = 4,
-    /// The result overflowed.
+    /// The result overflowed (or underflowed to `0/0` at the domain's edge).
     Overflow = 5,
 }
 ";
@@ -88,12 +84,20 @@ fn header_docs(about: &About) -> String {
     d.iter().map(|l| if l.is_empty() { "//!\n".to_string() } else { format!("//! {l}\n") }).collect()
 }
 
-fn rust_items(robot: &Robot, float: Float) -> Result<String, TemplateError> {
+/// The items of one precision; `ch` is the path of the chained module, `rf` of `Refusal`.
+fn rust_items(robot: &Robot, float: Float, ch: &str, rf: &str) -> Result<String, TemplateError> {
     let t = float.rust();
     let f = formulas(robot, Lang::Rust)?;
     let pose_fields: String = robot.code.pose.iter().map(|(n, doc)| format!("/// {doc}\npub {n}: {t},\n")).collect();
     let params: String = all_params(robot).iter().map(|(n, doc)| format!("/// {doc}\npub {n}: {t},\n")).collect();
-    let check = checks(robot, Lang::Rust, |k| format!("return Err(Refusal::{k});"));
+    let check = checks(robot, Lang::Rust, |k| format!("return Err({rf}::{k});"));
+    let unit: String = robot
+        .code
+        .unit
+        .iter()
+        .map(|(c, s)| format!("let k = (3.0 - (q.{c} * q.{c} + q.{s} * q.{s})) * 0.5;\nq.{c} *= k;\nq.{s} *= k;\n"))
+        .collect();
+    let z_finite = (0..robot.z.len()).map(|k| format!("z[{k}].is_finite()")).collect::<Vec<_>>().join(" && ");
     let all_fields: Vec<&str> = robot.code.pose.iter().map(|(n, _)| *n).collect();
     let all_params: Vec<&str> = all_params(robot).iter().map(|(n, _)| *n).collect();
     let tol = float.unit_tolerance();
@@ -113,11 +117,20 @@ pub struct Params {{
 {params}}}
 /// Refuses what is not finite, not a cosine–sine pair, a parameter out of range, a pose outside the domain.
 #[inline]
-pub fn check(q: &Pose, p: &Params) -> Result<(), Refusal> {{
+pub fn check(q: &Pose, p: &Params) -> Result<(), {rf}> {{
     let Pose {{ {fields} }} = *q;
     let Params {{ {pnames} }} = *p;
     {check}
     Ok(())
+}}
+/// Each cosine–sine pair scaled back to the unit circle by one Newton step,
+/// `k = (3 − (c² + s²))/2`: an error `e` of `c² + s² − 1` becomes `O(e²)`, so the
+/// formulas (reduced modulo `c² + s² = 1`) compute the certified function.
+#[inline]
+fn unit(q: &Pose) -> Pose {{
+    let mut q = *q;
+    {unit}
+    q
 }}
 #[inline]
 fn z_of(q: &Pose, p: &Params) -> [{t}; ORDER] {{
@@ -133,35 +146,37 @@ fn u_of(q: &Pose, p: &Params, w: &[{t}; 2]) -> [{t}; 2] {{
 }}
 /// The chained coordinates `z(q)`.
 #[inline]
-pub fn chained_coordinates(q: &Pose, p: &Params) -> Result<[{t}; ORDER], Refusal> {{
+pub fn chained_coordinates(q: &Pose, p: &Params) -> Result<[{t}; ORDER], {rf}> {{
     check(q, p)?;
-    Ok(z_of(q, p))
+    let z = z_of(&unit(q), p);
+    if {z_finite} {{ Ok(z) }} else {{ Err({rf}::Overflow) }}
 }}
 /// The robot's inputs `[{u1}, {u2}] = M(q)⁻¹·w` for the chained inputs `w`.
 #[inline]
-pub fn inputs(q: &Pose, p: &Params, w: &[{t}; 2]) -> Result<[{t}; 2], Refusal> {{
+pub fn inputs(q: &Pose, p: &Params, w: &[{t}; 2]) -> Result<[{t}; 2], {rf}> {{
     check(q, p)?;
-    if !(w[0].is_finite() && w[1].is_finite()) {{ return Err(Refusal::NotFinite); }}
-    finite(u_of(q, p, w))
+    if !(w[0].is_finite() && w[1].is_finite()) {{ return Err({rf}::NotFinite); }}
+    finite(u_of(&unit(q), p, w))
 }}
 /// The law in the robot's coordinates: `[{u1}, {u2}] = M(q)⁻¹·k(z(q))`.
 #[inline]
-pub fn control(q: &Pose, p: &Params) -> Result<[{t}; 2], Refusal> {{
+pub fn control(q: &Pose, p: &Params) -> Result<[{t}; 2], {rf}> {{
     check(q, p)?;
+    let q = &unit(q);
     let z = z_of(q, p);
-    let w = chained::control(&z, &chained::Params {{ gamma: p.gamma, beta: p.beta }});
+    let w = {ch}::control(&z, &{ch}::Params {{ gamma: p.gamma, beta: p.beta }});
     finite(u_of(q, p, &w))
 }}
 /// The certified Lyapunov function `V(z(q))` (eq. (v)), non-increasing along the closed loop.
 #[inline]
-pub fn lyapunov(q: &Pose, p: &Params) -> Result<{t}, Refusal> {{
+pub fn lyapunov(q: &Pose, p: &Params) -> Result<{t}, {rf}> {{
     check(q, p)?;
-    let v = chained::lyapunov(&z_of(q, p), &chained::Params {{ gamma: p.gamma, beta: p.beta }});
-    if v.is_finite() {{ Ok(v) }} else {{ Err(Refusal::Overflow) }}
+    let v = {ch}::lyapunov(&z_of(&unit(q), p), &{ch}::Params {{ gamma: p.gamma, beta: p.beta }});
+    if v.is_finite() {{ Ok(v) }} else {{ Err({rf}::Overflow) }}
 }}
 #[inline]
-fn finite(u: [{t}; 2]) -> Result<[{t}; 2], Refusal> {{
-    if u[0].is_finite() && u[1].is_finite() {{ Ok(u) }} else {{ Err(Refusal::Overflow) }}
+fn finite(u: [{t}; 2]) -> Result<[{t}; 2], {rf}> {{
+    if u[0].is_finite() && u[1].is_finite() {{ Ok(u) }} else {{ Err({rf}::Overflow) }}
 }}
 ",
         fields = all_fields.join(", "),
