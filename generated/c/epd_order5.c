@@ -6,6 +6,15 @@
  */
 #include "epd_order5.h"
 
+/* Bit for bit the Rust twin's results needs IEEE arithmetic without fused a*b + c:
+ * ISO C mode (-std=c99) or -ffp-contract=off; never -ffast-math. */
+#ifdef __FAST_MATH__
+#error "epd_order5.c needs IEEE semantics (exact operation order): do not compile it with -ffast-math"
+#endif
+#if defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
+#endif
+
 /* The control law `u = u_ES + u_EPD` (eq. (u)). */
 void epd_order5_control(const double x[5], double gamma, double beta, double u[2])
 {

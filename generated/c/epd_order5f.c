@@ -6,6 +6,15 @@
  */
 #include "epd_order5f.h"
 
+/* Bit for bit the Rust twin's results needs IEEE arithmetic without fused a*b + c:
+ * ISO C mode (-std=c99) or -ffp-contract=off; never -ffast-math. */
+#ifdef __FAST_MATH__
+#error "epd_order5f.c needs IEEE semantics (exact operation order): do not compile it with -ffast-math"
+#endif
+#if defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
+#endif
+
 /* The control law `u = u_ES + u_EPD` (eq. (u)). */
 void epd_order5f_control(const float x[5], float gamma, float beta, float u[2])
 {

@@ -16,6 +16,8 @@
  * Parameters: gamma > 0, beta >= 0.
  * Every input is read before any output is written, so an output array may alias x.
  * IEEE semantics: a NaN or infinite input yields a NaN or infinite output.
+ * Bit for bit the Rust twin's results when compiled in ISO C mode (-std=c99) or with
+ * -ffp-contract=off (GCC's default gnu mode fuses a*b + c on targets with FMA).
  *
  * The law, as emitted:
  *
