@@ -30,7 +30,7 @@ fn the_unicycle_and_the_car_are_chained_forms_in_their_coordinates() {
     });
     for robot in [Robot::unicycle as fn() -> Robot, Robot::car, Robot::car_trailer] {
         let v = verdicts(robot, |_| {});
-        assert_eq!(v.len(), 4);
+        assert_eq!(v.len(), 5);
         for (id, verdict, detail) in &v {
             assert_eq!(*verdict, Verdict::Holds, "{id}: {detail}");
         }
@@ -118,4 +118,38 @@ fn a_denominator_that_vanishes_in_the_domain_or_a_singular_jacobian_is_not_prove
     let v = verdicts(Robot::unicycle, |r| r.z[2] = r.z[1].clone());
     assert_eq!(v[3].0, "robot.jacobian");
     assert_eq!(v[3].1, Verdict::Fails, "{:?}", v[3]);
+}
+
+#[test]
+fn a_wrong_binding_of_the_pose_is_caught() {
+    // sin(θ0 − θ1) with a sign error: not a cosine–sine pair with cos(θ0 − θ1).
+    let v = verdicts(Robot::car_trailer, |r| {
+        let b = r.code.bindings.iter_mut().find(|(v, _)| *v == 6).unwrap();
+        b.1 = "sin_theta * cos_theta1 + cos_theta * sin_theta1";
+    });
+    assert_eq!(v[4].0, "robot.pose");
+    assert_eq!(v[4].1, Verdict::Fails, "{:?}", v[4]);
+    // cos Δ and sin Δ swapped: still a pair, but the heading is no longer cos θ0.
+    let v = verdicts(Robot::car_trailer, |r| {
+        for b in r.code.bindings.iter_mut() {
+            match b.0 {
+                6 => b.1 = "cos_theta * cos_theta1 + sin_theta * sin_theta1",
+                7 => b.1 = "sin_theta * cos_theta1 - cos_theta * sin_theta1",
+                _ => {}
+            }
+        }
+    });
+    assert_eq!(v[4].1, Verdict::Fails, "{:?}", v[4]);
+    assert!(v[4].2.contains("heading"), "{:?}", v[4]);
+    // The car's steering pair bound the wrong way round.
+    let v = verdicts(Robot::car, |r| {
+        for b in r.code.bindings.iter_mut() {
+            match b.0 {
+                6 => b.1 = "cos_phi",
+                7 => b.1 = "sin_phi",
+                _ => {}
+            }
+        }
+    });
+    assert_eq!(v[4].1, Verdict::Fails, "{:?}", v[4]);
 }

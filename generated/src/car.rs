@@ -28,6 +28,7 @@
 //! - robot.inputs: w = M(q)·u is invertible on the domain, with u(q, w) = M(q)⁻¹·w — holds
 //! - robot.denominators: every denominator of z, of the kinematics, of M and of M⁻¹ is nonzero on the domain — holds
 //! - robot.jacobian: det ∂z/∂q is nonzero on the domain: z is a local diffeomorphism there — holds
+//! - robot.pose: the code's cosines and sines are those of the pose's angles, and its heading is the pose's — holds
 //! - the chained law: every condition of module [`chained`]'s certificate
 /// The order of the chained form the pose is mapped to.
 pub const ORDER: usize = 4;

@@ -12,15 +12,102 @@
 //!   `M` and of its inverse is such a product, so nothing divides by zero on
 //!   the domain (the identities above are identities of functions there);
 //! - `robot.jacobian`: `det ∂z/∂q` is such a product too, so `z` is a local
-//!   diffeomorphism at every configuration of the domain.
+//!   diffeomorphism at every configuration of the domain;
+//! - `robot.pose`: the emitted code's bindings of the model's trigonometric
+//!   variables, read back from their text as polynomials in the pose's own
+//!   cosines and sines, are cosine–sine pairs (modulo the pose's
+//!   `cos² + sin² = 1`), a plain renaming binds `c ← cos_X` and `s ← sin_X`
+//!   of one angle `X`, and the model's heading of `(x, y)` (`ẋ/v`, `ẏ/v`)
+//!   becomes the pose's `cos θ`, `sin θ` — so for the trailer, carried in
+//!   `Δ = θ0 − θ1`, the code's `cos Δ`, `sin Δ` are those of `θ0 − θ1`.
 
 use super::Check;
-use crate::algebra::{Assumption, Poly, PolyMatrix, display, mul};
+use crate::algebra::{Assumption, Poly, PolyMatrix, add, compose, display, mul};
 use crate::robot::{Frac, Robot};
 
 /// The checks of `robot`'s transformation.
 pub fn transformation(robot: &Robot) -> Vec<Check> {
-    vec![chained(robot), inputs(robot), denominators(robot), jacobian(robot)]
+    vec![chained(robot), inputs(robot), denominators(robot), jacobian(robot), pose(robot)]
+}
+
+fn pose(robot: &Robot) -> Check {
+    let check = Check::new(
+        "robot.pose",
+        "issue 14: the pose the code reads",
+        "the code's cosines and sines are those of the pose's angles, and its heading is the pose's".to_string(),
+    );
+    let fields: Vec<&str> = robot.code.pose.iter().map(|(n, _)| *n).collect();
+    let ring = crate::algebra::Ring::new(fields.iter().map(|f| f.to_string()).collect(), vec![]);
+    let index = |name: &str| fields.iter().position(|f| *f == name);
+    let relations: Vec<Poly> = robot
+        .code
+        .unit
+        .iter()
+        .filter_map(|(c, s)| {
+            let (c, s) = (ring.var(index(c)?), ring.var(index(s)?));
+            Some(crate::algebra::sub(&add(&mul(&c, &c), &mul(&s, &s)), &ring.constant(1.into())))
+        })
+        .collect();
+    let reduce = |p: &Poly| relations.iter().fold(p.clone(), |acc, rel| acc.quot_rem(rel, false).1);
+    // The image of every ring variable the pose binds (zero for the others,
+    // which the checked expressions must not read).
+    let mut images = vec![ring.zero(); robot.ring.nvars()];
+    let mut bound = vec![false; robot.ring.nvars()];
+    for angle in &robot.angles {
+        for v in [angle.cos, angle.sin] {
+            let Some((_, text)) = robot.code.bindings.iter().find(|(b, _)| *b == v) else {
+                return check.not_proven(format!("`{}` has no binding to the pose", robot.ring.name(v)));
+            };
+            match crate::formula::parse(text, &fields) {
+                Ok(f) => images[v] = f.evaluate(&crate::spec::convert::Polynomials::new(&ring, None)),
+                Err(e) => return check.not_proven(format!("the binding `{text}` is not a polynomial of the pose: {e}")),
+            }
+            bound[v] = true;
+        }
+        let (c, s) = (&images[angle.cos], &images[angle.sin]);
+        // A renaming must pair c with cos_X and s with sin_X of the same X.
+        let names = [angle.cos, angle.sin].map(|v| robot.code.bindings.iter().find(|(b, _)| *b == v).map(|(_, t)| *t));
+        if let [Some(tc), Some(ts)] = names
+            && index(tc).is_some()
+            && index(ts).is_some()
+            && (tc.strip_prefix("cos_").is_none() || tc.strip_prefix("cos_") != ts.strip_prefix("sin_"))
+        {
+            return check.fails(format!("`{tc}`, `{ts}` are not the cosine and sine of one angle"), format!("{tc}, {ts}"));
+        }
+        let unit = reduce(&crate::algebra::sub(&add(&mul(c, c), &mul(s, s)), &ring.constant(1.into())));
+        if !unit.is_zero() {
+            return check.fails(
+                format!("the code's pair for {} is not a cosine–sine pair", robot.ring.name(angle.theta)),
+                display(&unit, 4),
+            );
+        }
+    }
+    // The heading of (x, y): the coefficients of v in ẋ and ẏ.
+    let Some((cos_h, sin_h)) = robot.code.unit.first().and_then(|(c, s)| Some((index(c)?, index(s)?))) else {
+        return check.not_proven("the pose has no heading".to_string());
+    };
+    for (k, target) in [(0, cos_h), (1, sin_h)] {
+        let g = &robot.fields[0][k];
+        let reads_unbound = [&g.num, &g.den]
+            .iter()
+            .any(|p| p.into_iter().any(|t| t.exponents.iter().enumerate().any(|(v, &e)| e > 0 && !bound[v])));
+        if reads_unbound || !g.den.is_one() {
+            return check.not_proven(format!("the heading {} is not a polynomial of the bound trigonometric values", k));
+        }
+        let residual = reduce(&crate::algebra::sub(&compose(&g.num, &images), &ring.var(target)));
+        if !residual.is_zero() {
+            return check.fails(
+                format!("the model's heading is not the pose's {}", fields[target]),
+                display(&residual, 4),
+            );
+        }
+    }
+    check.holds(format!(
+        "{} angle(s): cosine–sine pairs of the pose; the heading of (x, y) is ({}, {})",
+        robot.angles.len(),
+        fields[cos_h],
+        fields[sin_h]
+    ))
 }
 
 /// The ring variables nonzero on the domain: the listed cosines and the
