@@ -70,7 +70,8 @@ pub use simulate::{
     Trajectory, limits,
 };
 pub use sweep::classify::Evidence;
-pub use sweep::classify::{classify, classify_direct};
+pub use sweep::classify::{classify, classify_direct, classify_reduced};
+pub use sweep::slow::EPS_HANDOVER;
 pub use sweep::grid::sweep as sweep_grid;
 pub use sweep::line::sweep as sweep_line;
 pub use sweep::line::{Boundary, Edge};

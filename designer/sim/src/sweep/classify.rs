@@ -203,13 +203,19 @@ fn at_set(x: &[f64], beta: f64, c: &Criteria) -> bool {
     x[1].abs() <= c.set_tol && w(x).abs() <= c.set_tol && hs >= c.away_tol && x[2].abs() >= c.away_tol
 }
 
-/// The n = 4 proof that `Hs(∞) > target_tol` (so `√(2V) > target_tol` for
-/// ever, and `Hs(∞) > 0` puts the limit in the undesired set), if one closes.
+/// A proof that `Hs(∞) ≥ h > 0` (so the limit is in the undesired set) with
+/// `√(2V(∞)) ≥ √(h² + x3(∞)²) > target_tol` (so the target tolerance is never
+/// met: [`certify::never_within`]), if one closes: for n = 4 the E bootstrap
+/// or the c floor, for n ≥ 5 the curve floor.
 fn undesired_proof(x: &[f64], gamma: f64, beta: f64, c: &Criteria) -> Option<&'static str> {
-    if certify::not_reaching_target(x, gamma, beta).is_some_and(|(h, _)| h > c.target_tol) {
+    let never = |h: f64| certify::never_within(x, gamma, beta, h, c.target_tol);
+    if certify::not_reaching_target(x, gamma, beta).is_some_and(|(h, x3)| h.hypot(x3) > c.target_tol) {
         return Some("E bootstrap");
     }
-    certify::floor(x, gamma, beta).is_some_and(|h| h > c.target_tol).then_some("c floor")
+    if x.len() == 4 {
+        return certify::floor(x, gamma, beta).is_some_and(never).then_some("c floor");
+    }
+    certify::curve_floor(x, gamma, beta).is_some_and(never).then_some("curve floor")
 }
 
 /// The class of the state `x` found by the direct integration at or before
@@ -311,6 +317,48 @@ pub fn classify_direct(setup: &Setup, horizon: &Horizon) -> Result<Verdict, Erro
         Some((class, e)) => Verdict::at(class, t, &x, b, e),
         None => undecided(t, &x, None),
     })
+}
+
+/// The reduced model alone (the other side of the validation): the direct
+/// integration, decided only by meeting the target tolerance or sitting at
+/// the set (no proof), until it is in the slow regime past the budget
+/// ([`slow::handover_at`] with the threshold `eps`); from there
+/// [`slow::reduce`] decides.
+pub fn classify_reduced(setup: &Setup, horizon: &Horizon, eps: f64) -> Result<Verdict, Error> {
+    setup.validate()?;
+    let law = setup.law()?;
+    let budget = horizon.budget.min(setup.t_end);
+    horizon.check_count(budget, 1.0)?;
+    let (g, b, c) = (setup.gamma, setup.beta, &horizon.criteria);
+    let direct = |x: &[f64]| at_target(x, b, c) || at_set(x, b, c);
+    let undecided =
+        |t: f64, x: &[f64], why| Verdict { stopped: why, ..Verdict::at(Class::Undecided, t, x, b, Evidence::None) };
+    let (t, x) = match leg(&law, setup, &setup.x0, (0.0, budget, horizon.check_every), &direct) {
+        Ok(end) => end,
+        Err(why) => return Ok(undecided(budget, &setup.x0, Some(why))),
+    };
+    let stop = |x: &[f64]| direct(x) || slow::handover_at(x, g, b, eps);
+    let (t, x) = match windows(&law, setup, (t, x), &stop) {
+        Ok(end) => end,
+        Err((t, x, why)) => return Ok(undecided(t, &x, Some(why))),
+    };
+    if at_target(&x, b, c) {
+        let class = if t <= budget { Class::Target } else { Class::Asymptotic };
+        return Ok(Verdict::at(class, t, &x, b, Evidence::Direct));
+    }
+    if at_set(&x, b, c) {
+        return Ok(Verdict::at(Class::Undesired, t, &x, b, Evidence::Direct));
+    }
+    if !slow::handover_at(&x, g, b, eps) {
+        return Ok(undecided(t, &x, None));
+    }
+    let r = slow::reduce(&x, t, g, b, c);
+    let class = match r.fate {
+        slow::Fate::Target => Class::Asymptotic,
+        slow::Fate::Undesired => Class::Undesired,
+        slow::Fate::Undecided => Class::Undecided,
+    };
+    Ok(Verdict { stopped: r.why, ..Verdict::at(class, r.t, &r.x, b, Evidence::Reduced { at: t }) })
 }
 
 /// Where (time, state) and why a direct integration stopped early.

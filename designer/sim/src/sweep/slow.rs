@@ -61,8 +61,13 @@ pub fn epsilon(x: &[f64], gamma: f64, hs: f64) -> f64 {
 /// Whether the state `x` is in the slow regime: `Hs > 0`, `x3 ≠ 0`,
 /// `ε ≤ EPS_HANDOVER` and `x2` within `QS_TOL` of its quasi-steady value.
 pub fn handover(x: &[f64], gamma: f64, beta: f64) -> bool {
+    handover_at(x, gamma, beta, EPS_HANDOVER)
+}
+
+/// [`handover`] with the threshold `eps` in place of [`EPS_HANDOVER`].
+pub fn handover_at(x: &[f64], gamma: f64, beta: f64, eps: f64) -> bool {
     let hs = partial_energy(x) - beta;
-    if x.len() < 4 || hs <= 0.0 || x[2] == 0.0 || epsilon(x, gamma, hs) > EPS_HANDOVER {
+    if x.len() < 4 || hs <= 0.0 || x[2] == 0.0 || epsilon(x, gamma, hs) > eps {
         return false;
     }
     let q = quasi_steady(x, gamma, hs);
