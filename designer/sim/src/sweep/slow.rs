@@ -24,9 +24,15 @@
 //! infinite time, algebraically). For n = 4 `(x1, x4)` moves along `(1, x3)`
 //! with `x3` nearly frozen, so `c = x4 − x3x1` is nearly conserved and the
 //! limit of `Hs` is `c²/(2(1 + x3²)) − β`: its sign decides (the exact
-//! version of this is the proof in [`super::certify`]). [`reduce`] integrates
+//! version of this is the proof in [`super::certify`]). For any n, `y` moves
+//! along a polynomial curve fixed by `x3` and the coefficients
+//! [`super::certify::curve`], nearly conserved, and `Hs` descends
+//! `P(x1) − β` along it (`P′ = w`) to the nearest minimum; the exact version
+//! is [`super::certify::curve_floor`]. [`reduce`] integrates
 //! the reduced model (RK4 with step doubling in `s`, `ln t` carried along)
-//! until `√(Hs² + x3²) ≤ target_tol` (target, at the estimated time), `|w| ≤
+//! until `√(Hs² + x3²) ≤ target_tol` (target, at the estimated time: a step
+//! that lands below `0.999·target_tol` is shortened, so the time is that of
+//! the crossing, not of a step past it), `|w| ≤
 //! set_tol` with `Hs` still above `target_tol` (undesired set: `Hs` has
 //! stopped decreasing above the tolerance), or the separation is lost
 //! (`ε >` [`EPS_LEAVE`]: undecided).
@@ -34,8 +40,14 @@
 use super::classify::{Criteria, w};
 use crate::simulate::summary::partial_energy;
 
-/// Hand over when the separation `ε` is at most this.
-pub const EPS_HANDOVER: f64 = 1e-4;
+/// Hand over when the separation `ε` is at most this. Chosen by validation
+/// (`tests/basins.rs`, README): on n = 4 and n = 5 runs the reduced model's
+/// class and target time were the same for thresholds 1e-5, 1e-4, 1e-3 and
+/// 3e-3 (times within 0.2 % of the direct integration's), but runs stuck at
+/// the undesired set with `ε` between 1e-5 and 1e-3 (n = 5,
+/// x(0) = (0.5, 1, 0.1, 1, 0.2), γ = β = 0.5: ε = 1.3e-4) are never handed
+/// over below it.
+pub const EPS_HANDOVER: f64 = 1e-3;
 /// The reduced model is abandoned (undecided) when `ε` grows past this.
 pub const EPS_LEAVE: f64 = 1e-2;
 /// Hand over when `|x2 − q| ≤ QS_TOL·|q|` (`q` the quasi-steady value).
@@ -162,6 +174,11 @@ impl Model {
     }
 }
 
+/// Whether `√(Hs² + x3²)` is below `0.999·tol`: past the target by more than the reported precision.
+fn overshoots(x: &[f64], beta: f64, tol: f64) -> bool {
+    (partial_energy(x) - beta).hypot(x[2]) < 0.999 * tol
+}
+
 /// Integrates the reduced model from the handover state `x` at time `t0`
 /// until it decides (module documentation).
 pub fn reduce(x: &[f64], t0: f64, gamma: f64, beta: f64, c: &Criteria) -> Reduced {
@@ -195,6 +212,9 @@ pub fn reduce(x: &[f64], t0: f64, gamma: f64, beta: f64, c: &Criteria) -> Reduce
             return done(Fate::Undecided, &z, s, Some(why));
         }
         match model.step(&z, h) {
+            // A step that lands well past the target tolerance (or past Hs = 0) is shortened, so the
+            // reported time is that of the crossing (within 0.1 % of the tolerance).
+            Some((next, _)) if model.full(&next).is_none_or(|x| overshoots(&x, beta, c.target_tol)) => h *= 0.5,
             Some((next, err)) if err <= 1.0 => {
                 z = next;
                 s += h;
