@@ -106,6 +106,87 @@ pub fn e2_rate() -> Result<Decay, Error> {
     })
 }
 
+/// `γ` of the rate table (n = 3, β = 0, E2's `x(0)`).
+pub const RATE_GAMMAS: [f64; 4] = [0.5, 1.0, 2.0, 4.0];
+/// The fit window of the rate table (output every 100).
+pub const RATE_WINDOW: (f64, f64) = (1e4, 1e6);
+
+/// The algebraic rates of `Hs`, `|x3|` and `|x|` for one `γ` (n = 3, β = 0):
+/// the exponents `p` of `≈ C·t^p`, derived and fitted, and the prefactor of `Hs`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rate {
+    /// `γ`.
+    pub gamma: f64,
+    /// Derived exponents of `(Hs, |x3|, |x|)` ([`derived_rate`]).
+    pub derived: [f64; 3],
+    /// Fitted exponents of `(Hs, |x3|, |x|)` over [`RATE_WINDOW`] (least squares in `ln t`).
+    pub fitted: [f64; 3],
+    /// Derived prefactor of `Hs`.
+    pub derived_prefactor: f64,
+    /// Fitted prefactor of `Hs`.
+    pub fitted_prefactor: f64,
+}
+
+/// The rates derived for n = 3, β = 0 from `x(0)`. Exactly `Hs = K|x3|^γ`
+/// (`K = Hs(0)/|x3(0)|^γ`); `(x1, x2)` turns at the rate `x3` and is damped at
+/// the rate `γHs`:
+///
+/// - `γ < 1`: `Hs ≫ |x3|` as both vanish, so damping wins: `x2` is slaved
+///   to `x3·x1/(γHs)`, `Hs ≈ x1²/2`, `Hs' = −(2/γ)x3² = −(2/γ)K^(−2/γ)Hs^(2/γ)`,
+///   so `Hs ≈ ((p − 1)·a·t)^(−γ/(2−γ))` with `p = 2/γ`, `a = p·K^(−p)`:
+///   `Hs ∝ t^(−γ/(2−γ))`, `|x3| ∝ t^(−1/(2−γ))`, `|x| ≈ √(2Hs) ∝ t^(−γ/(2(2−γ)))`.
+/// - `γ > 1`: rotation wins, `x2²` averages to `Hs`: `Hs' = −γHs²`,
+///   `Hs ≈ 1/(γt)`, `|x3| ∝ t^(−1/γ)`, `|x| ∝ t^(max(−1/2, −1/γ))` (`x3` dominates for `γ > 2`).
+/// - `γ = 1`: linear in `dτ = Hs·dt` ([`e2_rate`]): `Hs ≈ 1/(2|λ|t)`, `|x3|, Hs ∝ t^(−1)`, `|x| ∝ t^(−1/2)`.
+///
+/// Returns the exponents of `(Hs, |x3|, |x|)` and the prefactor of `Hs`.
+pub fn derived_rate(gamma: f64, x0: &[f64; 3]) -> ([f64; 3], f64) {
+    let hs0 = 0.5 * (x0[0] * x0[0] + x0[1] * x0[1]);
+    let k = hs0 / x0[2].abs().powf(gamma);
+    if gamma < 1.0 {
+        let (p, q) = (2.0 / gamma, gamma / (2.0 - gamma));
+        ([-q, -1.0 / (2.0 - gamma), -0.5 * q], ((p - 1.0) * p * k.powf(-p)).powf(-q))
+    } else if gamma > 1.0 {
+        ([-1.0, -1.0 / gamma, (-0.5f64).max(-1.0 / gamma)], 1.0 / gamma)
+    } else {
+        let lambda = 0.5 * (1.0 - (1.0 - 4.0 / (k * k)).sqrt());
+        ([-1.0, -1.0, -0.5], 1.0 / (2.0 * lambda))
+    }
+}
+
+/// Least squares of `y` on `x`: `(slope, intercept)`.
+fn line_fit(pts: &[(f64, f64)]) -> (f64, f64) {
+    let n = pts.len() as f64;
+    let (mx, my) = (pts.iter().map(|p| p.0).sum::<f64>() / n, pts.iter().map(|p| p.1).sum::<f64>() / n);
+    let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    let sxx: f64 = pts.iter().map(|p| (p.0 - mx).powi(2)).sum();
+    (sxy / sxx, my - sxy / sxx * mx)
+}
+
+/// The rate table: for each `γ` in [`RATE_GAMMAS`], E2's `x(0)` with β = 0
+/// integrated to `RATE_WINDOW.1`, `ln Hs`, `ln|x3|` and `ln|x|` fitted on
+/// `ln t` over [`RATE_WINDOW`], beside [`derived_rate`].
+pub fn rates() -> Result<Vec<Rate>, Error> {
+    let (t0, t1) = RATE_WINDOW;
+    RATE_GAMMAS
+        .iter()
+        .map(|&gamma| {
+            let mut s = Setup::epd(gamma, 0.0, &X0, t1);
+            s.dt_out = 100.0;
+            let rows = s.run()?.trajectory.samples;
+            let window: Vec<_> = rows.iter().filter(|r| r.t >= t0).collect();
+            let fit = |f: &dyn Fn(&[f64]) -> f64| {
+                line_fit(&window.iter().map(|r| (r.t.ln(), f(&r.x).ln())).collect::<Vec<_>>())
+            };
+            let (p_hs, c_hs) = fit(&|x| 0.5 * (x[0] * x[0] + x[1] * x[1]));
+            let (p_x3, _) = fit(&|x| x[2].abs());
+            let (p_x, _) = fit(&crate::simulate::integrate::norm);
+            let (derived, derived_prefactor) = derived_rate(gamma, &X0);
+            Ok(Rate { gamma, derived, fitted: [p_hs, p_x3, p_x], derived_prefactor, fitted_prefactor: c_hs.exp() })
+        })
+        .collect()
+}
+
 /// First output time after which `|x|` stays within `band·|x(0)|`.
 pub fn time_to_band(o: &Outcome, band: f64) -> Option<f64> {
     let s = &o.trajectory.samples;
@@ -574,6 +655,34 @@ pub fn run_all(dir: &Path, progress: bool) -> Result<Vec<PathBuf>, Error> {
          after which \\|x\\| stays inside it up to T.\n",
         epd.summary.band
     );
+    let _ = writeln!(report, "## E2's rate for other γ (β = 0, x(0) = (3, 2, 2))\n");
+    let _ = writeln!(
+        report,
+        "Derived (`experiments::derived_rate`: Hs = K\\|x3\\|^γ exactly; damping wins for γ < 1, rotation for γ > 1) \
+         against a least-squares fit of ln on ln t over t ∈ [{:e}, {:e}]: exponents p of ≈ C·t^p, and the prefactor \
+         C of Hs.\n",
+        RATE_WINDOW.0, RATE_WINDOW.1
+    );
+    let _ = writeln!(
+        report,
+        "| γ | Hs: p derived | fitted | \\|x3\\|: p derived | fitted | \\|x\\|: p derived | fitted | Hs: C derived | fitted |\n|---|---|---|---|---|---|---|---|---|"
+    );
+    for r in rates()? {
+        let _ = writeln!(
+            report,
+            "| {} | {:.4} | {:.4} | {:.4} | {:.4} | {:.4} | {:.4} | {:.4} | {:.4} |",
+            r.gamma,
+            r.derived[0],
+            r.fitted[0],
+            r.derived[1],
+            r.fitted[1],
+            r.derived[2],
+            r.fitted[2],
+            r.derived_prefactor,
+            r.fitted_prefactor
+        );
+    }
+    let _ = writeln!(report);
     let _ = writeln!(report, "## E3 per seed\n");
     let _ = writeln!(
         report,

@@ -156,3 +156,20 @@ fn e2_decays_as_the_derived_power_law() {
     assert!((d.exponent + 0.5).abs() < 0.01, "fitted exponent {}", d.exponent);
     assert!((d.prefactor / d.derived_prefactor - 1.0).abs() < 0.02, "{} against {}", d.prefactor, d.derived_prefactor);
 }
+
+/// For γ ≠ 1 too, the decay of Hs, |x3| and |x| is algebraic with the derived
+/// exponents (γ < 1: damping wins, Hs ∝ t^(−γ/(2−γ)); γ > 1: rotation wins,
+/// Hs ∝ 1/(γt)) and the derived prefactor of Hs. Measured over [1e4, 1e6]:
+/// exponents within 4e-4, prefactors within 0.2 %.
+#[test]
+fn the_rate_for_other_gamma_is_the_derived_one() {
+    let rates = experiments::rates().unwrap();
+    assert!(rates.iter().any(|r| r.gamma < 1.0) && rates.iter().any(|r| r.gamma > 2.0));
+    for r in rates {
+        for (d, f) in r.derived.iter().zip(r.fitted) {
+            assert!((d - f).abs() < 0.005, "γ = {}: derived {:?}, fitted {:?}", r.gamma, r.derived, r.fitted);
+        }
+        let ratio = r.fitted_prefactor / r.derived_prefactor;
+        assert!((ratio - 1.0).abs() < 0.02, "γ = {}: prefactor {ratio}", r.gamma);
+    }
+}
