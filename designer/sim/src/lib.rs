@@ -71,10 +71,10 @@ pub use simulate::{
 };
 pub use sweep::classify::Evidence;
 pub use sweep::classify::{classify, classify_direct, classify_reduced};
-pub use sweep::slow::EPS_HANDOVER;
 pub use sweep::grid::sweep as sweep_grid;
 pub use sweep::line::sweep as sweep_line;
 pub use sweep::line::{Boundary, Edge};
+pub use sweep::slow::EPS_HANDOVER;
 pub use sweep::{Axis, Class, Criteria, Grid, Horizon, Line, Point, Range, Verdict};
 
 /// The admissible orders `n` of the chained form, for the design (`designer

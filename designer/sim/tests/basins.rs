@@ -23,25 +23,29 @@ fn shifted(x: &[f64]) -> f64 {
 /// `[t, 2t]`, up to `t/256` (0.4 %) late; measured 0.0–0.2 % (README).
 const TIME_TOL: f64 = 0.01;
 
-/// Runs decided by the reduced model (or proven, with the time estimated by
-/// it) are also decided by a direct integration to 1e12, with the same class,
-/// and for the target at a time the estimate matches within [`TIME_TOL`].
+/// n = 4: the reduced model alone (no proof) and the full classification
+/// (proofs, with times estimated by the reduced model) against a direct
+/// integration to 1e12 (target tolerance met, or a proof on its state): the
+/// same class on every run, the target at a time within [`TIME_TOL`].
 #[test]
 fn the_reduced_model_agrees_with_direct_integration() {
     let h = Horizon::default();
     let mut reduced = 0;
     for x4 in [0.93, 0.95, 0.97, 1.0068, 1.008] {
+        let r = classify_reduced(&e4(x4, 1e9), &h, EPS_HANDOVER).unwrap();
         let v = classify(&e4(x4, 1e9), &h).unwrap();
         let d = classify_direct(&e4(x4, 1e12), &h).unwrap();
         assert_ne!(d.class, Class::Undecided, "x4(0) = {x4}: the direct run decides: {}", d.line());
-        assert_eq!(v.class, d.class, "x4(0) = {x4}: {} against direct {}", v.line(), d.line());
-        let estimated = matches!(v.evidence, Evidence::Reduced { .. } | Evidence::Proof { estimate: Some(_), .. });
-        reduced += usize::from(estimated);
-        if v.class == Class::Asymptotic && estimated {
-            assert!((v.t / d.t - 1.0).abs() < TIME_TOL, "x4(0) = {x4}: estimated t = {}, direct t = {}", v.t, d.t);
+        for (what, u) in [("reduced", &r), ("classified", &v)] {
+            assert_eq!(u.class, d.class, "x4(0) = {x4}: {what} {} against direct {}", u.line(), d.line());
+            let estimated = matches!(u.evidence, Evidence::Reduced { .. } | Evidence::Proof { estimate: Some(_), .. });
+            if u.class == Class::Asymptotic && estimated {
+                assert!((u.t / d.t - 1.0).abs() < TIME_TOL, "x4(0) = {x4}: {what} t = {}, direct t = {}", u.t, d.t);
+            }
         }
+        reduced += usize::from(matches!(r.evidence, Evidence::Reduced { .. }));
     }
-    assert!(reduced >= 3, "the reduced model was used for most of these runs ({reduced})");
+    assert!(reduced >= 4, "the reduced model decided most of these runs ({reduced})");
 }
 
 /// Runs past the asymptotic boundary keep `Hs` well above the target
@@ -74,7 +78,9 @@ fn a_run_stuck_away_from_the_target_is_never_called_target() {
 fn at_order_5_the_reduced_model_agrees_with_direct_integration() {
     let h = Horizon::default();
     let mut seen = Vec::new();
-    for (x4, x5) in [(0.95, 0.2), (0.97, 0.2), (0.95, 0.1), (0.95, 0.6), (0.985, 0.2), (0.99, 0.2), (1.0, 0.2), (0.95, 0.0)] {
+    for (x4, x5) in
+        [(0.95, 0.2), (0.97, 0.2), (0.95, 0.1), (0.95, 0.6), (0.985, 0.2), (0.99, 0.2), (1.0, 0.2), (0.95, 0.0)]
+    {
         let at = format!("x(0) = (0.5, 1, 0.1, {x4}, {x5})");
         let r = classify_reduced(&order5(x4, x5, 1e9), &h, EPS_HANDOVER).unwrap();
         let d = classify_direct(&order5(x4, x5, 1e12), &h).unwrap();

@@ -6,15 +6,18 @@
 //! - **asymptotic**: the target is reached, but after `T`: measured by the
 //!   direct integration continued past `T` (up to the horizon `t_end`),
 //!   **proven** for n = 4 ([`certify::target`]), or decided by the reduced
-//!   slow model ([`slow::reduce`]) with the time it takes estimated.
+//!   slow model ([`slow::reduce`]) with the time it takes estimated. After a
+//!   decision of the reduced model the direct integration goes on until a
+//!   proof closes (then the proof is the evidence) or the horizon.
 //! - **undesired set** `{x2 = 0, w = 0, x3 ≠ 0, Hs ≠ 0}` with
 //!   `w = x1 + x3x4 + … + x(n−1)xn` (READING.md): the state sits at it
 //!   (`|x2|, |w| ≤ set_tol`, `Hs, |x3| ≥ away_tol`; for `Hs > 0` the set
 //!   attracts: near it `ẋ2 = x3·w − γHs·x2`, `ẇ = −x2x3(1 + O(x2))`, trace
-//!   `−γHs`, determinant `x3²(1 + x3²) > 0`), or (n = 4) `Hs(∞) > target_tol`
-//!   is **proven** ([`certify::floor`], [`certify::not_reaching_target`]: then
-//!   the target tolerance is never met, and `Hs(∞) > 0` puts the limit in the
-//!   set), or the reduced model ends there.
+//!   `−γHs`, determinant `x3²(1 + x3²) > 0`), or a floor `Hs(∞) ≥ h > 0` is
+//!   **proven** with `√(h² + x3(∞)²) > target_tol` (n = 4: [`certify::floor`],
+//!   [`certify::not_reaching_target`]; n ≥ 5: [`certify::curve_floor`]; then
+//!   the target tolerance is never met, [`certify::never_within`], and
+//!   `Hs(∞) > 0` puts the limit in the set), or the reduced model ends there.
 //! - **undecided**: none of these by the horizon — never guessed.
 //!
 //! The direct integration runs to `T` checking every `check_every`, then on
@@ -285,8 +288,40 @@ pub fn classify(setup: &Setup, horizon: &Horizon) -> Result<Verdict, Error> {
         Evidence::Proof { estimate: None, .. } if verdict.class == Class::Asymptotic => {
             Ok(estimate(&law, setup, (t, x), c).unwrap_or(verdict))
         }
+        Evidence::Reduced { .. } if verdict.class != Class::Undecided => Ok(prove(&law, setup, (t, x), c, verdict)),
         _ => Ok(verdict),
     }
+}
+
+/// After the reduced model decided at `(t, x)`: the direct integration goes
+/// on (to `setup.t_end`) until a proof closes (for n = 4 the target proof,
+/// for n ≥ 4 the floors), or the run meets the target tolerance or sits at
+/// the set. A proof or the direct test then gives the verdict — a proof of
+/// the other class beats the numerical decision; the reduced model's time
+/// stays the estimate of a proven target. Otherwise the reduced verdict stands.
+fn prove(law: &Law, setup: &Setup, (t, x): (f64, Vec<f64>), c: &Criteria, reduced: Verdict) -> Verdict {
+    let (g, b) = (setup.gamma, setup.beta);
+    let target = |x: &[f64]| certify::target(x, g, b, c.target_tol);
+    let stop = |x: &[f64]| at_target(x, b, c) || at_set(x, b, c) || target(x) || undesired_proof(x, g, b, c).is_some();
+    let Ok((t1, x1)) = windows(law, setup, (t, x), &stop) else {
+        return reduced;
+    };
+    if let Some((class, evidence)) = decide(&x1, g, b, c, true) {
+        let evidence = match evidence {
+            Evidence::Proof { by, .. } => Evidence::Proof { by, at: t1, estimate: None },
+            e => e,
+        };
+        return Verdict::at(class, t1, &x1, b, evidence);
+    }
+    if target(&x1) {
+        let estimate = (reduced.class == Class::Asymptotic).then_some(reduced.t);
+        let evidence = Evidence::Proof { by: "c target", at: t1, estimate };
+        return match estimate {
+            Some(_) => Verdict { evidence, stopped: None, ..reduced },
+            None => Verdict::at(Class::Asymptotic, t1, &x1, b, evidence),
+        };
+    }
+    reduced
 }
 
 /// The direct integration alone (the check for validating the reduced model):
