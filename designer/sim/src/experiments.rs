@@ -290,9 +290,10 @@ fn e4_method(horizon: &Horizon, line: &Line, points: &[(f64, Verdict)]) -> Strin
          the direct integration continued in windows [t, 2t] up to t = {E4_T_END:e}, or **proven** (n = 4: with \
          c = x4 − x3x1, H_ℓ = ((x1 + x3x4)² + c²)/(2(1 + x3²)) + x2²/2 and ċ = x1x3x2² exactly, so \
          \\|c\\| < √(2β) with x3 small enough forces Hs → 0), with the time estimated by the reduced slow model \
-         (`sweep/slow.rs`, a numerical decision); *undesired* when the state sits at the set, or Hs(∞) > {} is \
-         **proven** (the same split: \\|c\\| > √(2β) keeps Hs above about c²/(2(1 + x3²)) − β), or the reduced model \
-         ends there; otherwise *undecided*. The line sweep over x4(0) ∈ [0.5, 2] (9 scan points, bisection of each \
+         (`sweep/slow.rs`, a numerical decision); *undesired* when the state sits at the set, or a floor \
+         Hs(∞) ≥ h > 0 is **proven** (the same split: \\|c\\| > √(2β) keeps Hs above about c²/(2(1 + x3²)) − β; or \
+         the bootstrap on (1 + x3²)x2² + w²) with √(h² + x3(∞)²) > {} (the floor bounds ∫x2², so x3 stays), or the \
+         reduced model ends there; otherwise *undecided*. The line sweep over x4(0) ∈ [0.5, 2] (9 scan points, bisection of each \
          boundary to {E4_RESOLUTION}) ran {} points; undecided: {}.\n\n\
          Where this differs from the paper's \"between 0.9 and 1\", and why: there are two boundaries, not one. \
          Runs that reach the target by T = {E4_SWEEP_T} end at the practical boundary x4(0) ∈ {} (inside the paper's \
