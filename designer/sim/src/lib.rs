@@ -27,12 +27,15 @@
 //! Hs ≠ 0}` of Proposition 4. [`classify`] sorts a run into one [`Class`] —
 //! *target* (reached by a time budget, measured), *asymptotic* (reached only
 //! later: measured, proven for n = 4, or decided by the reduced slow model),
-//! *undesired*, or *undecided* — and says what the class rests on
+//! *undesired* (at the set, proven for n ≥ 4, or decided by the reduced
+//! model), or *undecided* — and says what the class rests on
 //! ([`Evidence`]); it never guesses. [`sweep_line`] scans one parameter
 //! ([`Axis`]) in parallel and bisects two boundaries ([`Edge`]): the practical
 //! one for the budget and the asymptotic one; [`sweep_grid`] classifies a
 //! two-parameter grid and draws it as a basin map. [`classify_direct`] is the
-//! direct integration alone, the check on the reduced model.
+//! direct integration alone (with the proofs on its state), the check on the
+//! reduced model; [`classify_reduced`] is the reduced model alone (no proof),
+//! for the same check.
 //!
 //! # The rest
 //!

@@ -357,8 +357,8 @@ pub fn classify_direct(setup: &Setup, horizon: &Horizon) -> Result<Verdict, Erro
 /// The reduced model alone (the other side of the validation): the direct
 /// integration, decided only by meeting the target tolerance or sitting at
 /// the set (no proof), until it is in the slow regime past the budget
-/// ([`slow::handover_at`] with the threshold `eps`); from there
-/// [`slow::reduce`] decides.
+/// (`slow::handover_at` with the threshold `eps`); from there
+/// `slow::reduce` decides.
 pub fn classify_reduced(setup: &Setup, horizon: &Horizon, eps: f64) -> Result<Verdict, Error> {
     setup.validate()?;
     let law = setup.law()?;

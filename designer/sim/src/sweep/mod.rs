@@ -1,7 +1,8 @@
 //! Where does the local result of Proposition 4 stop working? Runs are
 //! classified ([`classify`]) as reaching the target by a time budget, reaching
 //! it only later ([`certify`] proves it for n = 4, the reduced model of
-//! [`slow`] decides it), ending in the undesired invariant set, or undecided;
+//! [`slow`] decides it), ending in the undesired invariant set ([`certify`]
+//! proves it for n ≥ 4, or [`slow`] decides it), or undecided;
 //! a [`line`] bisects both boundaries (practical: by the budget; asymptotic:
 //! at all) along one parameter, a [`grid`] classifies every cell of a
 //! two-parameter grid in parallel. Numeric only (no Symbolica), so the cells
