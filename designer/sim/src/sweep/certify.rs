@@ -169,7 +169,7 @@ pub const FLOOR_CELLS: usize = 1024;
 /// (`|x1| ≤ X1 = √(2H_ℓ(T))`, `H_ℓ` decreasing) and `x3 ∈ x3(T)·[e^(−I*), 1]`;
 /// `P(x1(t)) ≤ H_ℓ(T)` keeps `x1` in the run of cells, around `x1(T)`, whose
 /// lower bound of `P` over those boxes is at most `H_ℓ(T)`; if `P − β > h*`
-/// on all of them, `Hs` never reaches `h*`. A relative margin of 1e-9 covers
+/// on all of them, `Hs` never reaches `h*`. A margin of 1e-9·h + 1e-12·H_ℓ covers
 /// the rounding of the interval arithmetic.
 pub fn curve_floor(x: &[f64], gamma: f64, beta: f64) -> Option<f64> {
     let n = x.len();
@@ -218,7 +218,7 @@ pub fn curve_floor(x: &[f64], gamma: f64, beta: f64) -> Option<f64> {
     [0.999, 0.99, 0.9, 0.5, 0.1, 0.01]
         .iter()
         .map(|f| f * frozen)
-        .find(|&h| floor_at((hs / h).ln() / gamma) > h * (1.0 + 1e-9))
+        .find(|&h| floor_at((hs / h).ln() / gamma) > h * (1.0 + 1e-9) + 1e-12 * hl)
 }
 
 /// Whether `√(2V)` stays above `tol` for ever, given a certified `Hs(∞) ≥ h > 0`
