@@ -60,7 +60,9 @@ fn pose(robot: &Robot) -> Check {
             };
             match crate::formula::parse(text, &fields) {
                 Ok(f) => images[v] = f.evaluate(&crate::spec::convert::Polynomials::new(&ring, None)),
-                Err(e) => return check.not_proven(format!("the binding `{text}` is not a polynomial of the pose: {e}")),
+                Err(e) => {
+                    return check.not_proven(format!("the binding `{text}` is not a polynomial of the pose: {e}"));
+                }
             }
             bound[v] = true;
         }
@@ -72,7 +74,8 @@ fn pose(robot: &Robot) -> Check {
             && index(ts).is_some()
             && (tc.strip_prefix("cos_").is_none() || tc.strip_prefix("cos_") != ts.strip_prefix("sin_"))
         {
-            return check.fails(format!("`{tc}`, `{ts}` are not the cosine and sine of one angle"), format!("{tc}, {ts}"));
+            return check
+                .fails(format!("`{tc}`, `{ts}` are not the cosine and sine of one angle"), format!("{tc}, {ts}"));
         }
         let unit = reduce(&crate::algebra::sub(&add(&mul(c, c), &mul(s, s)), &ring.constant(1.into())));
         if !unit.is_zero() {
@@ -92,14 +95,13 @@ fn pose(robot: &Robot) -> Check {
             .iter()
             .any(|p| p.into_iter().any(|t| t.exponents.iter().enumerate().any(|(v, &e)| e > 0 && !bound[v])));
         if reads_unbound || !g.den.is_one() {
-            return check.not_proven(format!("the heading {} is not a polynomial of the bound trigonometric values", k));
+            return check
+                .not_proven(format!("the heading {} is not a polynomial of the bound trigonometric values", k));
         }
         let residual = reduce(&crate::algebra::sub(&compose(&g.num, &images), &ring.var(target)));
         if !residual.is_zero() {
-            return check.fails(
-                format!("the model's heading is not the pose's {}", fields[target]),
-                display(&residual, 4),
-            );
+            return check
+                .fails(format!("the model's heading is not the pose's {}", fields[target]), display(&residual, 4));
         }
     }
     check.holds(format!(
