@@ -63,8 +63,9 @@
 //!   build-script stdout lines that do not start with `cargo:`.
 //! - The designer is a build-dependency, so it and Symbolica are compiled for
 //!   the host, once per target directory: minutes, not seconds. In your root
-//!   `Cargo.toml`, `[profile.dev.package.symbolica] opt-level = 3` (as this
-//!   workspace has) keeps the design fast, and `[profile.dev.build-override]
+//!   `Cargo.toml`, `[profile.dev.package.symbolica] opt-level = 3` and
+//!   `debug = false` (as this workspace has) keep the design fast and the
+//!   build small, and `[profile.dev.build-override]
 //!   debug = true` (as this workspace has) compiles build-dependencies with
 //!   the same profile as this workspace, so a target directory shared with it
 //!   reuses its compiled Symbolica.
