@@ -234,7 +234,7 @@ fn parallel_build_scripts_do_not_crash_the_build() {
     std::fs::create_dir_all(&root).unwrap();
     std::fs::write(
         root.join("Cargo.toml"),
-        "[workspace]\nresolver = \"3\"\nmembers = [\"a\", \"b\"]\n\n[profile.dev.package.symbolica]\nopt-level = 3\n\n\
+        "[workspace]\nresolver = \"3\"\nmembers = [\"a\", \"b\"]\n\n[profile.dev.package.symbolica]\nopt-level = 3\ndebug = false\n\n\
          [profile.dev.build-override]\ndebug = true\n\n[profile.dev.package.num-bigint]\nopt-level = 3\n",
     )
     .unwrap();
