@@ -9,11 +9,13 @@
 //! *reaches the band* at the first sample with `d ≤ band`. Peak `|u|` is the
 //! largest Euclidean norm of `u` over the samples of the run.
 
-use ode_solvers::dop_shared::{OutputType, System};
-use ode_solvers::{DVector, Dopri5};
+use ode_solvers::DVector;
+use ode_solvers::dop_shared::System;
 use rand::{Rng, SeedableRng};
 
+use crate::simulate::integrate::{Tolerances, dopri5};
 use crate::simulate::plot::{self, Curve, Panel};
+use crate::simulate::summary::median;
 use crate::{Error, Figure};
 
 /// `x ↦ value`, `None` where it cannot be evaluated.
@@ -95,24 +97,7 @@ fn run(l: &Loop, x0: &[f64], s: &Settings) -> (Option<f64>, f64) {
     let steps = (s.t_end / s.dt).ceil().max(1.0) as usize;
     for k in 0..steps {
         let (a, b) = (k as f64 * s.dt, ((k + 1) as f64 * s.dt).min(s.t_end));
-        let mut stepper = Dopri5::from_param(
-            Field(l),
-            a,
-            b,
-            b - a,
-            y.clone(),
-            1e-9,
-            1e-12,
-            0.9,
-            0.04,
-            0.2,
-            10.0,
-            b - a,
-            0.0,
-            100_000,
-            u32::MAX,
-            OutputType::Sparse,
-        );
+        let mut stepper = dopri5(Field(l), (a, b), y.clone(), Tolerances { rtol: 1e-9, atol: 1e-12 }, 0.0);
         if stepper.integrate().is_err() {
             return (None, peak);
         }
@@ -139,8 +124,7 @@ pub fn compare(loops: &[Loop], x0s: &[Vec<f64>], s: &Settings) -> Vec<Row> {
                     let results: Vec<(Option<f64>, f64)> = x0s.iter().map(|x0| run(l, x0, s)).collect();
                     let mut times: Vec<f64> = results.iter().filter_map(|r| r.0).collect();
                     times.sort_by(f64::total_cmp);
-                    let k = times.len();
-                    let median_time = (k > 0).then(|| (times[(k - 1) / 2] + times[k / 2]) / 2.0);
+                    let median_time = median(&times);
                     let peak_u = results.iter().map(|r| r.1).fold(0.0, f64::max);
                     Row { name: l.name.clone(), runs: x0s.len(), reached: times.len(), median_time, peak_u, times }
                 })

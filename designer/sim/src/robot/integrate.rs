@@ -12,12 +12,13 @@
 
 use std::cell::RefCell;
 
-use ode_solvers::dop_shared::{IntegrationError, OutputType, System};
-use ode_solvers::{DVector, Dopri5};
+use ode_solvers::DVector;
+use ode_solvers::dop_shared::{IntegrationError, System};
 
 use super::law::Law;
 use super::model::Robot;
 use crate::Tolerances;
+use crate::simulate::integrate::{dopri5, last_step};
 
 /// One output row.
 #[derive(Clone, Debug, PartialEq)]
@@ -88,31 +89,10 @@ pub fn run(robot: Robot, law: &Law, q0: &[f64], t_end: f64, dt_out: f64, toleran
         let (a, b) = (time(i), time(i + 1));
         let fault = RefCell::new(None);
         let system = Loop { robot, law, fault: &fault };
-        let h_max = b - a;
-        let h0 = if h > 0.0 { h.min(h_max) } else { 0.0 };
-        let mut stepper = Dopri5::from_param(
-            system,
-            a,
-            b,
-            h_max,
-            y.clone(),
-            tolerances.rtol,
-            tolerances.atol,
-            0.9,
-            0.04,
-            0.2,
-            10.0,
-            h_max,
-            h0,
-            100_000,
-            u32::MAX,
-            OutputType::Sparse,
-        );
+        let mut stepper = dopri5(system, (a, b), y.clone(), tolerances, h);
         let outcome = stepper.integrate();
         let (times, states) = stepper.results().get();
-        if times.len() >= 2 {
-            h = times[times.len() - 1] - times[times.len() - 2];
-        }
+        h = last_step(times, h);
         let last = states.last().cloned().unwrap_or_else(|| y.clone());
         let reason = match (outcome, fault.take()) {
             (_, Some(why)) => Some(why),

@@ -17,6 +17,7 @@ use super::summary::{Summary, reached, summarize};
 use crate::Figure;
 use crate::error::Error;
 use crate::simulate::plot::{Curve, Panel, render};
+use crate::simulate::summary::median;
 
 /// At most this many start poses.
 pub const MAX_POSES: usize = 1000;
@@ -123,15 +124,6 @@ pub fn thin_path(rows: &[super::integrate::Row], step: f64) -> Vec<(f64, f64)> {
     path
 }
 
-fn median(mut v: Vec<f64>) -> Option<f64> {
-    if v.is_empty() {
-        return None;
-    }
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    Some(if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) })
-}
-
 fn max(v: impl Iterator<Item = f64>) -> f64 {
     v.fold(f64::NEG_INFINITY, f64::max)
 }
@@ -206,17 +198,17 @@ impl Comparison {
                 "| {} | {}/{n} | {} / {} | {}/{n} | {} / {} | {} / {:.2} | {:.2} | {} / {} | {} / {:.2e} |\n",
                 law.name(),
                 parked.len(),
-                opt(median(parked.clone()), 2),
+                opt(median(&parked), 2),
                 if all_parked { opt(Some(max(parked.into_iter())), 2) } else { "not reached".into() },
                 close.len(),
-                opt(median(close.clone()), 2),
+                opt(median(&close), 2),
                 if all_close { opt(Some(max(close.into_iter())), 2) } else { "not reached".into() },
-                opt(median(lengths.clone()), 2),
+                opt(median(&lengths), 2),
                 max(lengths.into_iter()),
                 max(es.iter().map(|e| e.summary.peak_speed)),
                 es.iter().map(|e| e.summary.cusps).sum::<usize>(),
                 es.iter().map(|e| e.summary.cusps).max().unwrap_or(0),
-                median(finals.clone()).map_or_else(|| "—".into(), |v| format!("{v:.2e}")),
+                median(&finals).map_or_else(|| "—".into(), |v| format!("{v:.2e}")),
                 max(finals.into_iter()),
             ));
         }

@@ -15,6 +15,7 @@
 
 use super::integrate::Run;
 use super::model::{Robot, wrap};
+use crate::simulate::summary::sign_changes;
 
 /// A pose tolerance.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -59,19 +60,7 @@ pub fn time_within(run: &Run, tol: Tolerance) -> Option<f64> {
 /// Sign changes of `v` (see the module documentation).
 pub fn cusps(run: &Run) -> usize {
     let peak = run.rows.iter().map(|r| r.u[0].abs()).fold(0.0, f64::max);
-    let mut sign = 0.0;
-    let mut count = 0;
-    for r in &run.rows {
-        let v = r.u[0];
-        if v.abs() <= 1e-9 * peak {
-            continue;
-        }
-        if sign != 0.0 && v.signum() != sign {
-            count += 1;
-        }
-        sign = v.signum();
-    }
-    count
+    sign_changes(run.rows.iter().map(|r| r.u[0]), peak)
 }
 
 /// The measured outcome of a robot run.

@@ -37,6 +37,49 @@ impl Default for Tolerances {
     }
 }
 
+/// The adaptive Dormand–Prince 5(4) stepper of one output segment `[a, b]`
+/// from `y`, with the settings every simulation here uses: steps of at most
+/// `b − a`, the first one `h` (the step the previous segment ended with,
+/// shortened to `b − a`; `0`: the solver picks it), at most 100 000 steps,
+/// only the solver's own points as output.
+pub(crate) fn dopri5<S: System<f64, DVector<f64>>>(
+    system: S,
+    (a, b): (f64, f64),
+    y: DVector<f64>,
+    tolerances: Tolerances,
+    h: f64,
+) -> Dopri5<f64, DVector<f64>, S> {
+    let h_max = b - a;
+    let h0 = if h > 0.0 { h.min(h_max) } else { 0.0 };
+    Dopri5::from_param(
+        system,
+        a,
+        b,
+        h_max,
+        y,
+        tolerances.rtol,
+        tolerances.atol,
+        0.9,
+        0.04,
+        0.2,
+        10.0,
+        h_max,
+        h0,
+        100_000,
+        u32::MAX,
+        OutputType::Sparse,
+    )
+}
+
+/// The last step a segment took (its last two points), to start the next
+/// segment with; `h` when it took none.
+pub(crate) fn last_step(times: &[f64], h: f64) -> f64 {
+    match times {
+        [.., s, t] => t - s,
+        _ => h,
+    }
+}
+
 /// How the loop is integrated.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Method {
@@ -269,26 +312,7 @@ fn run(
             Segment { law, n, offset: &offset, bound, measured: RefCell::new(Vec::with_capacity(n)), broke: &broke };
         let (outcome, times, states) = match method {
             Method::Adaptive { tolerances, .. } => {
-                let h_max = b - a;
-                let h0 = if h > 0.0 { h.min(h_max) } else { 0.0 };
-                let mut stepper = Dopri5::from_param(
-                    system,
-                    a,
-                    b,
-                    h_max,
-                    y.clone(),
-                    tolerances.rtol,
-                    tolerances.atol,
-                    0.9,
-                    0.04,
-                    0.2,
-                    10.0,
-                    h_max,
-                    h0,
-                    100_000,
-                    u32::MAX,
-                    OutputType::Sparse,
-                );
+                let mut stepper = dopri5(system, (a, b), y.clone(), *tolerances, h);
                 let outcome = stepper.integrate().map(|s| s.accepted_steps as usize);
                 let (t, x) = stepper.results().get();
                 (outcome, t.clone(), x.clone())
@@ -304,9 +328,7 @@ fn run(
             }
         };
         let last = states.last().cloned().unwrap_or_else(|| y.clone());
-        if times.len() >= 2 {
-            h = times[times.len() - 1] - times[times.len() - 2];
-        }
+        h = last_step(&times, h);
         let reason = match (outcome, broke.take()) {
             (_, Some(why)) => Some(why),
             (Err(IntegrationError::StepSizeUnderflow { .. }), None) => {

@@ -65,6 +65,37 @@ pub struct Summary {
     pub stop: Option<Stop>,
 }
 
+/// Sign changes along `values`, skipping the values with `|v| ≤ 1e-9·scale`
+/// (a value that only touches zero between two of one sign is no change).
+pub(crate) fn sign_changes(values: impl IntoIterator<Item = f64>, scale: f64) -> usize {
+    let mut sign = 0.0;
+    let mut count = 0;
+    for v in values {
+        if v.abs() <= 1e-9 * scale {
+            continue;
+        }
+        let now = v.signum();
+        if sign != 0.0 && now != sign {
+            count += 1;
+        }
+        sign = now;
+    }
+    count
+}
+
+/// The median of `v`, the mean of the two middle values when their number is
+/// even; `None` for none.
+pub(crate) fn median(v: &[f64]) -> Option<f64> {
+    let mut v = v.to_vec();
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    match n {
+        0 => None,
+        _ if n % 2 == 1 => Some(v[n / 2]),
+        _ => Some(0.5 * (v[n / 2 - 1] + v[n / 2])),
+    }
+}
+
 /// Measures `run`.
 pub fn summarize(run: &Trajectory, beta: f64, to_origin: bool, band: f64) -> Summary {
     let s = &run.samples;
@@ -80,20 +111,7 @@ pub fn summarize(run: &Trajectory, beta: f64, to_origin: bool, band: f64) -> Sum
     let crossings = (0..n)
         .map(|i| {
             let scale = s.iter().map(|r| r.x[i].abs()).fold(1.0, f64::max);
-            let mut sign = 0.0;
-            let mut count = 0;
-            for r in s {
-                let v = r.x[i];
-                if v.abs() <= 1e-9 * scale {
-                    continue;
-                }
-                let now = v.signum();
-                if sign != 0.0 && now != sign {
-                    count += 1;
-                }
-                sign = now;
-            }
-            count
+            sign_changes(s.iter().map(|r| r.x[i]), scale)
         })
         .collect();
     let path_length =
