@@ -124,10 +124,7 @@ impl Evidence {
                 let est = est.unwrap_or_else(|| "; time not estimated".into());
                 format!("proven ({by}) from the state at t = {}{est}", short(*at))
             }
-            Evidence::Proof { by, at, .. } => {
-                let est = "";
-                format!("proven ({by}) from the state at t = {}{est}", short(*at))
-            }
+            Evidence::Proof { by, at, .. } => format!("proven ({by}) from the state at t = {}", short(*at)),
             Evidence::Reduced { at } => format!("reduced slow model, handed over at t = {}", short(*at)),
             Evidence::None => "none".into(),
         }
@@ -166,6 +163,21 @@ impl Verdict {
 
     fn at(class: Class, t: f64, x: &[f64], beta: f64, evidence: Evidence) -> Verdict {
         Verdict { class, t, hs: partial_energy(x) - beta, x3: x[2], x2: x[1], w: w(x), evidence, stopped: None }
+    }
+
+    /// Undecided at `(t, x)`, with why the integration stopped, if it did.
+    fn undecided(t: f64, x: &[f64], beta: f64, stopped: Option<String>) -> Verdict {
+        Verdict { stopped, ..Verdict::at(Class::Undecided, t, x, beta, Evidence::None) }
+    }
+
+    /// The reduced model's verdict `r` on a run handed over at time `t`.
+    fn reduced(r: slow::Reduced, t: f64, beta: f64) -> Verdict {
+        let class = match r.fate {
+            slow::Fate::Target => Class::Asymptotic,
+            slow::Fate::Undesired => Class::Undesired,
+            slow::Fate::Undecided => Class::Undecided,
+        };
+        Verdict { stopped: r.why, ..Verdict::at(class, r.t, &r.x, beta, Evidence::Reduced { at: t }) }
     }
 
     /// `class,t,Hs,x3,x2,w,evidence` of this verdict, for a CSV row.
@@ -234,6 +246,43 @@ pub fn decide(x: &[f64], gamma: f64, beta: f64, c: &Criteria, late: bool) -> Opt
         .map(|by| (Class::Undesired, Evidence::Proof { by, at: f64::NAN, estimate: None }))
 }
 
+/// [`decide`] on the state `x` reached at time `t`, as a verdict (a proof's
+/// premises met at `t`).
+fn decided(t: f64, x: &[f64], gamma: f64, beta: f64, c: &Criteria, late: bool) -> Option<Verdict> {
+    let (class, evidence) = decide(x, gamma, beta, c, late)?;
+    let evidence = match evidence {
+        Evidence::Proof { by, .. } => Evidence::Proof { by, at: t, estimate: None },
+        e => e,
+    };
+    Some(Verdict::at(class, t, x, beta, evidence))
+}
+
+/// `setup` checked for a classification: its law and its budget.
+fn start(setup: &Setup, horizon: &Horizon) -> Result<(Law, f64), Error> {
+    setup.validate()?;
+    let law = setup.law()?;
+    let budget = horizon.budget.min(setup.t_end);
+    horizon.check_count(budget, 1.0)?;
+    Ok((law, budget))
+}
+
+/// The direct integration of `setup` to the budget, checked every
+/// `check_every` and stopping at `early`, then in [`windows`] on to
+/// `setup.t_end`, stopping at `late`: where it ended, or the undecided
+/// verdict where it broke.
+fn direct(
+    law: &Law,
+    setup: &Setup,
+    (budget, check_every): (f64, f64),
+    early: &dyn Fn(&[f64]) -> bool,
+    late: &dyn Fn(&[f64]) -> bool,
+) -> Result<(f64, Vec<f64>), Verdict> {
+    let b = setup.beta;
+    let end = leg(law, setup, &setup.x0, (0.0, budget, check_every), early)
+        .map_err(|why| Verdict::undecided(budget, &setup.x0, b, Some(why)))?;
+    windows(law, setup, end, late).map_err(|(t, x, why)| Verdict::undecided(t, &x, b, Some(why)))
+}
+
 /// Whether the direct integration past the budget stops at `x`.
 fn late_stop(x: &[f64], gamma: f64, beta: f64, c: &Criteria) -> bool {
     decide(x, gamma, beta, c, true).is_some()
@@ -264,26 +313,15 @@ pub fn classify(setup: &Setup, horizon: &Horizon) -> Result<Verdict, Error> {
     if setup.kind != Kind::Epd {
         return Err(Error::NotEpd { kind: setup.kind });
     }
-    setup.validate()?;
-    let law = setup.law()?;
-    let budget = horizon.budget.min(setup.t_end);
-    horizon.check_count(budget, 1.0)?;
+    let (law, budget) = start(setup, horizon)?;
     let (g, b, c) = (setup.gamma, setup.beta, &horizon.criteria);
-    let undecided = |t: f64, x: &[f64], why: Option<String>| Verdict {
-        stopped: why,
-        ..Verdict::at(Class::Undecided, t, x, b, Evidence::None)
-    };
     let early = |x: &[f64]| decide(x, g, b, c, false).is_some();
-    let (mut t, mut x) = match leg(&law, setup, &setup.x0, (0.0, budget, horizon.check_every), &early) {
-        Ok(end) => end,
-        Err(why) => return Ok(undecided(budget, &setup.x0, Some(why))),
-    };
     let late = |x: &[f64]| late_stop(x, g, b, c);
-    (t, x) = match windows(&law, setup, (t, x), &late) {
+    let (t, x) = match direct(&law, setup, (budget, horizon.check_every), &early, &late) {
         Ok(end) => end,
-        Err((t, x, why)) => return Ok(undecided(t, &x, Some(why))),
+        Err(undecided) => return Ok(undecided),
     };
-    let verdict = finish(t, &x, g, b, c, t <= budget).unwrap_or_else(|| undecided(t, &x, None));
+    let verdict = finish(t, &x, g, b, c, t <= budget).unwrap_or_else(|| Verdict::undecided(t, &x, b, None));
     match verdict.evidence {
         Evidence::Proof { estimate: None, .. } if verdict.class == Class::Asymptotic => {
             Ok(estimate(&law, setup, (t, x), c).unwrap_or(verdict))
@@ -306,12 +344,8 @@ fn prove(law: &Law, setup: &Setup, (t, x): (f64, Vec<f64>), c: &Criteria, reduce
     let Ok((t1, x1)) = windows(law, setup, (t, x), &stop) else {
         return reduced;
     };
-    if let Some((class, evidence)) = decide(&x1, g, b, c, true) {
-        let evidence = match evidence {
-            Evidence::Proof { by, .. } => Evidence::Proof { by, at: t1, estimate: None },
-            e => e,
-        };
-        return Verdict::at(class, t1, &x1, b, evidence);
+    if let Some(verdict) = decided(t1, &x1, g, b, c, true) {
+        return verdict;
     }
     if target(&x1) {
         let estimate = (reduced.class == Class::Asymptotic).then_some(reduced.t);
@@ -329,29 +363,14 @@ fn prove(law: &Law, setup: &Setup, (t, x): (f64, Vec<f64>), c: &Criteria, reduce
 /// used, so a run is decided only by meeting the target tolerance, sitting at
 /// the set, or a proof of `Hs(∞) > target_tol` on its integrated state.
 pub fn classify_direct(setup: &Setup, horizon: &Horizon) -> Result<Verdict, Error> {
-    setup.validate()?;
-    let law = setup.law()?;
-    let budget = horizon.budget.min(setup.t_end);
-    horizon.check_count(budget, 1.0)?;
+    let (law, budget) = start(setup, horizon)?;
     let (g, b, c) = (setup.gamma, setup.beta, &horizon.criteria);
     let stop = |x: &[f64]| decide(x, g, b, c, false).is_some();
-    let undecided =
-        |t: f64, x: &[f64], why| Verdict { stopped: why, ..Verdict::at(Class::Undecided, t, x, b, Evidence::None) };
-    let (t, x) = match leg(&law, setup, &setup.x0, (0.0, budget, horizon.check_every), &stop) {
+    let (t, x) = match direct(&law, setup, (budget, horizon.check_every), &stop, &stop) {
         Ok(end) => end,
-        Err(why) => return Ok(undecided(budget, &setup.x0, Some(why))),
+        Err(undecided) => return Ok(undecided),
     };
-    let (t, x) = match windows(&law, setup, (t, x), &stop) {
-        Ok(end) => end,
-        Err((t, x, why)) => return Ok(undecided(t, &x, Some(why))),
-    };
-    Ok(match decide(&x, g, b, c, t > budget) {
-        Some((class, Evidence::Proof { by, .. })) => {
-            Verdict::at(class, t, &x, b, Evidence::Proof { by, at: t, estimate: None })
-        }
-        Some((class, e)) => Verdict::at(class, t, &x, b, e),
-        None => undecided(t, &x, None),
-    })
+    Ok(decided(t, &x, g, b, c, t > budget).unwrap_or_else(|| Verdict::undecided(t, &x, b, None)))
 }
 
 /// The reduced model alone (the other side of the validation): the direct
@@ -360,22 +379,13 @@ pub fn classify_direct(setup: &Setup, horizon: &Horizon) -> Result<Verdict, Erro
 /// (`slow::handover_at` with the threshold `eps`); from there
 /// `slow::reduce` decides.
 pub fn classify_reduced(setup: &Setup, horizon: &Horizon, eps: f64) -> Result<Verdict, Error> {
-    setup.validate()?;
-    let law = setup.law()?;
-    let budget = horizon.budget.min(setup.t_end);
-    horizon.check_count(budget, 1.0)?;
+    let (law, budget) = start(setup, horizon)?;
     let (g, b, c) = (setup.gamma, setup.beta, &horizon.criteria);
-    let direct = |x: &[f64]| at_target(x, b, c) || at_set(x, b, c);
-    let undecided =
-        |t: f64, x: &[f64], why| Verdict { stopped: why, ..Verdict::at(Class::Undecided, t, x, b, Evidence::None) };
-    let (t, x) = match leg(&law, setup, &setup.x0, (0.0, budget, horizon.check_every), &direct) {
+    let met = |x: &[f64]| at_target(x, b, c) || at_set(x, b, c);
+    let stop = |x: &[f64]| met(x) || slow::handover_at(x, g, b, eps);
+    let (t, x) = match direct(&law, setup, (budget, horizon.check_every), &met, &stop) {
         Ok(end) => end,
-        Err(why) => return Ok(undecided(budget, &setup.x0, Some(why))),
-    };
-    let stop = |x: &[f64]| direct(x) || slow::handover_at(x, g, b, eps);
-    let (t, x) = match windows(&law, setup, (t, x), &stop) {
-        Ok(end) => end,
-        Err((t, x, why)) => return Ok(undecided(t, &x, Some(why))),
+        Err(undecided) => return Ok(undecided),
     };
     if at_target(&x, b, c) {
         let class = if t <= budget { Class::Target } else { Class::Asymptotic };
@@ -385,15 +395,9 @@ pub fn classify_reduced(setup: &Setup, horizon: &Horizon, eps: f64) -> Result<Ve
         return Ok(Verdict::at(Class::Undesired, t, &x, b, Evidence::Direct));
     }
     if !slow::handover_at(&x, g, b, eps) {
-        return Ok(undecided(t, &x, None));
+        return Ok(Verdict::undecided(t, &x, b, None));
     }
-    let r = slow::reduce(&x, t, g, b, c);
-    let class = match r.fate {
-        slow::Fate::Target => Class::Asymptotic,
-        slow::Fate::Undesired => Class::Undesired,
-        slow::Fate::Undecided => Class::Undecided,
-    };
-    Ok(Verdict { stopped: r.why, ..Verdict::at(class, r.t, &r.x, b, Evidence::Reduced { at: t }) })
+    Ok(Verdict::reduced(slow::reduce(&x, t, g, b, c), t, b))
 }
 
 /// Where (time, state) and why a direct integration stopped early.
@@ -434,12 +438,8 @@ fn estimate(law: &Law, setup: &Setup, (t, x): (f64, Vec<f64>), c: &Criteria) -> 
 
 /// The verdict at the end of the direct integration (time `t`, state `x`).
 fn finish(t: f64, x: &[f64], gamma: f64, beta: f64, c: &Criteria, early: bool) -> Option<Verdict> {
-    if let Some((class, evidence)) = decide(x, gamma, beta, c, !early) {
-        let evidence = match evidence {
-            Evidence::Proof { by, .. } => Evidence::Proof { by, at: t, estimate: None },
-            e => e,
-        };
-        return Some(Verdict::at(class, t, x, beta, evidence));
+    if let Some(verdict) = decided(t, x, gamma, beta, c, !early) {
+        return Some(verdict);
     }
     let reduced = slow::handover(x, gamma, beta).then(|| slow::reduce(x, t, gamma, beta, c));
     if certify::target(x, gamma, beta, c.target_tol) {
@@ -447,11 +447,5 @@ fn finish(t: f64, x: &[f64], gamma: f64, beta: f64, c: &Criteria, early: bool) -
         let evidence = Evidence::Proof { by: "c target", at: t, estimate };
         return Some(Verdict::at(Class::Asymptotic, estimate.unwrap_or(t), x, beta, evidence));
     }
-    let r = reduced?;
-    let class = match r.fate {
-        slow::Fate::Target => Class::Asymptotic,
-        slow::Fate::Undesired => Class::Undesired,
-        slow::Fate::Undecided => Class::Undecided,
-    };
-    Some(Verdict { stopped: r.why, ..Verdict::at(class, r.t, &r.x, beta, Evidence::Reduced { at: t }) })
+    reduced.map(|r| Verdict::reduced(r, t, beta))
 }
