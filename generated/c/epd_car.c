@@ -149,6 +149,7 @@ int epd_car_lyapunov(const epd_car_pose *q, double gamma, double beta, double wh
 
 typedef struct {
     const epd_car_park_config *c;
+    double excursion;
     double gamma;
     double beta;
     double wheelbase;
@@ -165,6 +166,19 @@ static double epd_car_park_power(double ell, int e) {
 
 static double epd_car_sv_sqrt(double v);
 
+/* The excursion bound of an escape from z~: max(EXCURSION, 1.5 max_(k>=2) |z~_k|). */
+static double epd_car_park_excursion(const double z[4]) {
+    double m = 0.0;
+    double e;
+    int k;
+    for (k = 1; k < 4; k++) {
+        const double a = z[k] < 0.0 ? -z[k] : z[k];
+        if (a > m) { m = a; }
+    }
+    e = 1.5 * m;
+    return e > 3.0 ? e : 3.0;
+}
+
 /* Whether the scaled chained state z~ respects the limits shrunk by m. */
 static int epd_car_park_within(const double z[4], double m, const epd_car_park_ctx *x) {
     const epd_car_park_config *c = x->c;
@@ -174,7 +188,7 @@ static int epd_car_park_within(const double z[4], double m, const epd_car_park_c
     const double a = z2 * x->wheelbase;
     const double b = 1.0 + z3 * z3;
     const double t = m * c->limits.tan_steer;
-    const double h = m * 5.797883715482887;
+    const double h = m * 14.101419947171719;
     return a * a / (b * b * b) <= t * t && z3 * z3 <= h * h;
 }
 
@@ -540,6 +554,7 @@ void epd_car_park_init(epd_car_parker *p, const epd_car_park_config *c) {
     p->supervisor.kick_rate = 0;
     p->supervisor.kick_from = 0.0;
     p->supervisor.kick_distance = 0.0;
+    p->excursion = 3.0;
 }
 
 int epd_car_park_mode(const epd_car_parker *p) { return p->supervisor.mode; }
@@ -629,7 +644,9 @@ int epd_car_park_update(epd_car_parker *p, const epd_car_pose *q, double gamma, 
     if (!(dt >= 0.0 && dt - dt == 0.0)) { return EPD_CAR_PARAMETER; }
     status = epd_car_park_scaled(p, q, gamma, beta, wheelbase, &r, z);
     if (status != 0) { return status; }
+    if (p->supervisor.mode == EPD_CAR_MODE_EPD) { p->excursion = epd_car_park_excursion(z); }
     ctx.c = &p->config;
+    ctx.excursion = p->excursion;
     ctx.gamma = gamma;
     ctx.beta = beta;
     ctx.wheelbase = wheelbase;

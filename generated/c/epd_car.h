@@ -87,6 +87,7 @@ typedef struct {
 typedef struct {
     epd_car_park_config config;
     epd_car_supervisor supervisor;
+    double excursion; /* the unicycle's excursion bound of the current escape (unused by the cars) */
 } epd_car_parker;
 
 void epd_car_park_defaults(double gamma, double beta, double wheelbase, epd_car_park_config *c);

@@ -179,6 +179,7 @@ int epd_car_trailer_lyapunov(const epd_car_trailer_pose *q, double gamma, double
 
 typedef struct {
     const epd_car_trailer_park_config *c;
+    double excursion;
     double gamma;
     double beta;
     double wheelbase;
@@ -195,6 +196,19 @@ static double epd_car_trailer_park_power(double ell, int e) {
 }
 
 static double epd_car_trailer_sv_sqrt(double v);
+
+/* The excursion bound of an escape from z~: max(EXCURSION, 1.5 max_(k>=2) |z~_k|). */
+static double epd_car_trailer_park_excursion(const double z[5]) {
+    double m = 0.0;
+    double e;
+    int k;
+    for (k = 1; k < 5; k++) {
+        const double a = z[k] < 0.0 ? -z[k] : z[k];
+        if (a > m) { m = a; }
+    }
+    e = 1.5 * m;
+    return e > 3.0 ? e : 3.0;
+}
 
 /* Whether the scaled chained state z~ respects the limits shrunk by m. */
 static int epd_car_trailer_park_within(const double z[5], double m, const epd_car_trailer_park_ctx *x) {
@@ -213,7 +227,7 @@ static int epd_car_trailer_park_within(const double z[5], double m, const epd_ca
                               - 3.0 * z4 * c_delta * s_delta * s_delta * l) / d;
     const double t = m * c->limits.tan_steer;
     const double hitch = m * 2.5721516221263188;
-    const double heading = m * 5.797883715482887;
+    const double heading = m * 14.101419947171719;
     return !(tan_phi > t || tan_phi < -t) && !(t_delta > hitch || t_delta < -hitch) && !(z4 > heading || z4 < -heading);
 }
 
@@ -581,6 +595,7 @@ void epd_car_trailer_park_init(epd_car_trailer_parker *p, const epd_car_trailer_
     p->supervisor.kick_rate = 0;
     p->supervisor.kick_from = 0.0;
     p->supervisor.kick_distance = 0.0;
+    p->excursion = 3.0;
 }
 
 int epd_car_trailer_park_mode(const epd_car_trailer_parker *p) { return p->supervisor.mode; }
@@ -673,7 +688,9 @@ int epd_car_trailer_park_update(epd_car_trailer_parker *p, const epd_car_trailer
     if (!(dt >= 0.0 && dt - dt == 0.0)) { return EPD_CAR_TRAILER_PARAMETER; }
     status = epd_car_trailer_park_scaled(p, q, gamma, beta, wheelbase, hitch, &r, z);
     if (status != 0) { return status; }
+    if (p->supervisor.mode == EPD_CAR_TRAILER_MODE_EPD) { p->excursion = epd_car_trailer_park_excursion(z); }
     ctx.c = &p->config;
+    ctx.excursion = p->excursion;
     ctx.gamma = gamma;
     ctx.beta = beta;
     ctx.wheelbase = wheelbase;

@@ -89,6 +89,7 @@ typedef struct {
 typedef struct {
     epd_car_trailer_park_config config;
     epd_car_trailer_supervisor supervisor;
+    double excursion; /* the unicycle's excursion bound of the current escape (unused by the cars) */
 } epd_car_trailer_parker;
 
 void epd_car_trailer_park_defaults(double gamma, double beta, double wheelbase, double hitch, epd_car_trailer_park_config *c);

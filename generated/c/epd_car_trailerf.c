@@ -179,6 +179,7 @@ int epd_car_trailerf_lyapunov(const epd_car_trailerf_pose *q, float gamma, float
 
 typedef struct {
     const epd_car_trailerf_park_config *c;
+    float excursion;
     float gamma;
     float beta;
     float wheelbase;
@@ -195,6 +196,19 @@ static float epd_car_trailerf_park_power(float ell, int e) {
 }
 
 static float epd_car_trailerf_sv_sqrt(float v);
+
+/* The excursion bound of an escape from z~: max(EXCURSION, 1.5 max_(k>=2) |z~_k|). */
+static float epd_car_trailerf_park_excursion(const float z[5]) {
+    float m = 0.0f;
+    float e;
+    int k;
+    for (k = 1; k < 5; k++) {
+        const float a = z[k] < 0.0f ? -z[k] : z[k];
+        if (a > m) { m = a; }
+    }
+    e = 1.5f * m;
+    return e > 3.0f ? e : 3.0f;
+}
 
 /* Whether the scaled chained state z~ respects the limits shrunk by m. */
 static int epd_car_trailerf_park_within(const float z[5], float m, const epd_car_trailerf_park_ctx *x) {
@@ -213,7 +227,7 @@ static int epd_car_trailerf_park_within(const float z[5], float m, const epd_car
                               - 3.0f * z4 * c_delta * s_delta * s_delta * l) / d;
     const float t = m * c->limits.tan_steer;
     const float hitch = m * 2.5721517f;
-    const float heading = m * 5.7978835f;
+    const float heading = m * 14.10142f;
     return !(tan_phi > t || tan_phi < -t) && !(t_delta > hitch || t_delta < -hitch) && !(z4 > heading || z4 < -heading);
 }
 
@@ -581,6 +595,7 @@ void epd_car_trailerf_park_init(epd_car_trailerf_parker *p, const epd_car_traile
     p->supervisor.kick_rate = 0;
     p->supervisor.kick_from = 0.0f;
     p->supervisor.kick_distance = 0.0f;
+    p->excursion = 3.0f;
 }
 
 int epd_car_trailerf_park_mode(const epd_car_trailerf_parker *p) { return p->supervisor.mode; }
@@ -673,7 +688,9 @@ int epd_car_trailerf_park_update(epd_car_trailerf_parker *p, const epd_car_trail
     if (!(dt >= 0.0f && dt - dt == 0.0f)) { return EPD_CAR_TRAILERF_PARAMETER; }
     status = epd_car_trailerf_park_scaled(p, q, gamma, beta, wheelbase, hitch, &r, z);
     if (status != 0) { return status; }
+    if (p->supervisor.mode == EPD_CAR_TRAILERF_MODE_EPD) { p->excursion = epd_car_trailerf_park_excursion(z); }
     ctx.c = &p->config;
+    ctx.excursion = p->excursion;
     ctx.gamma = gamma;
     ctx.beta = beta;
     ctx.wheelbase = wheelbase;

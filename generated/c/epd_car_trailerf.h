@@ -89,6 +89,7 @@ typedef struct {
 typedef struct {
     epd_car_trailerf_park_config config;
     epd_car_trailerf_supervisor supervisor;
+    float excursion; /* the unicycle's excursion bound of the current escape (unused by the cars) */
 } epd_car_trailerf_parker;
 
 void epd_car_trailerf_park_defaults(float gamma, float beta, float wheelbase, float hitch, epd_car_trailerf_park_config *c);

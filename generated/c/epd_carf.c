@@ -149,6 +149,7 @@ int epd_carf_lyapunov(const epd_carf_pose *q, float gamma, float beta, float whe
 
 typedef struct {
     const epd_carf_park_config *c;
+    float excursion;
     float gamma;
     float beta;
     float wheelbase;
@@ -165,6 +166,19 @@ static float epd_carf_park_power(float ell, int e) {
 
 static float epd_carf_sv_sqrt(float v);
 
+/* The excursion bound of an escape from z~: max(EXCURSION, 1.5 max_(k>=2) |z~_k|). */
+static float epd_carf_park_excursion(const float z[4]) {
+    float m = 0.0f;
+    float e;
+    int k;
+    for (k = 1; k < 4; k++) {
+        const float a = z[k] < 0.0f ? -z[k] : z[k];
+        if (a > m) { m = a; }
+    }
+    e = 1.5f * m;
+    return e > 3.0f ? e : 3.0f;
+}
+
 /* Whether the scaled chained state z~ respects the limits shrunk by m. */
 static int epd_carf_park_within(const float z[4], float m, const epd_carf_park_ctx *x) {
     const epd_carf_park_config *c = x->c;
@@ -174,7 +188,7 @@ static int epd_carf_park_within(const float z[4], float m, const epd_carf_park_c
     const float a = z2 * x->wheelbase;
     const float b = 1.0f + z3 * z3;
     const float t = m * c->limits.tan_steer;
-    const float h = m * 5.7978835f;
+    const float h = m * 14.10142f;
     return a * a / (b * b * b) <= t * t && z3 * z3 <= h * h;
 }
 
@@ -540,6 +554,7 @@ void epd_carf_park_init(epd_carf_parker *p, const epd_carf_park_config *c) {
     p->supervisor.kick_rate = 0;
     p->supervisor.kick_from = 0.0f;
     p->supervisor.kick_distance = 0.0f;
+    p->excursion = 3.0f;
 }
 
 int epd_carf_park_mode(const epd_carf_parker *p) { return p->supervisor.mode; }
@@ -629,7 +644,9 @@ int epd_carf_park_update(epd_carf_parker *p, const epd_carf_pose *q, float gamma
     if (!(dt >= 0.0f && dt - dt == 0.0f)) { return EPD_CARF_PARAMETER; }
     status = epd_carf_park_scaled(p, q, gamma, beta, wheelbase, &r, z);
     if (status != 0) { return status; }
+    if (p->supervisor.mode == EPD_CARF_MODE_EPD) { p->excursion = epd_carf_park_excursion(z); }
     ctx.c = &p->config;
+    ctx.excursion = p->excursion;
     ctx.gamma = gamma;
     ctx.beta = beta;
     ctx.wheelbase = wheelbase;

@@ -87,6 +87,7 @@ typedef struct {
 typedef struct {
     epd_carf_park_config config;
     epd_carf_supervisor supervisor;
+    float excursion; /* the unicycle's excursion bound of the current escape (unused by the cars) */
 } epd_carf_parker;
 
 void epd_carf_park_defaults(float gamma, float beta, float wheelbase, epd_carf_park_config *c);

@@ -123,6 +123,7 @@ int epd_unicycle_lyapunov(const epd_unicycle_pose *q, double gamma, double beta,
 
 typedef struct {
     const epd_unicycle_park_config *c;
+    double excursion;
     double gamma;
     double beta;
 } epd_unicycle_park_ctx;
@@ -138,11 +139,24 @@ static double epd_unicycle_park_power(double ell, int e) {
 
 static double epd_unicycle_sv_sqrt(double v);
 
+/* The excursion bound of an escape from z~: max(EXCURSION, 1.5 max_(k>=2) |z~_k|). */
+static double epd_unicycle_park_excursion(const double z[3]) {
+    double m = 0.0;
+    double e;
+    int k;
+    for (k = 1; k < 3; k++) {
+        const double a = z[k] < 0.0 ? -z[k] : z[k];
+        if (a > m) { m = a; }
+    }
+    e = 1.5 * m;
+    return e > 3.0 ? e : 3.0;
+}
+
 /* Whether the scaled chained state z~ respects the limits shrunk by m. */
 static int epd_unicycle_park_within(const double z[3], double m, const epd_unicycle_park_ctx *x) {
     const epd_unicycle_park_config *c = x->c;
     const double ell = c->length_scale;
-    const double e = m * 3.0;
+    const double e = m * x->excursion;
     (void)ell;
     return !(z[1] > e || z[1] < -e || z[2] > e || z[2] < -e);
 }
@@ -508,6 +522,7 @@ void epd_unicycle_park_init(epd_unicycle_parker *p, const epd_unicycle_park_conf
     p->supervisor.kick_rate = 0;
     p->supervisor.kick_from = 0.0;
     p->supervisor.kick_distance = 0.0;
+    p->excursion = 3.0;
 }
 
 int epd_unicycle_park_mode(const epd_unicycle_parker *p) { return p->supervisor.mode; }
@@ -597,7 +612,9 @@ int epd_unicycle_park_update(epd_unicycle_parker *p, const epd_unicycle_pose *q,
     if (!(dt >= 0.0 && dt - dt == 0.0)) { return EPD_UNICYCLE_PARAMETER; }
     status = epd_unicycle_park_scaled(p, q, gamma, beta, &r, z);
     if (status != 0) { return status; }
+    if (p->supervisor.mode == EPD_UNICYCLE_MODE_EPD) { p->excursion = epd_unicycle_park_excursion(z); }
     ctx.c = &p->config;
+    ctx.excursion = p->excursion;
     ctx.gamma = gamma;
     ctx.beta = beta;
     epd_unicycle_sv_update(&p->supervisor, z, gamma, 0.0, dt, &ctx);

@@ -87,6 +87,7 @@ typedef struct {
 typedef struct {
     epd_unicycle_park_config config;
     epd_unicycle_supervisor supervisor;
+    double excursion; /* the unicycle's excursion bound of the current escape (unused by the cars) */
 } epd_unicycle_parker;
 
 void epd_unicycle_park_defaults(double gamma, double beta, epd_unicycle_park_config *c);

@@ -123,6 +123,7 @@ int epd_unicyclef_lyapunov(const epd_unicyclef_pose *q, float gamma, float beta,
 
 typedef struct {
     const epd_unicyclef_park_config *c;
+    float excursion;
     float gamma;
     float beta;
 } epd_unicyclef_park_ctx;
@@ -138,11 +139,24 @@ static float epd_unicyclef_park_power(float ell, int e) {
 
 static float epd_unicyclef_sv_sqrt(float v);
 
+/* The excursion bound of an escape from z~: max(EXCURSION, 1.5 max_(k>=2) |z~_k|). */
+static float epd_unicyclef_park_excursion(const float z[3]) {
+    float m = 0.0f;
+    float e;
+    int k;
+    for (k = 1; k < 3; k++) {
+        const float a = z[k] < 0.0f ? -z[k] : z[k];
+        if (a > m) { m = a; }
+    }
+    e = 1.5f * m;
+    return e > 3.0f ? e : 3.0f;
+}
+
 /* Whether the scaled chained state z~ respects the limits shrunk by m. */
 static int epd_unicyclef_park_within(const float z[3], float m, const epd_unicyclef_park_ctx *x) {
     const epd_unicyclef_park_config *c = x->c;
     const float ell = c->length_scale;
-    const float e = m * 3.0f;
+    const float e = m * x->excursion;
     (void)ell;
     return !(z[1] > e || z[1] < -e || z[2] > e || z[2] < -e);
 }
@@ -508,6 +522,7 @@ void epd_unicyclef_park_init(epd_unicyclef_parker *p, const epd_unicyclef_park_c
     p->supervisor.kick_rate = 0;
     p->supervisor.kick_from = 0.0f;
     p->supervisor.kick_distance = 0.0f;
+    p->excursion = 3.0f;
 }
 
 int epd_unicyclef_park_mode(const epd_unicyclef_parker *p) { return p->supervisor.mode; }
@@ -597,7 +612,9 @@ int epd_unicyclef_park_update(epd_unicyclef_parker *p, const epd_unicyclef_pose 
     if (!(dt >= 0.0f && dt - dt == 0.0f)) { return EPD_UNICYCLEF_PARAMETER; }
     status = epd_unicyclef_park_scaled(p, q, gamma, beta, &r, z);
     if (status != 0) { return status; }
+    if (p->supervisor.mode == EPD_UNICYCLEF_MODE_EPD) { p->excursion = epd_unicyclef_park_excursion(z); }
     ctx.c = &p->config;
+    ctx.excursion = p->excursion;
     ctx.gamma = gamma;
     ctx.beta = beta;
     epd_unicyclef_sv_update(&p->supervisor, z, gamma, 0.0f, dt, &ctx);

@@ -87,6 +87,7 @@ typedef struct {
 typedef struct {
     epd_unicyclef_park_config config;
     epd_unicyclef_supervisor supervisor;
+    float excursion; /* the unicycle's excursion bound of the current escape (unused by the cars) */
 } epd_unicyclef_parker;
 
 void epd_unicyclef_park_defaults(float gamma, float beta, epd_unicyclef_park_config *c);

@@ -784,8 +784,12 @@ pub mod park {
     }
     /// The power of metres in each chained coordinate.
     pub const LENGTH_POWERS: [i32; ORDER] = [1, -2, -1, 0, 1];
-    /// `tan 1.4`: the largest heading `|θ|` (trailer: `|θ1|`) the law plans for (the chained form divides by `cos θ`).
-    pub const HEADING_MAX_TAN: f64 = 5.797883715482887;
+    /// The smallest bound on `|z̃2|, …` (in units of `length_scale`) along the
+    /// unicycle's kick and approach: the bound is `max(EXCURSION, 1.5·max_k |z̃_k|)`
+    /// at the escape, so a far start is planned too (unused by the cars).
+    pub const EXCURSION: f64 = 3.0;
+    /// `tan 1.5`: the largest heading `|θ|` (trailer: `|θ1|`) the law plans for (the chained form divides by `cos θ`).
+    pub const HEADING_MAX_TAN: f64 = 14.101419947171719;
     /// `tan 1.2`: the largest hitch angle `|θ0 − θ1|` the law plans for.
     pub const HITCH_MAX_TAN: f64 = 2.5721516221263188;
     /// The robot's limits.
@@ -871,6 +875,7 @@ pub mod park {
     pub struct Parker {
         config: Config,
         supervisor: supervisor::Supervisor,
+        excursion: f64,
     }
     impl Parker {
         /// In mode Epd.
@@ -885,6 +890,7 @@ pub mod park {
             Parker {
                 config,
                 supervisor: supervisor::Supervisor::new(chained),
+                excursion: EXCURSION,
             }
         }
         /// The supervisor's mode.
@@ -924,14 +930,16 @@ pub mod park {
                 return Err(super::Refusal::Parameter);
             }
             let (_, z) = self.scaled(q, p)?;
-            let config = self.config;
-            let params = *p;
+            if self.supervisor.mode() == Mode::Epd {
+                self.excursion = excursion(&z);
+            }
+            let (config, params, e) = (self.config, *p, self.excursion);
             self.supervisor
                 .update(
                     &z,
                     &law(p),
                     dt,
-                    &|z: &[f64; ORDER], m: f64| within(z, m, &config, &params),
+                    &|z: &[f64; ORDER], m: f64| within(z, m, &config, &params, e),
                 );
             Ok(())
         }
@@ -1005,9 +1013,24 @@ pub mod park {
         r.sin_theta1 = q.sin_theta1 * c - q.cos_theta1 * s;
         r
     }
-    /// Whether the scaled chained state `z̃` respects the limits shrunk by `m`.
-    fn within(z: &[f64; ORDER], m: f64, c: &Config, p: &Params) -> bool {
-        let _ = p;
+    /// The excursion bound of an escape from `z̃`: `max(EXCURSION, 1.5·max_(k≥2) |z̃_k|)`.
+    fn excursion(z: &[f64; ORDER]) -> f64 {
+        let mut m = 0.0;
+        let mut k = 1;
+        while k < ORDER {
+            let a = if z[k] < 0.0 { -z[k] } else { z[k] };
+            if a > m {
+                m = a;
+            }
+            k += 1;
+        }
+        let e = 1.5 * m;
+        if e > EXCURSION { e } else { EXCURSION }
+    }
+    /// Whether the scaled chained state `z̃` respects the limits shrunk by `m`
+    /// (`excursion`: the unicycle's bound, [`excursion`]).
+    fn within(z: &[f64; ORDER], m: f64, c: &Config, p: &Params, excursion: f64) -> bool {
+        let _ = (p, excursion);
         let ell = c.length_scale;
         let (l, d) = (p.wheelbase, p.hitch);
         let z2 = z[1] * power(ell, LENGTH_POWERS[1]);
@@ -1823,8 +1846,12 @@ pub mod single {
         }
         /// The power of metres in each chained coordinate.
         pub const LENGTH_POWERS: [i32; ORDER] = [1, -2, -1, 0, 1];
-        /// `tan 1.4`: the largest heading `|θ|` (trailer: `|θ1|`) the law plans for (the chained form divides by `cos θ`).
-        pub const HEADING_MAX_TAN: f32 = 5.7978835;
+        /// The smallest bound on `|z̃2|, …` (in units of `length_scale`) along the
+        /// unicycle's kick and approach: the bound is `max(EXCURSION, 1.5·max_k |z̃_k|)`
+        /// at the escape, so a far start is planned too (unused by the cars).
+        pub const EXCURSION: f32 = 3.0;
+        /// `tan 1.5`: the largest heading `|θ|` (trailer: `|θ1|`) the law plans for (the chained form divides by `cos θ`).
+        pub const HEADING_MAX_TAN: f32 = 14.10142;
         /// `tan 1.2`: the largest hitch angle `|θ0 − θ1|` the law plans for.
         pub const HITCH_MAX_TAN: f32 = 2.5721517;
         /// The robot's limits.
@@ -1910,6 +1937,7 @@ pub mod single {
         pub struct Parker {
             config: Config,
             supervisor: supervisor::Supervisor,
+            excursion: f32,
         }
         impl Parker {
             /// In mode Epd.
@@ -1924,6 +1952,7 @@ pub mod single {
                 Parker {
                     config,
                     supervisor: supervisor::Supervisor::new(chained),
+                    excursion: EXCURSION,
                 }
             }
             /// The supervisor's mode.
@@ -1967,14 +1996,16 @@ pub mod single {
                     return Err(super::super::Refusal::Parameter);
                 }
                 let (_, z) = self.scaled(q, p)?;
-                let config = self.config;
-                let params = *p;
+                if self.supervisor.mode() == Mode::Epd {
+                    self.excursion = excursion(&z);
+                }
+                let (config, params, e) = (self.config, *p, self.excursion);
                 self.supervisor
                     .update(
                         &z,
                         &law(p),
                         dt,
-                        &|z: &[f32; ORDER], m: f32| within(z, m, &config, &params),
+                        &|z: &[f32; ORDER], m: f32| within(z, m, &config, &params, e),
                     );
                 Ok(())
             }
@@ -2048,9 +2079,30 @@ pub mod single {
             r.sin_theta1 = q.sin_theta1 * c - q.cos_theta1 * s;
             r
         }
-        /// Whether the scaled chained state `z̃` respects the limits shrunk by `m`.
-        fn within(z: &[f32; ORDER], m: f32, c: &Config, p: &Params) -> bool {
-            let _ = p;
+        /// The excursion bound of an escape from `z̃`: `max(EXCURSION, 1.5·max_(k≥2) |z̃_k|)`.
+        fn excursion(z: &[f32; ORDER]) -> f32 {
+            let mut m = 0.0;
+            let mut k = 1;
+            while k < ORDER {
+                let a = if z[k] < 0.0 { -z[k] } else { z[k] };
+                if a > m {
+                    m = a;
+                }
+                k += 1;
+            }
+            let e = 1.5 * m;
+            if e > EXCURSION { e } else { EXCURSION }
+        }
+        /// Whether the scaled chained state `z̃` respects the limits shrunk by `m`
+        /// (`excursion`: the unicycle's bound, [`excursion`]).
+        fn within(
+            z: &[f32; ORDER],
+            m: f32,
+            c: &Config,
+            p: &Params,
+            excursion: f32,
+        ) -> bool {
+            let _ = (p, excursion);
             let ell = c.length_scale;
             let (l, d) = (p.wheelbase, p.hitch);
             let z2 = z[1] * power(ell, LENGTH_POWERS[1]);

@@ -665,7 +665,9 @@ pub mod park {
     }
     /// The power of metres in each chained coordinate.
     pub const LENGTH_POWERS: [i32; ORDER] = [0, 1, 1];
-    /// Largest `|z2|, |z3|` (in units of `length_scale`) the approach plans for.
+    /// The smallest bound on `|z̃2|, …` (in units of `length_scale`) along the
+    /// unicycle's kick and approach: the bound is `max(EXCURSION, 1.5·max_k |z̃_k|)`
+    /// at the escape, so a far start is planned too (unused by the cars).
     pub const EXCURSION: f64 = 3.0;
     /// The robot's limits.
     #[derive(Clone, Copy, Debug, PartialEq)]
@@ -751,6 +753,7 @@ pub mod park {
     pub struct Parker {
         config: Config,
         supervisor: supervisor::Supervisor,
+        excursion: f64,
     }
     impl Parker {
         /// In mode Epd.
@@ -765,6 +768,7 @@ pub mod park {
             Parker {
                 config,
                 supervisor: supervisor::Supervisor::new(chained),
+                excursion: EXCURSION,
             }
         }
         /// The supervisor's mode.
@@ -804,14 +808,16 @@ pub mod park {
                 return Err(super::Refusal::Parameter);
             }
             let (_, z) = self.scaled(q, p)?;
-            let config = self.config;
-            let params = *p;
+            if self.supervisor.mode() == Mode::Epd {
+                self.excursion = excursion(&z);
+            }
+            let (config, params, e) = (self.config, *p, self.excursion);
             self.supervisor
                 .update(
                     &z,
                     &law(p),
                     dt,
-                    &|z: &[f64; ORDER], m: f64| within(z, m, &config, &params),
+                    &|z: &[f64; ORDER], m: f64| within(z, m, &config, &params, e),
                 );
             Ok(())
         }
@@ -880,11 +886,26 @@ pub mod park {
         r.theta = q.theta - goal.theta;
         r
     }
-    /// Whether the scaled chained state `z̃` respects the limits shrunk by `m`.
-    fn within(z: &[f64; ORDER], m: f64, c: &Config, p: &Params) -> bool {
-        let _ = p;
+    /// The excursion bound of an escape from `z̃`: `max(EXCURSION, 1.5·max_(k≥2) |z̃_k|)`.
+    fn excursion(z: &[f64; ORDER]) -> f64 {
+        let mut m = 0.0;
+        let mut k = 1;
+        while k < ORDER {
+            let a = if z[k] < 0.0 { -z[k] } else { z[k] };
+            if a > m {
+                m = a;
+            }
+            k += 1;
+        }
+        let e = 1.5 * m;
+        if e > EXCURSION { e } else { EXCURSION }
+    }
+    /// Whether the scaled chained state `z̃` respects the limits shrunk by `m`
+    /// (`excursion`: the unicycle's bound, [`excursion`]).
+    fn within(z: &[f64; ORDER], m: f64, c: &Config, p: &Params, excursion: f64) -> bool {
+        let _ = (p, excursion);
         let ell = c.length_scale;
-        let e = m * EXCURSION;
+        let e = m * excursion;
         let _ = ell;
         !(z[1] > e || z[1] < -e || z[2] > e || z[2] < -e)
     }
@@ -1543,7 +1564,9 @@ pub mod single {
         }
         /// The power of metres in each chained coordinate.
         pub const LENGTH_POWERS: [i32; ORDER] = [0, 1, 1];
-        /// Largest `|z2|, |z3|` (in units of `length_scale`) the approach plans for.
+        /// The smallest bound on `|z̃2|, …` (in units of `length_scale`) along the
+        /// unicycle's kick and approach: the bound is `max(EXCURSION, 1.5·max_k |z̃_k|)`
+        /// at the escape, so a far start is planned too (unused by the cars).
         pub const EXCURSION: f32 = 3.0;
         /// The robot's limits.
         #[derive(Clone, Copy, Debug, PartialEq)]
@@ -1625,6 +1648,7 @@ pub mod single {
         pub struct Parker {
             config: Config,
             supervisor: supervisor::Supervisor,
+            excursion: f32,
         }
         impl Parker {
             /// In mode Epd.
@@ -1639,6 +1663,7 @@ pub mod single {
                 Parker {
                     config,
                     supervisor: supervisor::Supervisor::new(chained),
+                    excursion: EXCURSION,
                 }
             }
             /// The supervisor's mode.
@@ -1682,14 +1707,16 @@ pub mod single {
                     return Err(super::super::Refusal::Parameter);
                 }
                 let (_, z) = self.scaled(q, p)?;
-                let config = self.config;
-                let params = *p;
+                if self.supervisor.mode() == Mode::Epd {
+                    self.excursion = excursion(&z);
+                }
+                let (config, params, e) = (self.config, *p, self.excursion);
                 self.supervisor
                     .update(
                         &z,
                         &law(p),
                         dt,
-                        &|z: &[f32; ORDER], m: f32| within(z, m, &config, &params),
+                        &|z: &[f32; ORDER], m: f32| within(z, m, &config, &params, e),
                     );
                 Ok(())
             }
@@ -1758,11 +1785,32 @@ pub mod single {
             r.theta = q.theta - goal.theta;
             r
         }
-        /// Whether the scaled chained state `z̃` respects the limits shrunk by `m`.
-        fn within(z: &[f32; ORDER], m: f32, c: &Config, p: &Params) -> bool {
-            let _ = p;
+        /// The excursion bound of an escape from `z̃`: `max(EXCURSION, 1.5·max_(k≥2) |z̃_k|)`.
+        fn excursion(z: &[f32; ORDER]) -> f32 {
+            let mut m = 0.0;
+            let mut k = 1;
+            while k < ORDER {
+                let a = if z[k] < 0.0 { -z[k] } else { z[k] };
+                if a > m {
+                    m = a;
+                }
+                k += 1;
+            }
+            let e = 1.5 * m;
+            if e > EXCURSION { e } else { EXCURSION }
+        }
+        /// Whether the scaled chained state `z̃` respects the limits shrunk by `m`
+        /// (`excursion`: the unicycle's bound, [`excursion`]).
+        fn within(
+            z: &[f32; ORDER],
+            m: f32,
+            c: &Config,
+            p: &Params,
+            excursion: f32,
+        ) -> bool {
+            let _ = (p, excursion);
             let ell = c.length_scale;
-            let e = m * EXCURSION;
+            let e = m * excursion;
             let _ = ell;
             !(z[1] > e || z[1] < -e || z[2] > e || z[2] < -e)
         }

@@ -54,7 +54,7 @@ macro_rules! c_park {
             }
             #[repr(C)]
             #[derive(Clone, Copy, Debug, Default)]
-            pub struct Parker { pub config: Config, pub supervisor: Supervisor }
+            pub struct Parker { pub config: Config, pub supervisor: Supervisor, pub excursion: $t }
             unsafe extern "C" {
                 #[link_name = concat!($stem, "_park_defaults")]
                 pub fn defaults($($p: $t,)* c: *mut Config);

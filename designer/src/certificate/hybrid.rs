@@ -24,13 +24,17 @@ use crate::plant::Plant;
 
 /// `park.approach`.
 pub fn approach(n: usize) -> Check {
+    approach_with(n, &approach_gains(n))
+}
+
+/// `park.approach` for the gains `k` (a mutation test gives wrong ones).
+pub fn approach_with(n: usize, k: &[BigRational]) -> Check {
     let builder = Check::new(
         "park.approach",
         "docs/reach.md#the-approach",
         "det(sI − (Ā − e0·K)) = ∏(s + λ_i), λ_i = 1, 2, 3, … > 0: the σ-process u = (−y1, −K·ξ) is exponentially stable",
     );
     let ring = Ring::new(vec!["s".into()], vec![]);
-    let k = approach_gains(n);
     let m = n - 1;
     let mut matrix = PolyMatrix::zeros(&ring, m, m);
     let s = ring.var(0);
@@ -53,6 +57,11 @@ pub fn approach(n: usize) -> Check {
 
 /// `park.kick`.
 pub fn kick(n: usize) -> Check {
+    kick_with(n, |rate| kick_gains(n, rate))
+}
+
+/// `park.kick` for the gains `gains(rate)` (a mutation test gives wrong ones).
+pub fn kick_with(n: usize, gains: impl Fn((i64, i64)) -> Vec<BigRational>) -> Check {
     let builder = Check::new(
         "park.kick",
         "docs/reach.md#the-kick",
@@ -63,7 +72,7 @@ pub fn kick(n: usize) -> Check {
     let m = n - 2;
     let mut residuals = Vec::new();
     for rate in KICK_RATES {
-        let g = kick_gains(n, rate);
+        let g = gains(rate);
         let mut matrix = PolyMatrix::zeros(&ring, m, m);
         for (j, gj) in g.iter().enumerate() {
             let entry = if j == 0 { add(&s, &constant(&ring, gj)) } else { constant(&ring, gj) };
@@ -163,4 +172,38 @@ pub fn scaling(earlier: &[Check]) -> Check {
 
 fn constant(ring: &Ring, r: &BigRational) -> Poly {
     ring.constant(from_big(r))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::certificate::Verdict;
+
+    #[test]
+    fn the_escape_s_checks_hold_for_the_robots_orders_and_fail_for_a_wrong_gain() {
+        let verdicts = crate::symbolic_thread::run(|| {
+            let mut out = Vec::new();
+            for n in 3..=5 {
+                out.push((format!("approach {n}"), approach(n).verdict, Verdict::Holds));
+                out.push((format!("kick {n}"), kick(n).verdict, Verdict::Holds));
+                let mut k = approach_gains(n);
+                k[n - 2] += BigRational::from_integer(1.into());
+                out.push((format!("approach {n}, K off by 1"), approach_with(n, &k).verdict, Verdict::Fails));
+                let wrong = kick_with(n, |rate| {
+                    let mut g = kick_gains(n, rate);
+                    g[0] = -g[0].clone();
+                    g
+                });
+                out.push((format!("kick {n}, a sign flipped"), wrong.verdict, Verdict::Fails));
+                let plant = crate::plant::Plant::chained(n);
+                let design = crate::design::Design::proposition4(&plant);
+                let law = crate::control_law::ControlLaw::derive(&plant, &design);
+                out.push((format!("target {n}"), target(&plant, &law).verdict, Verdict::Holds));
+            }
+            out
+        });
+        for (what, got, want) in verdicts {
+            assert_eq!(got, want, "{what}");
+        }
+    }
 }

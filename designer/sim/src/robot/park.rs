@@ -36,11 +36,18 @@ pub struct Limits {
 
 /// Largest `|θ|` of a car (and `|θ1|` of a trailer) the law plans for: the
 /// chained form divides by `cos θ`.
-pub const HEADING_MAX: f64 = 1.4;
+pub const HEADING_MAX: f64 = 1.5;
 /// Largest hitch angle `|θ0 − θ1|` the law plans for.
 pub const HITCH_MAX: f64 = 1.2;
-/// Largest excursion `|z̃2|, |z̃3|` of a unicycle's approach (in units of `ℓ`).
+/// Smallest bound on `|z̃2|, |z̃3|` along a unicycle's kick and approach (in
+/// units of `ℓ`); the bound is `max(EXCURSION, 1.5·max(|z̃2|, |z̃3|))` at the
+/// escape, so a far start is planned too.
 pub const EXCURSION: f64 = 3.0;
+
+/// The unicycle's excursion bound for an escape from the scaled state `z`.
+pub fn excursion(z: &[f64]) -> f64 {
+    EXCURSION.max(1.5 * z[1..].iter().fold(0.0, |m: f64, v| m.max(v.abs())))
+}
 
 /// `epd-park` for one robot.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -123,12 +130,13 @@ pub fn unscale(robot: Vehicle, z: &[f64], ell: f64) -> Vec<f64> {
 
 /// Whether the chained state `z` (unscaled) respects the limits shrunk by
 /// `margin`: the steering angle (exactly, from `z`), the domain margins, and
-/// for the unicycle the excursion. The emitted controllers compute the same
-/// quantities (their square root is a Newton iteration).
-pub fn within(robot: Vehicle, z: &[f64], ell: f64, limits: &Limits, margin: f64) -> bool {
+/// for the unicycle the excursion `excursion` (in units of `ℓ`). The emitted
+/// controllers compute the same quantities (their square root is a Newton
+/// iteration).
+pub fn within(robot: Vehicle, z: &[f64], ell: f64, limits: &Limits, margin: f64, excursion: f64) -> bool {
     let sq = |v: f64| v * v;
     match robot {
-        Vehicle::Unicycle => z[1..].iter().all(|v| v.abs() <= margin * EXCURSION * ell),
+        Vehicle::Unicycle => z[1..].iter().all(|v| v.abs() <= margin * excursion * ell),
         Vehicle::Car { wheelbase } => {
             // tan φ = z2·L·cos³θ, cos²θ = 1/(1 + z3²)
             let tan_phi2 = sq(z[1] * wheelbase) / (1.0 + sq(z[2])).powi(3);
@@ -189,20 +197,27 @@ pub struct Parker {
     robot: Vehicle,
     park: Park,
     supervisor: Supervisor,
+    /// The unicycle's excursion bound ([`excursion`]), set while in Epd (shared with `within`).
+    excursion: std::sync::Arc<std::sync::atomic::AtomicU64>,
 }
 
 impl Parker {
     /// In mode Epd.
     pub fn new(robot: Vehicle, park: Park) -> Parker {
         let (ell, gamma, limits) = (park.length_scale, park.gamma, park.limits);
+        let excursion = std::sync::Arc::new(std::sync::atomic::AtomicU64::new(EXCURSION.to_bits()));
+        let shared = excursion.clone();
         let supervisor = Supervisor::new(
             robot.dim(),
             config(robot, &park),
             Box::new(move |z| hybrid::epd(z, gamma, 0.0)),
             Box::new(|z| hybrid::lyapunov(z, 0.0)),
-            Box::new(move |z, margin| within(robot, &unscale(robot, z, ell), ell, &limits, margin)),
+            Box::new(move |z, margin| {
+                let e = f64::from_bits(shared.load(std::sync::atomic::Ordering::Relaxed));
+                within(robot, &unscale(robot, z, ell), ell, &limits, margin, e)
+            }),
         );
-        Parker { robot, park, supervisor }
+        Parker { robot, park, supervisor, excursion }
     }
 
     /// The supervisor's mode.
@@ -237,6 +252,9 @@ impl Parker {
     /// Advances the supervisor after a sample of `dt` that ended at `q`.
     pub fn update(&mut self, q: &[f64], dt: f64) -> Result<(), Domain> {
         let z = self.scaled(q)?;
+        if *self.mode() == Mode::Epd {
+            self.excursion.store(excursion(&z).to_bits(), std::sync::atomic::Ordering::Relaxed);
+        }
         self.supervisor.update(&z, dt);
         Ok(())
     }
@@ -544,7 +562,7 @@ mod tests {
     }
 
     /// `(row, mode)` where the mode changes.
-    fn switches(modes: &[&'static str]) -> Vec<(usize, &'static str)> {
+    pub(super) fn switches(modes: &[&'static str]) -> Vec<(usize, &'static str)> {
         modes.iter().enumerate().filter(|(i, m)| *i == 0 || modes[i - 1] != **m).map(|(i, m)| (i, *m)).collect()
     }
 
@@ -632,5 +650,38 @@ mod measure {
         stats(Vehicle::Car { wheelbase: 0.5 }, &[vec![-2.0, 0.0, 0.0, 0.0], vec![0.0, 1.0, 0.0, 0.0]]);
         let trailer = Vehicle::CarTrailer { wheelbase: 0.5, hitch: 0.8 };
         stats(trailer, &[vec![-1.2, 0.0, 0.0, 0.0, 0.0], vec![0.8, 1.0, 0.0, 0.0, 0.0]]);
+    }
+}
+#[cfg(test)]
+mod far_starts {
+    use super::*;
+
+    /// Starts far away (the unicycle beyond the fixed excursion box) and at
+    /// the heading limit (the car at |θ| up to 1.49 with the wheels straight):
+    /// both implementations park, alike.
+    #[test]
+    fn far_and_edge_starts_park_alike_in_both_implementations() {
+        let car = Vehicle::Car { wheelbase: 0.5 };
+        let trailer = Vehicle::CarTrailer { wheelbase: 0.5, hitch: 0.8 };
+        for (robot, q) in [
+            (car, vec![1.0, 1.0, 1.45, 0.0]),
+            (car, vec![-1.0, -1.0, 1.49, 0.0]),
+            (car, vec![0.5, -1.0, -1.48, 0.0]),
+            (car, vec![-8.0, 3.0, 0.5, 0.0]),
+            (Vehicle::Unicycle, vec![-9.0, 6.0, 3.0]),
+            (Vehicle::Unicycle, vec![20.0, -15.0, -2.0]),
+            (trailer, vec![1.0, 1.0, 1.3, 0.0, 0.1]),
+            (trailer, vec![-9.0, 5.0, 0.8, 0.0, 0.5]),
+        ] {
+            let park = Park::defaults(robot);
+            let (a, ma) = run_with(robot, park, &q, 120.0, Implementation::Reference);
+            let (b, mb) = run_with(robot, park, &q, 120.0, Implementation::Generated);
+            assert_eq!(super::tests::switches(&ma), super::tests::switches(&mb), "{}: {q:?}", robot.name());
+            for (run, modes) in [(&a, &ma), (&b, &mb)] {
+                assert_eq!(modes.last(), Some(&"hold"), "{}: {q:?} does not park", robot.name());
+                let end = &run.rows.last().expect("rows").q;
+                assert!(crate::robot::summary::distance(robot, end) <= park.tolerance.distance, "{q:?}: {end:?}");
+            }
+        }
     }
 }
