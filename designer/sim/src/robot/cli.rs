@@ -402,7 +402,7 @@ pub struct ParkingArgs {
     /// Directory for parking.csv, parking.md, parking.svg and parking.png (must exist).
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
-    /// RunSettings of every run (s).
+    /// Duration of every run (s).
     #[arg(long, value_name = "T", default_value_t = super::parking::Config::default().t_end, allow_hyphen_values = true)]
     pub t_end: f64,
     /// Number of start poses (on a ring of radius 1–2 m around the goal, random headings).

@@ -28,7 +28,7 @@ pub const FILES: [&str; 4] = ["parking.csv", "parking.md", "parking.svg", "parki
 /// What to compare.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Config {
-    /// RunSettings of every run (s).
+    /// Duration of every run (s).
     pub t_end: f64,
     /// Number of start poses.
     pub count: usize,
