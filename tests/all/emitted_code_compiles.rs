@@ -57,6 +57,21 @@ fn emit_and_compile(spec: &Path, dir: &Path) {
             );
         }
     }
+    // The header from C++ (its `extern "C"` guards invite it).
+    let cxx = std::env::var("CXX").unwrap_or_else(|_| "c++".into());
+    for stem in [format!("epd_{name}"), format!("epd_{name}f")] {
+        let out = Command::new(&cxx)
+            .args(["-x", "c++", "-std=c++17", "-pedantic", "-Wall", "-Wextra", "-Werror", "-fsyntax-only"])
+            .arg(c_dir.join(format!("{stem}.h")))
+            .output()
+            .expect("run the C++ compiler");
+        assert!(
+            out.status.success(),
+            "{}: the emitted header {stem}.h does not compile as C++:\n{}",
+            spec.display(),
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
 }
 
 #[test]
@@ -114,6 +129,53 @@ R_zero = [["k*(z1^2 + z2^2)"]]
     emit_and_compile(&spec, dir.path());
     let rust = std::fs::read_to_string(dir.path().join("brockett_k.rs")).expect("emitted");
     assert!(rust.contains("pub fn energy_shaping(x: &[f64; ORDER], p: &Params)"), "{rust}");
+}
+
+/// Text of every Unicode class a comment can carry, in every text field
+/// (`title`, `source`, a parameter's `doc`), with the comment delimiters and
+/// escapes of Rust, C and the templates: the files compile (the classes the
+/// designer refuses are `designer/tests/all/specs.rs`).
+#[test]
+fn text_of_every_printable_class_reaches_the_comments_intact() {
+    // Lu Ll Lt Lm Lo Mn Mc Me Nd Nl No Pc Pd Ps Pe Pi Pf Po Sm Sc Sk So Zs Co Cn,
+    // then what a comment or a template could read as syntax.
+    let text = "A a \\u01c5 \\u02b0 漢 e\\u0301 \\u0903 \\u20dd \\u0663 Ⅻ ½ ‿ — ( ) « » ¡ ∑ € ^ 😀 \\u00a0 \\u3000 \\ue000 \\u0378 \
+                */ /* // \\\\ ??/ ??= \\\" ' ` {{ x }} {% if %} {# #} #[ ] </a> &amp; %s $x";
+    let spec = format!(
+        r#"
+name = "texts"
+title = "{text}"
+source = "{text}"
+state = ["z1", "z2", "z3"]
+[[parameter]]
+name = "gamma"
+sign = "> 0"
+doc = "{text}"
+[[parameter]]
+name = "beta"
+sign = ">= 0"
+doc = "{text}"
+[plant]
+S = [["1", "0"], ["0", "1"], ["-z2", "z1"]]
+[partition]
+ell = ["z1", "z2"]
+zero = ["z3"]
+[design]
+H_ell = "(z1^2 + z2^2)/2"
+H_zero = "z3^2/2"
+target = "beta"
+J_ell = [["0", "z3"], ["-z3", "0"]]
+R_ell = [["gamma*Hs", "0"], ["0", "gamma*Hs"]]
+J_zero = [["0"]]
+R_zero = [["z1^2 + z2^2"]]
+"#
+    );
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = dir.path().join("texts.toml");
+    std::fs::write(&path, spec).expect("write");
+    emit_and_compile(&path, dir.path());
+    let rust = std::fs::read_to_string(dir.path().join("texts.rs")).expect("emitted");
+    assert!(rust.contains("漢") && rust.contains("😀"), "the text reaches the Rust");
 }
 
 /// A corpus of random certifying specs: random state and parameter names

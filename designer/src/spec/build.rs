@@ -81,8 +81,11 @@ impl Spec {
                 let positive = p.sign.get_ref().split_whitespace().collect::<String>() == ">0";
                 let assumption = if positive { Assumption::Positive } else { Assumption::Nonnegative };
                 let math = greek(name).unwrap_or(name);
-                let doc =
-                    p.doc.clone().unwrap_or_else(|| format!("`{math} {}`.", if positive { "> 0" } else { "≥ 0" }));
+                let doc = p
+                    .doc
+                    .as_ref()
+                    .map(|d| d.get_ref().clone())
+                    .unwrap_or_else(|| format!("`{math} {}`.", if positive { "> 0" } else { "≥ 0" }));
                 Parameter { name: name.clone(), math: math.to_string(), assumption, doc }
             })
             .collect();
@@ -151,10 +154,11 @@ impl Spec {
             zero_dynamics: list(&c.zero_dynamics),
             dissipation: one(&c.dissipation),
         };
-        let title = f.title.clone().unwrap_or_else(|| format!("the system `{}`", self.name()));
+        let title =
+            f.title.as_ref().map(|t| t.get_ref().clone()).unwrap_or_else(|| format!("the system `{}`", self.name()));
         let plant = Plant { title, ring: ring.clone(), s, a, partition, coordinates };
         let design = Design {
-            source: f.source.clone().unwrap_or_else(|| "Proposition 1".into()),
+            source: f.source.as_ref().map(|t| t.get_ref().clone()).unwrap_or_else(|| "Proposition 1".into()),
             h_ell,
             h_zero,
             beta,

@@ -17,9 +17,9 @@ pub struct SpecFile {
     /// The generated module's name (`brockett` → `brockett.rs`).
     pub name: Spanned<String>,
     /// What the plant is, for titles (default: the name).
-    pub title: Option<String>,
+    pub title: Option<Spanned<String>>,
     /// Which proposition the design instantiates (default `Proposition 1`).
-    pub source: Option<String>,
+    pub source: Option<Spanned<String>>,
     /// The state coordinates, in order.
     pub state: Spanned<Vec<Spanned<String>>>,
     /// The tuning parameters and their signs.
@@ -62,7 +62,7 @@ pub struct ParameterSpec {
     /// `"> 0"` or `">= 0"`.
     pub sign: Spanned<String>,
     /// Its doc comment in the generated `Params`.
-    pub doc: Option<String>,
+    pub doc: Option<Spanned<String>>,
 }
 
 /// `[plant]`.

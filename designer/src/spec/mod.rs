@@ -108,6 +108,60 @@ const C: &[&str] = &[
     "typeof_unqual",
 ];
 
+/// C++ keywords and alternative tokens (C++23) that neither Rust nor C
+/// already reserves: the C header's `extern "C"` guards invite C++.
+const CPP: &[&str] = &[
+    "and",
+    "and_eq",
+    "bitand",
+    "bitor",
+    "catch",
+    "char8_t",
+    "char16_t",
+    "char32_t",
+    "class",
+    "compl",
+    "concept",
+    "consteval",
+    "constinit",
+    "const_cast",
+    "co_await",
+    "co_return",
+    "co_yield",
+    "decltype",
+    "delete",
+    "dynamic_cast",
+    "explicit",
+    "export",
+    "friend",
+    "import",
+    "module",
+    "mutable",
+    "namespace",
+    "new",
+    "noexcept",
+    "not",
+    "not_eq",
+    "operator",
+    "or",
+    "or_eq",
+    "private",
+    "protected",
+    "public",
+    "reinterpret_cast",
+    "requires",
+    "static_cast",
+    "template",
+    "this",
+    "throw",
+    "typeid",
+    "typename",
+    "using",
+    "wchar_t",
+    "xor",
+    "xor_eq",
+];
+
 /// Macros GCC and Clang predefine in GNU mode (`gcc -std=gnu99 -dM -E`):
 /// `linux` and `unix` on Linux, `i386` on 32-bit x86, the others on their
 /// targets.
@@ -116,10 +170,18 @@ const GNU_MACROS: &[&str] = &["linux", "unix", "i386", "sun", "sparc", "mips", "
 /// Names Symbolica reads as built-in constants or functions.
 const SYMBOLICA: &[&str] = &["e", "i", "pi", "exp", "log", "sin", "cos", "sqrt", "der", "coeff", "conj"];
 
-/// Whether `name` would break the emitted Rust or C (checked with rustc 1.95
-/// and GCC 12 on the emitted files) or is a Symbolica built-in.
+/// Whether `name` would break the emitted Rust, C or the C header read as
+/// C++ (checked with rustc 1.95, GCC 12 and G++ 12 on the emitted files) or
+/// is a Symbolica built-in.
 fn is_reserved(name: &str) -> bool {
-    [RUST, GENERATED, C, GNU_MACROS, SYMBOLICA].iter().any(|list| list.contains(&name))
+    [RUST, GENERATED, C, CPP, GNU_MACROS, SYMBOLICA].iter().any(|list| list.contains(&name))
+}
+
+/// Whether `name` is snake case as rustc's `non_snake_case` lint reads it
+/// (no uppercase letter, no `__`): the emitted Rust binds every name as a
+/// variable or a field, and consumers build with `-D warnings`.
+fn is_snake_case(name: &str) -> bool {
+    !name.chars().any(|c| c.is_ascii_uppercase()) && !name.contains("__")
 }
 
 /// Whether `name` begins with the prefix of the emitted C's functions and
@@ -184,6 +246,7 @@ pub fn parse(path: &Path, source: String) -> Result<Spec, SpecError> {
 /// of `S` and `A`, the partition, the sizes of `J` and `R`, the law, the claims.
 fn check(spec: Source<'_>, f: &SpecFile) -> Result<(), SpecError> {
     check_module_name(spec, f)?;
+    check_text(spec, f)?;
     check_coordinates(spec, f)?;
     check_names(spec, f)?;
     check_signs(spec, f)?;
@@ -196,7 +259,7 @@ fn check(spec: Source<'_>, f: &SpecFile) -> Result<(), SpecError> {
 /// `name`: a lowercase Rust identifier, not `lib` and not reserved.
 fn check_module_name(spec: Source<'_>, f: &SpecFile) -> Result<(), SpecError> {
     let name = f.name.get_ref();
-    if !is_identifier(name) || name != &name.to_ascii_lowercase() || name == "lib" || is_reserved(name) {
+    if !is_identifier(name) || !is_snake_case(name) || name == "lib" || is_reserved(name) {
         return Err(spec.error(
             Some(f.name.span()),
             "name",
@@ -204,6 +267,42 @@ fn check_module_name(spec: Source<'_>, f: &SpecFile) -> Result<(), SpecError> {
         ));
     }
     Ok(())
+}
+
+/// `title`, `source` and every parameter's `doc`: one line of printable text,
+/// since each reaches the emitted files as a comment ([`unprintable`]).
+fn check_text(spec: Source<'_>, f: &SpecFile) -> Result<(), SpecError> {
+    let mut fields = vec![(f.title.as_ref(), "title"), (f.source.as_ref(), "source")];
+    fields.extend(f.parameters.iter().map(|p| (p.doc.as_ref(), "parameter.doc")));
+    for (text, field) in fields.into_iter().filter_map(|(t, field)| t.map(|t| (t, field))) {
+        if let Some((c, class)) = text.get_ref().chars().find_map(|c| unprintable(c).map(|class| (c, class))) {
+            return Err(spec.error(
+                Some(text.span()),
+                field,
+                format!(
+                    "contains U+{:04X}, {class}, which a comment of the emitted Rust or C cannot carry (one line of printable text)",
+                    c as u32
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The Unicode class of `c` when no emitted comment can carry it: controls
+/// (Cc: newline, carriage return, tab, …), format characters (Cf: the
+/// text-direction overrides U+202A–U+202E and isolates U+2066–U+2069, which
+/// rustc and `gcc -Werror` reject, zero-width characters, the BOM) and the
+/// line and paragraph separators (Zl, Zp).
+pub(crate) fn unprintable(c: char) -> Option<&'static str> {
+    use unicode_properties::{GeneralCategory, UnicodeGeneralCategory};
+    match c.general_category() {
+        GeneralCategory::Control => Some("a control character"),
+        GeneralCategory::Format => Some("a format character"),
+        GeneralCategory::LineSeparator => Some("a line separator"),
+        GeneralCategory::ParagraphSeparator => Some("a paragraph separator"),
+        _ => None,
+    }
 }
 
 /// At least two states, and the `[coordinates]` lists one entry per state.
@@ -246,7 +345,16 @@ fn check_names(spec: Source<'_>, f: &SpecFile) -> Result<(), SpecError> {
             return Err(spec.error(
                 Some(s.span()),
                 field,
-                format!("`{n}` is not usable as a name (an identifier, not reserved in Rust, C or the generated code)"),
+                format!(
+                    "`{n}` is not usable as a name (an identifier, not reserved in Rust, C, C++ or the generated code)"
+                ),
+            ));
+        }
+        if !is_snake_case(n) {
+            return Err(spec.error(
+                Some(s.span()),
+                field,
+                format!("`{n}` is not snake case (lowercase letters, digits, single `_`): the emitted Rust would warn"),
             ));
         }
         if seen.contains(&n) {

@@ -142,6 +142,74 @@ fn malformed_specs_are_pointed_at_by_field_line_and_column() {
     }
 }
 
+/// Text that reaches the emitted comments (`title`, `source`, a parameter's
+/// `doc`) holding a control, format or separator character is refused, one
+/// line naming the field and the code point (a U+202E in a doc comment made
+/// rustc and `gcc -Werror` reject the file; a newline made the template
+/// render invalid Rust).
+#[test]
+fn unprintable_text_is_refused_in_every_text_field() {
+    let fields = [
+        ("title = \"the Brockett integrator\"", "title = \"the Brockett {}\"", "bad.toml:14:9: title: "),
+        ("source = \"Proposition 1\"", "source = \"Proposition {}\"", "bad.toml:15:10: source: "),
+        (
+            "doc = \"`γ > 0`: gain of the energy pumping-and-damping term.\"",
+            "doc = \"gain {}\"",
+            "bad.toml:21:7: parameter.doc: ",
+        ),
+    ];
+    let characters = [
+        ("\\n", "U+000A, a control character"),
+        ("\\r", "U+000D, a control character"),
+        ("\\t", "U+0009, a control character"),
+        ("\\u0007", "U+0007, a control character"),
+        ("\\u0085", "U+0085, a control character"),
+        ("\\u202e", "U+202E, a format character"),
+        ("\\u202a", "U+202A, a format character"),
+        ("\\u2066", "U+2066, a format character"),
+        ("\\u2069", "U+2069, a format character"),
+        ("\\u200b", "U+200B, a format character"),
+        ("\\ufeff", "U+FEFF, a format character"),
+        ("\\u00ad", "U+00AD, a format character"),
+        ("\\U000e0001", "U+E0001, a format character"),
+        ("\\u2028", "U+2028, a line separator"),
+        ("\\u2029", "U+2029, a paragraph separator"),
+    ];
+    for (from, to, at) in fields {
+        for (escape, class) in characters {
+            let e = broken(from, &to.replace("{}", escape));
+            assert!(e.starts_with(at) && e.contains(class), "{to} with {escape}: {e}\n  expected {at}…{class}");
+            assert_eq!(e.lines().count(), 1, "one line: {e}");
+        }
+    }
+}
+
+/// Names that compile in one consumer and not another are refused: uppercase
+/// or `__` (rustc's `non_snake_case` under `-D warnings`) and C++ keywords
+/// (the C header read from C++).
+#[test]
+fn names_that_warn_in_rust_or_break_cpp_are_refused() {
+    for (name, message) in [
+        ("Z1", "`Z1` is not snake case"),
+        ("NULL", "`NULL` is not snake case"),
+        ("Option", "`Option` is not snake case"),
+        ("a__b", "`a__b` is not snake case"),
+        ("class", "`class` is not usable as a name"),
+        ("namespace", "`namespace` is not usable as a name"),
+        ("this", "`this` is not usable as a name"),
+        ("template", "`template` is not usable as a name"),
+        ("operator", "`operator` is not usable as a name"),
+        ("new", "`new` is not usable as a name"),
+    ] {
+        let e = broken("name = \"beta\"", &format!("name = \"{name}\""));
+        assert!(e.starts_with("bad.toml:") && e.contains(&format!("parameter.name: {message}")), "{name}: {e}");
+        let e = broken("state = [\"z1\", \"z2\", \"z3\"]", &format!("state = [\"{name}\", \"z2\", \"z3\"]"));
+        assert!(e.contains(&format!("state: {message}")), "{name}: {e}");
+    }
+    let e = broken("name = \"brockett\"", "name = \"brock__ett\"");
+    assert!(e.contains("name: `brock__ett` is not a lowercase Rust identifier"), "{e}");
+}
+
 /// Expressions that a careless reader would accept, read wrongly, or crash on
 /// (exit 3 or a stack overflow): each is a one-line error at the offending
 /// character, from `spec::load`.
