@@ -20,7 +20,7 @@ use super::integrate::RobotRun;
 use super::model::Vehicle;
 use super::park::{self, Park};
 use super::reeds_shepp;
-use super::summary::{cusps, summarize};
+use super::summary::{NotStarted, Unstarted, cusps, summarize};
 use crate::simulate::summary::median;
 
 /// Seed of the random start poses.
@@ -80,16 +80,16 @@ pub struct Drive {
 }
 
 impl Drive {
-    fn of(run: &RobotRun, stopped: bool) -> Drive {
-        let s = summarize(run);
-        Drive {
+    fn of(run: &RobotRun, stopped: bool) -> Result<Drive, NotStarted> {
+        let s = summarize(run)?;
+        Ok(Drive {
             path_length: s.path_length,
             time: stopped.then_some(s.t_final),
             peak_steer: run.rows.iter().map(|r| r.q[3].abs()).fold(0.0, f64::max),
             cusps: cusps(run),
             final_pose: s.final_pose,
             stop: s.stop,
-        }
+        })
     }
 }
 
@@ -124,14 +124,14 @@ pub struct Comparison {
 }
 
 /// Runs `epd-park` and the baseline from every pose (in parallel), to at
-/// most `t_end`.
-pub fn compare(wheelbase: f64, poses: &[[f64; 4]], t_end: f64) -> Comparison {
+/// most `t_end`; [`Unstarted`] when a law refuses a start pose.
+pub fn compare(wheelbase: f64, poses: &[[f64; 4]], t_end: f64) -> Result<Comparison, Unstarted> {
     let poses: Vec<Vec<f64>> = poses.iter().map(|p| p.to_vec()).collect();
     compare_robot(Vehicle::Car { wheelbase }, &poses, t_end)
 }
 
 /// [`compare`] for a car or a car with trailer (no baseline with a trailer).
-pub fn compare_robot(robot: Vehicle, poses: &[Vec<f64>], t_end: f64) -> Comparison {
+pub fn compare_robot(robot: Vehicle, poses: &[Vec<f64>], t_end: f64) -> Result<Comparison, Unstarted> {
     let (wheelbase, goal) = match robot {
         Vehicle::Car { wheelbase } => (wheelbase, [0.0; 3]),
         Vehicle::CarTrailer { wheelbase, hitch } => (wheelbase, [hitch, 0.0, 0.0]),
@@ -143,20 +143,25 @@ pub fn compare_robot(robot: Vehicle, poses: &[Vec<f64>], t_end: f64) -> Comparis
     let car = matches!(robot, Vehicle::Car { .. });
     let entries = poses
         .par_iter()
-        .map(|pose| {
+        .enumerate()
+        .map(|(index, pose)| {
             let (parked, modes) = park::run(robot, defaults, pose, t_end);
             let stopped = parked.stop.is_none() && modes.last() == Some(&"hold");
-            let park = Drive::of(&parked, stopped);
-            let baseline = car.then(|| {
-                let driven = homogeneous::run(&baseline, pose, t_end, Some(defaults.tolerance));
-                let stopped = driven.stop.is_none() && driven.rows.last().is_some_and(|r| r.u == [0.0, 0.0]);
-                Drive::of(&driven, stopped)
-            });
+            let park = Drive::of(&parked, stopped).map_err(|e| ("epd-park".to_string(), index, e))?;
+            let baseline = match car {
+                false => None,
+                true => {
+                    let driven = homogeneous::run(&baseline, pose, t_end, Some(defaults.tolerance));
+                    let stopped = driven.stop.is_none() && driven.rows.last().is_some_and(|r| r.u == [0.0, 0.0]);
+                    Some(Drive::of(&driven, stopped).map_err(|e| ("the homogeneous law".to_string(), index, e))?)
+                }
+            };
             let reeds_shepp = reeds_shepp::shortest([pose[0], pose[1], pose[2]], goal, radius).length;
-            Entry { pose: pose.clone(), reeds_shepp, park, baseline }
+            Ok(Entry { pose: pose.clone(), reeds_shepp, park, baseline })
         })
         .collect();
-    Comparison { robot, wheelbase, radius, t_end, baseline, entries }
+    let entries = Unstarted::collect(entries)?;
+    Ok(Comparison { robot, wheelbase, radius, t_end, baseline, entries })
 }
 
 fn time(t: Option<f64>) -> String {
@@ -267,7 +272,7 @@ mod tests {
     #[test]
     fn three_poses_both_park_and_no_path_beats_reeds_shepp() {
         let all = poses(1, SEED);
-        let cmp = compare(0.5, &all, 120.0);
+        let cmp = compare(0.5, &all, 120.0).expect("every run starts");
         assert_eq!(cmp.entries.len(), 3);
         assert!((cmp.radius - 0.5 / 0.6f64.tan()).abs() < 1e-15);
         // (−2, 0, 0): straight back to the goal.
@@ -299,7 +304,7 @@ mod tests {
         let trailer = Vehicle::CarTrailer { wheelbase: 0.5, hitch: 0.8 };
         let all = robot_poses(trailer, 0, SEED);
         assert_eq!(all, vec![vec![-1.2, 0.0, 0.0, 0.0, 0.0], vec![0.8, 1.0, 0.0, 0.0, 0.0]]);
-        let cmp = compare_robot(trailer, &all, 120.0);
+        let cmp = compare_robot(trailer, &all, 120.0).expect("every run starts");
         // straight behind: the tractor drives 2 m, the shortest path
         assert!((cmp.entries[0].reeds_shepp - 2.0).abs() < 1e-12);
         for e in &cmp.entries {
@@ -313,7 +318,7 @@ mod tests {
     #[test]
     #[ignore = "a measurement (run with --release --ignored --nocapture)"]
     fn the_twelve_poses() {
-        let cmp = compare(0.5, &poses(10, SEED), 120.0);
+        let cmp = compare(0.5, &poses(10, SEED), 120.0).expect("every run starts");
         println!("{}", cmp.markdown());
         println!("{}", cmp.csv());
     }

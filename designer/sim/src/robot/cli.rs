@@ -370,7 +370,13 @@ pub fn simulate(args: &RobotArgs, h: RunSettings) -> Result<ExitCode, Refusal> {
             (run, Some(modes), super::park::describe(&park))
         }
     };
-    let summary = super::summary::summarize(&run);
+    let summary = match super::summary::summarize(&run) {
+        Ok(summary) => summary,
+        Err(e) => {
+            eprintln!("error: {e}; nothing written");
+            return Ok(ExitCode::from(1));
+        }
+    };
     let pose_text: Vec<String> = pose.iter().map(f64::to_string).collect();
     let title = format!("{} — {} — pose(0) = ({})", robot.name(), name, pose_text.join(", "));
     let figure = super::plot::render(&run, &title)?;
@@ -455,7 +461,13 @@ pub fn parking(args: ParkingArgs) -> Result<ExitCode, Refusal> {
         return car_parking(&args, config);
     }
     designer_common::output::writable_files("--out", &args.out, super::parking::FILES).map_err(LibError::from)?;
-    let comparison = super::parking::compare(&config);
+    let comparison = match super::parking::compare(&config) {
+        Ok(comparison) => comparison,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(1));
+        }
+    };
     let written = comparison.write(&args.out)?;
     print!("{}", comparison.markdown());
     for path in written {
@@ -476,7 +488,13 @@ fn car_parking(args: &ParkingArgs, config: super::parking::Config) -> Result<Exi
     };
     designer_common::output::writable_files("--out", &args.out, CAR_FILES).map_err(LibError::from)?;
     let poses = super::car_parking::robot_poses(robot, config.count, config.seed);
-    let comparison = super::car_parking::compare_robot(robot, &poses, config.t_end);
+    let comparison = match super::car_parking::compare_robot(robot, &poses, config.t_end) {
+        Ok(comparison) => comparison,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(1));
+        }
+    };
     let [csv, md] = CAR_FILES;
     let written = crate::simulate::write_all(
         &args.out,

@@ -469,7 +469,7 @@ mod tests {
                 );
                 assert!(r.q[3].abs() <= park.limits.steer, "{q0:?}: steering {} at t = {}", r.q[3], r.t);
             }
-            let s = summarize(&run);
+            let s = summarize(&run).expect("rows");
             assert!(s.path_length < 12.0, "{q0:?}: {s:?}");
         }
     }
@@ -621,7 +621,7 @@ mod measure {
             let good = run.stop.is_none()
                 && distance(robot, q) <= park.tolerance.distance
                 && heading_error(robot, q) <= park.tolerance.heading;
-            let s = summarize(&run);
+            let s = summarize(&run).expect("rows");
             if good {
                 ok += 1;
                 times.push(run.rows.last().unwrap().t);

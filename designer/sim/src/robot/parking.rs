@@ -13,7 +13,7 @@ use super::integrate::run;
 use super::law::UnicycleLaw;
 use super::model::Vehicle;
 use super::reference::Gains;
-use super::summary::{RobotSummary, reached, summarize};
+use super::summary::{RobotSummary, Unstarted, reached, summarize};
 use crate::Figure;
 use crate::error::Error;
 use crate::simulate::plot::{Curve, Panel, render};
@@ -93,8 +93,9 @@ pub struct Comparison {
     pub laws: Vec<(UnicycleLaw, String)>,
 }
 
-/// Runs every law from every pose (in parallel).
-pub fn compare(config: &Config) -> Comparison {
+/// Runs every law from every pose (in parallel); [`Unstarted`] when a law
+/// refuses a start pose.
+pub fn compare(config: &Config) -> Result<Comparison, Unstarted> {
     let starts = poses(config);
     let jobs: Vec<(UnicycleLaw, usize)> =
         UnicycleLaw::ALL.iter().flat_map(|law| (0..starts.len()).map(move |i| (*law, i))).collect();
@@ -107,15 +108,19 @@ pub fn compare(config: &Config) -> Comparison {
                 None => super::park::run(Vehicle::Unicycle, park(config), &pose, config.t_end).0,
             };
             let path = thin_path(&r.rows, 2e-3);
-            Entry { law, index, pose, summary: summarize(&r), path }
+            match summarize(&r) {
+                Ok(summary) => Ok(Entry { law, index, pose, summary, path }),
+                Err(e) => Err((law.name().to_string(), index, e)),
+            }
         })
         .collect();
+    let entries = Unstarted::collect(entries)?;
     let name = |l: &UnicycleLaw| match l.law(config.gains) {
         Some(law) => law.name().to_string(),
         None => super::park::describe(&park(config)),
     };
     let laws = UnicycleLaw::ALL.iter().map(|l| (*l, name(l))).collect();
-    Comparison { config: *config, entries, laws }
+    Ok(Comparison { config: *config, entries, laws })
 }
 
 /// `epd-park`'s tuning in the comparison: the unicycle's defaults (`|v| ≤
@@ -335,7 +340,7 @@ mod tests {
     #[test]
     fn a_short_comparison_measures_every_law_and_pose() {
         let c = Config { t_end: 40.0, count: 2, dt_out: 0.05, ..Config::default() };
-        let cmp = compare(&c);
+        let cmp = compare(&c).expect("every run starts");
         assert_eq!(cmp.entries.len(), 4 * 5);
         for law in [UnicycleLaw::ParkKuipers, UnicycleLaw::Aicardi, UnicycleLaw::EpdPark] {
             assert!(cmp.of(law).all(|e| e.summary.parked.is_some()), "{} parks within 40 s", law.name());

@@ -92,12 +92,59 @@ pub struct RobotSummary {
     pub stop: Option<(f64, String)>,
 }
 
-/// Measures `run` (which has at least its initial row).
-pub fn summarize(run: &RobotRun) -> RobotSummary {
+/// A run with no row: the law refused the start pose (an overflow, a pose
+/// the generated controller does not take), so there is nothing to measure.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("the run stopped before its first sample: {0}")]
+pub struct NotStarted(pub String);
+
+/// A comparison in which some runs stopped before their first sample: one
+/// line for all of them, naming the first.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error(
+    "{count} of {total} runs stopped before their first sample (the first: {law} from start {index}: {why}); nothing written"
+)]
+pub struct Unstarted {
+    /// How many.
+    pub count: usize,
+    /// Of how many runs.
+    pub total: usize,
+    /// The first one's law.
+    pub law: String,
+    /// The first one's start (1-based, as in the tables).
+    pub index: usize,
+    /// Why it stopped.
+    pub why: String,
+}
+
+impl Unstarted {
+    /// `Ok` of every value when none is `Err`, else the [`Unstarted`] of
+    /// the failures (`(law, 0-based start, reason)`), in order.
+    pub fn collect<T>(results: Vec<Result<T, (String, usize, NotStarted)>>) -> Result<Vec<T>, Unstarted> {
+        let total = results.len();
+        let mut ok = Vec::with_capacity(total);
+        let mut failed = Vec::new();
+        for r in results {
+            match r {
+                Ok(v) => ok.push(v),
+                Err(e) => failed.push(e),
+            }
+        }
+        match failed.into_iter().next().map(|first| (first, total - ok.len())) {
+            None => Ok(ok),
+            Some(((law, index, NotStarted(why)), count)) => Err(Unstarted { count, total, law, index: index + 1, why }),
+        }
+    }
+}
+
+/// Measures `run`; [`NotStarted`] when it has no row.
+pub fn summarize(run: &RobotRun) -> Result<RobotSummary, NotStarted> {
     let robot = run.robot;
-    let first = &run.rows[0];
-    let last = run.rows.last().expect("a run has its initial row");
-    RobotSummary {
+    let (Some(first), Some(last)) = (run.rows.first(), run.rows.last()) else {
+        let why = run.stop.as_ref().map_or_else(|| "no sample".to_string(), |(_, why)| why.clone());
+        return Err(NotStarted(why));
+    };
+    Ok(RobotSummary {
         t_final: last.t,
         final_pose: last.q.clone(),
         initial_distance: distance(robot, &first.q),
@@ -110,7 +157,7 @@ pub fn summarize(run: &RobotRun) -> RobotSummary {
         parked: time_within(run, PARKED),
         close: time_within(run, CLOSE),
         stop: run.stop.clone(),
-    }
+    })
 }
 
 /// A time, or "not reached".
@@ -221,7 +268,7 @@ mod tests {
         ]);
         assert_eq!(time_within(&r, PARKED), Some(3.0), "it left the band at t = 2");
         assert_eq!(cusps(&r), 2, "1 → −1 → (0, 1e-12 ignored) → 2");
-        let s = summarize(&r);
+        let s = summarize(&r).expect("rows");
         assert!((s.path_length - (0.995 + 0.015 + 0.02f64.hypot(0.005) + 0.004)).abs() < 1e-12);
         assert_eq!(s.peak_speed, 2.0);
         let r = run(&[(0.0, [0.0, 0.0, 0.0], 0.0), (1.0, [0.0, 0.0, 0.05], 0.0)]);

@@ -176,6 +176,49 @@ fn bad_robot_input_is_one_line_exit_2_and_nothing_written() {
     }
 }
 
+/// A run the law refuses at its first sample (an overflow) is exit 1 with
+/// one line saying why, nothing written; a comparison says it once for all
+/// its runs (these crashed with an index out of bounds, exit 3).
+#[test]
+fn a_run_refused_at_its_first_sample_is_one_line_exit_1() {
+    fn simulate(args: &[&'static str]) -> Vec<&'static str> {
+        [&["simulate", "--t-end", "1"][..], args].concat()
+    }
+    fn parking(args: &[&'static str]) -> Vec<&'static str> {
+        [&["parking", "--count", "4", "--t-end", "1"][..], args].concat()
+    }
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (simulate(&["--robot", "unicycle", "--pose", "0,0,1e300"]), "error: the run stopped before its first sample: "),
+        (
+            simulate(&["--robot", "unicycle", "--pose", "1e300,1e300,0"]),
+            "error: the run stopped before its first sample: ",
+        ),
+        (
+            simulate(&["--robot", "car-trailer", "--pose", "1,1,0,0,0", "--wheelbase", "1", "--hitch", "5e-324"]),
+            "error: the run stopped before its first sample: ",
+        ),
+        (
+            parking(&["--gamma", "1e308"]),
+            "error: 6 of 28 runs stopped before their first sample (the first: epd from start 1: ",
+        ),
+        (
+            parking(&["--robot", "car", "--wheelbase", "5e-324"]),
+            "error: 1 of 6 runs stopped before their first sample (the first: epd-park from start 5: ",
+        ),
+    ];
+    for (args, start) in cases {
+        let dir = tempfile::tempdir().unwrap();
+        let mut a = args.clone();
+        a.extend(["--out", dir.path().to_str().unwrap()]);
+        let o = sim(&a);
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: one line: {err}");
+        assert!(err.starts_with(start) && err.trim_end().ends_with("nothing written"), "{args:?}: {err}");
+        assert!(files(dir.path()).is_empty(), "{args:?}: nothing written");
+    }
+}
+
 #[test]
 fn the_chained_form_still_needs_order_with_x0() {
     let dir = tempfile::tempdir().unwrap();
@@ -260,7 +303,7 @@ fn the_baselines_park_and_epd_approaches() {
         0.01,
         Default::default(),
     );
-    let s = summarize(&r);
+    let s = summarize(&r).expect("rows");
     assert!(s.final_distance < 0.2 * s.initial_distance && s.parked.is_none(), "{s:?}");
 }
 
