@@ -22,6 +22,7 @@ use clap::{ArgGroup, Args, Parser, Subcommand, ValueEnum};
 use designer_common::cli::{ParseError, parse_or_exit, parse_order, parse_vector};
 
 use crate::error::finite;
+use crate::simulate::limits::value;
 use crate::{
     Axis, Classification, Criteria, Implementation, Interval, LawKind, Noise, Outcome, Quantity, Range, Reason, Setup,
     SweepHorizon, Tolerances,
@@ -77,7 +78,7 @@ pub enum Error {
         source: crate::Error,
     },
     /// `--from` and `--to` are equal.
-    #[error("--from and --to must differ, both are {value}")]
+    #[error("--from and --to must differ, both are {}", crate::simulate::limits::value(*value))]
     EmptyInterval {
         /// Their value.
         value: f64,
@@ -100,7 +101,11 @@ pub enum Error {
     )]
     ParkLine,
     /// `--budget` beyond `--t-end`.
-    #[error("--budget {budget} is beyond --t-end {t_end}: the direct integration must reach the budget")]
+    #[error(
+        "--budget {} is beyond --t-end {}: the direct integration must reach the budget",
+        value(*budget),
+        value(*t_end)
+    )]
     BudgetBeyondHorizon {
         /// `--budget`.
         budget: f64,
@@ -385,7 +390,12 @@ pub fn simulate(args: SimulateArgs) -> Result<ExitCode, Error> {
         println!("wrote {}", path.display());
     }
     if let Some(stop) = &outcome.summary.stop {
-        eprintln!("error: the run stopped at t = {} before --t-end {}: {}", stop.t, setup.t_end, stop.reason);
+        eprintln!(
+            "error: the run stopped at t = {} before --t-end {}: {}",
+            value(stop.t),
+            value(setup.t_end),
+            stop.reason
+        );
         return Ok(ExitCode::from(1));
     }
     Ok(ExitCode::SUCCESS)

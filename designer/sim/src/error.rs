@@ -25,7 +25,7 @@ pub enum Error {
         order: i64,
     },
     /// A number outside its accepted range.
-    #[error("{what} {reason}, got {value}")]
+    #[error("{what} {reason}, got {}", crate::simulate::limits::value(*value))]
     Input {
         /// Which quantity.
         what: Quantity,
@@ -361,7 +361,7 @@ impl fmt::Display for Reason {
             Reason::NotPositive => f.write_str("must be > 0"),
             Reason::Negative => f.write_str("must be >= 0"),
             Reason::NotAFraction => f.write_str("must be in (0, 1)"),
-            Reason::NotWithinNoiseDt { noise_dt } => write!(f, "must be in (0, --noise-dt = {noise_dt}]"),
+            Reason::NotWithinNoiseDt { noise_dt } => write!(f, "must be in (0, --noise-dt = {}]", value(*noise_dt)),
             Reason::AboveHalfMax { max } => write!(f, "must be at most {max:e} (half the largest f64)"),
         }
     }

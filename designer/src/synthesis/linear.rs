@@ -20,10 +20,21 @@ pub struct Echelon {
 }
 
 impl Echelon {
-    /// Reduces `rows` (over `cols` unknowns) by Gauss–Jordan elimination,
-    /// the pivot of each column taken from the shortest row that has it, so
-    /// that the leftmost independent columns are the pivots.
+    /// Reduces `rows` (over `cols` unknowns): modulo primes, reconstructed
+    /// and verified exactly ([`super::modular`]), or, if the primes do not
+    /// settle, by [`Echelon::reduce_exact`]. The RREF is unique, so both give
+    /// the same rows.
     pub fn reduce(cols: usize, rows: Vec<SparseRow>) -> Echelon {
+        match super::modular::reduce(cols, &rows) {
+            Some(rows) => Echelon { cols, rows },
+            None => Echelon::reduce_exact(cols, rows),
+        }
+    }
+
+    /// Reduces `rows` (over `cols` unknowns) by Gauss–Jordan elimination
+    /// over ℚ, the pivot of each column taken from the shortest row that has
+    /// it, so that the leftmost independent columns are the pivots.
+    pub fn reduce_exact(cols: usize, rows: Vec<SparseRow>) -> Echelon {
         let mut pending: Vec<SparseRow> = rows.into_iter().filter(|r| !r.is_empty()).collect();
         let mut done: Vec<(usize, SparseRow)> = Vec::new();
         for col in 0..cols {

@@ -24,6 +24,7 @@ mod ansatz;
 pub mod compare;
 mod family;
 mod linear;
+mod modular;
 mod simplex;
 mod text;
 

@@ -13,6 +13,7 @@ use super::law::{UnicycleLaw, epd};
 use super::model::{Domain, Vehicle};
 use super::reference::Gains;
 use crate::error::{Error as LibError, Quantity, Reason, positive};
+use crate::simulate::limits::value;
 use crate::{Tolerances, limits};
 
 /// `--robot`: a [`RobotKind`] by its name, each value's help its kinematics
@@ -142,7 +143,7 @@ pub enum Refusal {
         why: &'static str,
     },
     /// A geometry value not a positive finite number.
-    #[error("{flag} must be a finite number > 0, got {value}")]
+    #[error("{flag} must be a finite number > 0, got {}", crate::simulate::limits::value(*value))]
     NotPositive {
         /// The flag.
         flag: &'static str,
@@ -161,7 +162,7 @@ pub enum Refusal {
     #[error("--pose {0}")]
     Pose(String),
     /// `--steer-max` at or beyond π/2.
-    #[error("--steer-max must be < pi/2 (the car's chained form divides by cos(phi)), got {value}")]
+    #[error("--steer-max must be < pi/2 (the car's chained form divides by cos(phi)), got {}", crate::simulate::limits::value(*value))]
     SteerRange {
         /// The value.
         value: f64,
@@ -178,10 +179,11 @@ fn pose_refusal(robot: Vehicle, e: Domain) -> Refusal {
             robot.name(),
             robot.pose_names().join(",")
         ),
-        Domain::NotFinite { entry, value } => format!("entry {entry} must be a finite number, got {value}"),
-        Domain::Outside { angle, value, .. } => format!(
-            "is outside the domain of --robot {}: |{angle}| must be < pi/2 (the chained form divides by its cosine), got {value}",
-            robot.name()
+        Domain::NotFinite { entry, value: v } => format!("entry {entry} must be a finite number, got {}", value(v)),
+        Domain::Outside { angle, value: v, .. } => format!(
+            "is outside the domain of --robot {}: |{angle}| must be < pi/2 (the chained form divides by its cosine), got {}",
+            robot.name(),
+            value(v)
         ),
         Domain::Refused { refusal, .. } => {
             format!("is refused by the generated {} controller: {refusal}", robot.name())
@@ -395,7 +397,7 @@ pub fn simulate(args: &RobotArgs, h: RunSettings) -> Result<ExitCode, Refusal> {
         println!("wrote {}", path.display());
     }
     if let Some((t, why)) = &summary.stop {
-        eprintln!("error: the run stopped at t = {t} before --t-end {}: {why}", h.t_end);
+        eprintln!("error: the run stopped at t = {} before --t-end {}: {why}", value(*t), value(h.t_end));
         return Ok(ExitCode::from(1));
     }
     Ok(ExitCode::SUCCESS)

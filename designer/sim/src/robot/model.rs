@@ -54,7 +54,7 @@ pub enum Domain {
         entries: usize,
     },
     /// A pose entry that is NaN or infinite.
-    #[error("{entry} must be a finite number, got {value}")]
+    #[error("{entry} must be a finite number, got {}", crate::simulate::limits::value(*value))]
     NotFinite {
         /// The pose entry (`x`, `theta`, …).
         entry: &'static str,
@@ -70,7 +70,10 @@ pub enum Domain {
         refusal: &'static str,
     },
     /// An angle outside `(−π/2, π/2)`, where a cosine of the transformation vanishes.
-    #[error("|{angle}| must be < pi/2 (the {robot} chained form divides by cos({angle})), got {value}")]
+    #[error(
+        "|{angle}| must be < pi/2 (the {robot} chained form divides by cos({angle})), got {}",
+        crate::simulate::limits::value(*value)
+    )]
     Outside {
         /// The robot's name.
         robot: &'static str,

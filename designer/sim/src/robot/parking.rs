@@ -16,6 +16,7 @@ use super::reference::Gains;
 use super::summary::{RobotSummary, Unstarted, reached, summarize};
 use crate::Figure;
 use crate::error::Error;
+use crate::simulate::limits::value;
 use crate::simulate::plot::{Curve, Panel, render};
 use crate::simulate::summary::median;
 
@@ -170,23 +171,23 @@ impl Comparison {
         );
         for e in &self.entries {
             let s = &e.summary;
-            let t = |v: Option<f64>| v.map_or_else(String::new, |v| v.to_string());
+            let t = |v: Option<f64>| v.map_or_else(String::new, value);
             out.push_str(&format!(
                 "{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
                 e.law.name(),
                 e.index + 1,
-                e.pose[0],
-                e.pose[1],
-                e.pose[2],
+                value(e.pose[0]),
+                value(e.pose[1]),
+                value(e.pose[2]),
                 s.parked.is_some(),
                 t(s.parked),
                 t(s.close),
-                s.path_length,
-                s.peak_speed,
+                value(s.path_length),
+                value(s.peak_speed),
                 s.cusps,
-                s.final_distance,
-                s.final_heading.to_degrees(),
-                s.stop.as_ref().map_or_else(String::new, |(t, why)| format!("\"at t = {t}: {why}\"")),
+                value(s.final_distance),
+                value(s.final_heading.to_degrees()),
+                s.stop.as_ref().map_or_else(String::new, |(t, why)| format!("\"at t = {}: {why}\"", value(*t))),
             ));
         }
         out

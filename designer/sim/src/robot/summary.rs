@@ -176,7 +176,7 @@ impl RobotSummary {
         let turn = if robot == Vehicle::Unicycle { "|omega|" } else { "|psi| (steering rate)" };
         let mut out = String::new();
         match &self.stop {
-            Some((t, why)) => out.push_str(&format!("stopped at t = {t}: {why}\n")),
+            Some((t, why)) => out.push_str(&format!("stopped at t = {}: {why}\n", crate::simulate::limits::value(*t))),
             None => out.push_str(&format!("reached t = {}\n", self.t_final)),
         }
         let pose: Vec<String> =

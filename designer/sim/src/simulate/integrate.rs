@@ -331,9 +331,10 @@ fn run(
         h = last_step(&times, h);
         let reason = match (outcome, broke.take()) {
             (_, Some(why)) => Some(why),
-            (Err(IntegrationError::StepSizeUnderflow { .. }), None) => {
-                Some("step size underflow (the law is singular here)".into())
-            }
+            (Err(IntegrationError::StepSizeUnderflow { .. }), None) => Some(
+                "step size underflow (the law is singular or overflows here, or the span is below the smallest step)"
+                    .into(),
+            ),
             (Err(e), None) => Some(format!("the solver gave up: {e}")),
             (Ok(count), None) => {
                 steps += count;
