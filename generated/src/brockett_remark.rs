@@ -19,7 +19,7 @@
 //!
 //! ```text
 //! u1 = z2·½·(z3 − z1·z2)
-//! u2 = ½·(z1·(z1·z2·(1 − γ) − z3) − z2²·z2·γ) + z2·γ·β
+//! u2 = ½·(z1·(z1·z2·(1 − γ) − z3) − z2³·γ) + z2·γ·β
 //! Hs = ½·(z1² + z2²) − β
 //! ```
 //!
@@ -67,7 +67,7 @@ pub struct Params {
 ///
 /// ```text
 /// u1 = z2·½·(z3 − z1·z2)
-/// u2 = ½·(z1·(z1·z2·(1 − γ) − z3) − z2²·z2·γ) + z2·γ·β
+/// u2 = ½·(z1·(z1·z2·(1 − γ) − z3) − z2³·γ) + z2·γ·β
 /// ```
 ///
 /// Cost: 12 multiplications, 5 additions, 0 negations.
@@ -159,7 +159,7 @@ pub fn total_energy(x: &[f64; ORDER]) -> f64 {
 /// The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)).
 ///
 /// ```text
-/// lyapunov = 1/8·(4·β·(β − (z1² + z2²)) + z1·(z1·(z1² + 3·z2²) − 2·z2·z3) + z2²·z2² + z3²)
+/// lyapunov = 1/8·(4·β·(β − (z1² + z2²)) + z1·(z1·(z1² + 3·z2²) − 2·z2·z3) + z2⁴ + z3²)
 /// ```
 ///
 /// Cost: 12 multiplications, 7 additions, 0 negations.
@@ -177,7 +177,7 @@ pub fn lyapunov(x: &[f64; ORDER], p: &Params) -> f64 {
 /// The dissipation `Q`, with `dV/dt = −Q ≤ 0` along the closed loop (eq. (dotv)).
 ///
 /// ```text
-/// dissipation = z2²·(½·z2·(z2·(β + Hs) − z1·z3) + 1/4·(z3² − z2²·z2²) + γ·Hs²)
+/// dissipation = z2²·(½·z2·(z2·(β + Hs) − z1·z3) + 1/4·(z3² − z2⁴) + γ·Hs²)
 /// Hs = ½·(z1² + z2²) − β
 /// ```
 ///
@@ -210,7 +210,7 @@ pub mod single {
     ///
     /// ```text
     /// u1 = z2·½·(z3 − z1·z2)
-    /// u2 = ½·(z1·(z1·z2·(1 − γ) − z3) − z2²·z2·γ) + z2·γ·β
+    /// u2 = ½·(z1·(z1·z2·(1 − γ) − z3) − z2³·γ) + z2·γ·β
     /// ```
     ///
     /// Cost: 12 multiplications, 5 additions, 0 negations.
@@ -303,7 +303,7 @@ pub mod single {
     /// The Lyapunov function `V = Hs²/2 + H_0` (eq. (v)).
     ///
     /// ```text
-    /// lyapunov = 1/8·(4·β·(β − (z1² + z2²)) + z1·(z1·(z1² + 3·z2²) − 2·z2·z3) + z2²·z2² + z3²)
+    /// lyapunov = 1/8·(4·β·(β − (z1² + z2²)) + z1·(z1·(z1² + 3·z2²) − 2·z2·z3) + z2⁴ + z3²)
     /// ```
     ///
     /// Cost: 12 multiplications, 7 additions, 0 negations.
@@ -321,7 +321,7 @@ pub mod single {
     /// The dissipation `Q`, with `dV/dt = −Q ≤ 0` along the closed loop (eq. (dotv)).
     ///
     /// ```text
-    /// dissipation = z2²·(½·z2·(z2·(β + Hs) − z1·z3) + 1/4·(z3² − z2²·z2²) + γ·Hs²)
+    /// dissipation = z2²·(½·z2·(z2·(β + Hs) − z1·z3) + 1/4·(z3² − z2⁴) + γ·Hs²)
     /// Hs = ½·(z1² + z2²) − β
     /// ```
     ///

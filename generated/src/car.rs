@@ -14,11 +14,11 @@
 //!
 //! ```text
 //! z1 = x
-//! z2 = sin_phi/(cos_theta²·cos_theta·cos_phi·wheelbase)
+//! z2 = sin_phi/(cos_theta³·cos_phi·wheelbase)
 //! z3 = sin_theta/cos_theta
 //! z4 = y
 //! v = w1/cos_theta
-//! phi_dot = (3·sin_theta·w1·(cos_phi² − 1) + cos_theta²·cos_theta²·cos_theta·cos_phi²·w2·wheelbase²)/(cos_theta²·wheelbase)
+//! phi_dot = (3·sin_theta·w1·(cos_phi² − 1) + cos_theta⁵·cos_phi²·w2·wheelbase²)/(cos_theta²·wheelbase)
 //! ```
 //!
 //! # Certificate
@@ -137,7 +137,7 @@ fn unit(q: &Pose) -> Pose {
 ///
 /// ```text
 /// z1 = x
-/// z2 = sin_phi/(cos_theta²·cos_theta·cos_phi·wheelbase)
+/// z2 = sin_phi/(cos_theta³·cos_phi·wheelbase)
 /// z3 = sin_theta/cos_theta
 /// z4 = y
 /// ```
@@ -159,7 +159,7 @@ fn z_of(q: &Pose, p: &Params) -> [f64; ORDER] {
 ///
 /// ```text
 /// v = w1/cos_theta
-/// phi_dot = (3·sin_theta·w1·(cos_phi² − 1) + cos_theta²·cos_theta²·cos_theta·cos_phi²·w2·wheelbase²)/(cos_theta²·wheelbase)
+/// phi_dot = (3·sin_theta·w1·(cos_phi² − 1) + cos_theta⁵·cos_phi²·w2·wheelbase²)/(cos_theta²·wheelbase)
 /// ```
 ///
 /// Cost: 12 multiplications, 2 additions, 0 negations.
@@ -1073,7 +1073,7 @@ pub mod single {
     ///
     /// ```text
     /// z1 = x
-    /// z2 = sin_phi/(cos_theta²·cos_theta·cos_phi·wheelbase)
+    /// z2 = sin_phi/(cos_theta³·cos_phi·wheelbase)
     /// z3 = sin_theta/cos_theta
     /// z4 = y
     /// ```
@@ -1095,7 +1095,7 @@ pub mod single {
     ///
     /// ```text
     /// v = w1/cos_theta
-    /// phi_dot = (3·sin_theta·w1·(cos_phi² − 1) + cos_theta²·cos_theta²·cos_theta·cos_phi²·w2·wheelbase²)/(cos_theta²·wheelbase)
+    /// phi_dot = (3·sin_theta·w1·(cos_phi² − 1) + cos_theta⁵·cos_phi²·w2·wheelbase²)/(cos_theta²·wheelbase)
     /// ```
     ///
     /// Cost: 12 multiplications, 2 additions, 0 negations.

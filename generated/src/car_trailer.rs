@@ -14,12 +14,12 @@
 //!
 //! ```text
 //! z1 = x − cos_theta1·hitch
-//! z2 = (3·cos_phi·sin_theta1·cdelta·wheelbase·(1 − cdelta²) + cos_theta1·(sin_phi·hitch − cos_phi·sdelta·wheelbase))/(cos_phi·cos_theta1²·cos_theta1²·cos_theta1·cdelta²·cdelta·wheelbase·hitch²)
-//! z3 = sdelta/(cos_theta1²·cos_theta1·cdelta·hitch)
+//! z2 = (3·cos_phi·sin_theta1·cdelta·wheelbase·(1 − cdelta²) + cos_theta1·(sin_phi·hitch − cos_phi·sdelta·wheelbase))/(cos_phi·cos_theta1⁵·cdelta³·wheelbase·hitch²)
+//! z3 = sdelta/(cos_theta1³·cdelta·hitch)
 //! z4 = sin_theta1/cos_theta1
 //! z5 = y − sin_theta1·hitch
 //! v = w1/(cos_theta1·cdelta)
-//! phi_dot = (3·cos_theta1²·sdelta·w1·(cos_phi·cos_phi·(hitch² − wheelbase²) − hitch²) + cos_phi·wheelbase·(10·cos_theta1·sin_theta1·cdelta·w1·(cos_phi·wheelbase·(1 − cdelta²) − sin_phi·sdelta·hitch) + 15·cos_phi·sdelta·cdelta²·w1·wheelbase·(cdelta² − 1) + cos_theta1²·(cdelta·cdelta·(cos_phi·wheelbase·(sdelta·w1·(14 − 12·cdelta²) + cos_theta1²·cos_theta1²·cos_theta1·cdelta²·cdelta·w2·hitch²·hitch) − 5·sin_phi·w1·hitch) + 6·sin_phi·w1·hitch)))/(cos_theta1²·cos_theta1·cdelta²·wheelbase·hitch²)
+//! phi_dot = (3·cos_theta1²·sdelta·w1·(cos_phi·cos_phi·(hitch² − wheelbase²) − hitch²) + cos_phi·wheelbase·(10·cos_theta1·sin_theta1·cdelta·w1·(cos_phi·wheelbase·(1 − cdelta²) − sin_phi·sdelta·hitch) + 15·cos_phi·sdelta·cdelta²·w1·wheelbase·(cdelta² − 1) + cos_theta1²·(cdelta·cdelta·(cos_phi·wheelbase·(sdelta·w1·(14 − 12·cdelta²) + cos_theta1⁵·cdelta³·w2·hitch³) − 5·sin_phi·w1·hitch) + 6·sin_phi·w1·hitch)))/(cos_theta1³·cdelta²·wheelbase·hitch²)
 //! where sdelta = sin_theta·cos_theta1 − cos_theta·sin_theta1, cdelta = cos_theta·cos_theta1 + sin_theta·sin_theta1
 //! ```
 //!
@@ -160,8 +160,8 @@ fn unit(q: &Pose) -> Pose {
 ///
 /// ```text
 /// z1 = x − cos_theta1·hitch
-/// z2 = (3·cos_phi·sin_theta1·cdelta·wheelbase·(1 − cdelta²) + cos_theta1·(sin_phi·hitch − cos_phi·sdelta·wheelbase))/(cos_phi·cos_theta1²·cos_theta1²·cos_theta1·cdelta²·cdelta·wheelbase·hitch²)
-/// z3 = sdelta/(cos_theta1²·cos_theta1·cdelta·hitch)
+/// z2 = (3·cos_phi·sin_theta1·cdelta·wheelbase·(1 − cdelta²) + cos_theta1·(sin_phi·hitch − cos_phi·sdelta·wheelbase))/(cos_phi·cos_theta1⁵·cdelta³·wheelbase·hitch²)
+/// z3 = sdelta/(cos_theta1³·cdelta·hitch)
 /// z4 = sin_theta1/cos_theta1
 /// z5 = y − sin_theta1·hitch
 /// sdelta = sin_theta·cos_theta1 − cos_theta·sin_theta1
@@ -193,7 +193,7 @@ fn z_of(q: &Pose, p: &Params) -> [f64; ORDER] {
 ///
 /// ```text
 /// v = w1/(cos_theta1·cdelta)
-/// phi_dot = (3·cos_theta1²·sdelta·w1·(cos_phi·cos_phi·(hitch² − wheelbase²) − hitch²) + cos_phi·wheelbase·(10·cos_theta1·sin_theta1·cdelta·w1·(cos_phi·wheelbase·(1 − cdelta²) − sin_phi·sdelta·hitch) + 15·cos_phi·sdelta·cdelta²·w1·wheelbase·(cdelta² − 1) + cos_theta1²·(cdelta·cdelta·(cos_phi·wheelbase·(sdelta·w1·(14 − 12·cdelta²) + cos_theta1²·cos_theta1²·cos_theta1·cdelta²·cdelta·w2·hitch²·hitch) − 5·sin_phi·w1·hitch) + 6·sin_phi·w1·hitch)))/(cos_theta1²·cos_theta1·cdelta²·wheelbase·hitch²)
+/// phi_dot = (3·cos_theta1²·sdelta·w1·(cos_phi·cos_phi·(hitch² − wheelbase²) − hitch²) + cos_phi·wheelbase·(10·cos_theta1·sin_theta1·cdelta·w1·(cos_phi·wheelbase·(1 − cdelta²) − sin_phi·sdelta·hitch) + 15·cos_phi·sdelta·cdelta²·w1·wheelbase·(cdelta² − 1) + cos_theta1²·(cdelta·cdelta·(cos_phi·wheelbase·(sdelta·w1·(14 − 12·cdelta²) + cos_theta1⁵·cdelta³·w2·hitch³) − 5·sin_phi·w1·hitch) + 6·sin_phi·w1·hitch)))/(cos_theta1³·cdelta²·wheelbase·hitch²)
 /// sdelta = sin_theta·cos_theta1 − cos_theta·sin_theta1
 /// cdelta = cos_theta·cos_theta1 + sin_theta·sin_theta1
 /// ```
@@ -1182,8 +1182,8 @@ pub mod single {
     ///
     /// ```text
     /// z1 = x − cos_theta1·hitch
-    /// z2 = (3·cos_phi·sin_theta1·cdelta·wheelbase·(1 − cdelta²) + cos_theta1·(sin_phi·hitch − cos_phi·sdelta·wheelbase))/(cos_phi·cos_theta1²·cos_theta1²·cos_theta1·cdelta²·cdelta·wheelbase·hitch²)
-    /// z3 = sdelta/(cos_theta1²·cos_theta1·cdelta·hitch)
+    /// z2 = (3·cos_phi·sin_theta1·cdelta·wheelbase·(1 − cdelta²) + cos_theta1·(sin_phi·hitch − cos_phi·sdelta·wheelbase))/(cos_phi·cos_theta1⁵·cdelta³·wheelbase·hitch²)
+    /// z3 = sdelta/(cos_theta1³·cdelta·hitch)
     /// z4 = sin_theta1/cos_theta1
     /// z5 = y − sin_theta1·hitch
     /// sdelta = sin_theta·cos_theta1 − cos_theta·sin_theta1
@@ -1224,7 +1224,7 @@ pub mod single {
     ///
     /// ```text
     /// v = w1/(cos_theta1·cdelta)
-    /// phi_dot = (3·cos_theta1²·sdelta·w1·(cos_phi·cos_phi·(hitch² − wheelbase²) − hitch²) + cos_phi·wheelbase·(10·cos_theta1·sin_theta1·cdelta·w1·(cos_phi·wheelbase·(1 − cdelta²) − sin_phi·sdelta·hitch) + 15·cos_phi·sdelta·cdelta²·w1·wheelbase·(cdelta² − 1) + cos_theta1²·(cdelta·cdelta·(cos_phi·wheelbase·(sdelta·w1·(14 − 12·cdelta²) + cos_theta1²·cos_theta1²·cos_theta1·cdelta²·cdelta·w2·hitch²·hitch) − 5·sin_phi·w1·hitch) + 6·sin_phi·w1·hitch)))/(cos_theta1²·cos_theta1·cdelta²·wheelbase·hitch²)
+    /// phi_dot = (3·cos_theta1²·sdelta·w1·(cos_phi·cos_phi·(hitch² − wheelbase²) − hitch²) + cos_phi·wheelbase·(10·cos_theta1·sin_theta1·cdelta·w1·(cos_phi·wheelbase·(1 − cdelta²) − sin_phi·sdelta·hitch) + 15·cos_phi·sdelta·cdelta²·w1·wheelbase·(cdelta² − 1) + cos_theta1²·(cdelta·cdelta·(cos_phi·wheelbase·(sdelta·w1·(14 − 12·cdelta²) + cos_theta1⁵·cdelta³·w2·hitch³) − 5·sin_phi·w1·hitch) + 6·sin_phi·w1·hitch)))/(cos_theta1³·cdelta²·wheelbase·hitch²)
     /// sdelta = sin_theta·cos_theta1 − cos_theta·sin_theta1
     /// cdelta = cos_theta·cos_theta1 + sin_theta·sin_theta1
     /// ```

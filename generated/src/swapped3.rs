@@ -166,7 +166,7 @@ pub fn lyapunov(x: &[f64; ORDER], p: &Params) -> f64 {
 /// The dissipation `Q`, with `dV/dt = −Q ≤ 0` along the closed loop (eq. (dotv)).
 ///
 /// ```text
-/// dissipation = z1²·(1/4·γ·(z1²·z1² + z2²·z2²) + γ·(β·(β − (z1² + z2²)) + ½·z1²·z2²) + z3²)
+/// dissipation = z1²·(1/4·γ·(z1⁴ + z2⁴) + γ·(β·(β − (z1² + z2²)) + ½·z1²·z2²) + z3²)
 /// ```
 ///
 /// Cost: 12 multiplications, 6 additions, 0 negations.
@@ -303,7 +303,7 @@ pub mod single {
     /// The dissipation `Q`, with `dV/dt = −Q ≤ 0` along the closed loop (eq. (dotv)).
     ///
     /// ```text
-    /// dissipation = z1²·(1/4·γ·(z1²·z1² + z2²·z2²) + γ·(β·(β − (z1² + z2²)) + ½·z1²·z2²) + z3²)
+    /// dissipation = z1²·(1/4·γ·(z1⁴ + z2⁴) + γ·(β·(β − (z1² + z2²)) + ½·z1²·z2²) + z3²)
     /// ```
     ///
     /// Cost: 12 multiplications, 6 additions, 0 negations.

@@ -47,55 +47,68 @@ impl Signed {
 
 /// Factors `terms` (their sum) into `g`.
 pub fn build(g: &mut Graph, terms: &[Term]) -> Signed {
-    match terms {
+    build_owned(g, terms.to_vec())
+}
+
+/// [`build`] of terms it owns: each level hands its parts down and keeps
+/// only what it still needs (the part without the pulled-out variable), so
+/// the live terms stay `O(T)` however deep the scheme goes (a level per
+/// power of one variable: `O(T·degree)` before).
+fn build_owned(g: &mut Graph, terms: Vec<Term>) -> Signed {
+    match terms.as_slice() {
         [] => Signed { id: g.constant(Rat::zero()), negative: false },
         [t] => monomial(g, t),
         _ => build_sum(g, terms),
     }
 }
 
-fn build_sum(g: &mut Graph, terms: &[Term]) -> Signed {
+fn build_sum(g: &mut Graph, mut terms: Vec<Term>) -> Signed {
     crate::work_counters::add_horner_terms(terms.len());
     let nvars = terms[0].exps.len();
     // 1. The largest monomial dividing every term.
     let common: Vec<u16> = (0..nvars).map(|v| terms.iter().map(|t| t.exps[v]).min().unwrap_or(0)).collect();
     if common.iter().any(|&e| e > 0) {
-        let rest: Vec<Term> = terms
-            .iter()
-            .map(|t| Term { exps: t.exps.iter().zip(&common).map(|(e, c)| e - c).collect(), ..t.clone() })
-            .collect();
+        for t in &mut terms {
+            for (e, c) in t.exps.iter_mut().zip(&common) {
+                *e -= c;
+            }
+        }
         let factor = power_product(g, &common).expect("nonzero common monomial");
-        let inner = build(g, &rest);
+        let inner = build_owned(g, terms);
         return Signed { id: g.mul(factor, inner.id), negative: inner.negative };
     }
     // 2. A common sign, and the rational content when it saves multiplications.
     if terms.iter().all(|t| t.coef.is_negative()) {
-        let flipped: Vec<Term> = terms.iter().map(|t| Term { coef: -&t.coef, ..t.clone() }).collect();
-        let inner = build(g, &flipped);
+        for t in &mut terms {
+            t.coef = -&t.coef;
+        }
+        let inner = build_owned(g, terms);
         return Signed { id: inner.id, negative: !inner.negative };
     }
-    let num_gcd = terms.iter().fold(num_bigint::BigInt::zero(), |acc, t| acc.gcd(t.coef.numer()));
-    let den_lcm = terms.iter().fold(num_bigint::BigInt::one(), |acc, t| acc.lcm(t.coef.denom()));
-    let content = Rat::new(num_gcd, den_lcm);
+    let content = content(&terms);
+    // Searched once: both the content test and 2b read it.
+    let shared = shared_coefficient(&terms);
     if !content.is_one() {
         let scaled: Vec<Term> = terms.iter().map(|t| Term { coef: &t.coef / &content, exps: t.exps.clone() }).collect();
         let non_unit = |ts: &[Term]| ts.iter().filter(|t| !unit(&t.coef)).count();
-        let grouped = shared_coefficient(terms).map_or(usize::MAX, |(_, _, rest)| 1 + non_unit(&rest));
-        if non_unit(&scaled) + 1 < non_unit(terms) && non_unit(&scaled) < grouped {
+        let grouped = shared.as_ref().map_or(usize::MAX, |(_, _, rest)| 1 + non_unit(rest));
+        if non_unit(&scaled) + 1 < non_unit(&terms) && non_unit(&scaled) < grouped {
+            drop((terms, shared));
             let c = g.constant(content);
-            let inner = build(g, &scaled);
+            let inner = build_owned(g, scaled);
             return Signed { id: g.mul(c, inner.id), negative: inner.negative };
         }
     }
     // 2b. Terms sharing one non-unit coefficient: c·(a + b + …) + rest.
-    if let Some((c, group, rest)) = shared_coefficient(terms) {
+    if let Some((c, group, rest)) = shared {
+        drop(terms);
         let k = g.constant(c);
-        let inner = build(g, &group);
+        let inner = build_owned(g, group);
         let head = Signed { id: g.mul(k, inner.id), negative: inner.negative };
         if rest.is_empty() {
             return head;
         }
-        let tail = build(g, &rest);
+        let tail = build_owned(g, rest);
         return add_signed(g, head, tail);
     }
     // 3. Pull out the variable that occurs in the most terms.
@@ -103,24 +116,42 @@ fn build_sum(g: &mut Graph, terms: &[Term]) -> Signed {
         .map(|v| (v, terms.iter().filter(|t| t.exps[v] > 0).count()))
         .fold((0, 0), |acc, cur| if cur.1 > acc.1 { cur } else { acc });
     if count <= 1 {
-        return plain_sum(g, terms);
+        return plain_sum(g, &terms);
     }
-    let (with, without): (Vec<Term>, Vec<Term>) = terms.iter().cloned().partition(|t| t.exps[best] > 0);
-    let with: Vec<Term> = with
-        .into_iter()
-        .map(|mut t| {
-            t.exps[best] -= 1;
-            t
-        })
-        .collect();
+    let (mut with, without): (Vec<Term>, Vec<Term>) = terms.into_iter().partition(|t| t.exps[best] > 0);
+    for t in &mut with {
+        t.exps[best] -= 1;
+    }
     let v = g.var(best);
-    let inner = build(g, &with);
+    let inner = build_owned(g, with);
     let head = Signed { id: g.mul(v, inner.id), negative: inner.negative };
     if without.is_empty() {
         return head;
     }
-    let tail = build(g, &without);
+    let tail = build_owned(g, without);
     add_signed(g, head, tail)
+}
+
+/// The rational content `gcd(numerators) / lcm(denominators)` of `terms`.
+/// The gcd stops at 1 and the lcm skips denominators 1: num-bigint's binary
+/// gcd of 1 and an `N`-bit number takes `O(N²)` (a shift and a subtraction
+/// per bit), which made high powers of one variable (its Horner scheme takes
+/// a level per power) cost seconds.
+fn content(terms: &[Term]) -> Rat {
+    let mut num_gcd = num_bigint::BigInt::zero();
+    for t in terms {
+        num_gcd = num_gcd.gcd(t.coef.numer());
+        if num_gcd.is_one() {
+            break;
+        }
+    }
+    let mut den_lcm = num_bigint::BigInt::one();
+    for t in terms.iter().filter(|t| !t.coef.denom().is_one()) {
+        if !den_lcm.is_multiple_of(t.coef.denom()) {
+            den_lcm = den_lcm.lcm(t.coef.denom());
+        }
+    }
+    Rat::new(num_gcd, den_lcm)
 }
 
 /// `|a| = |b|`, without allocating (the coefficients are reduced fractions).

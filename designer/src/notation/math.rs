@@ -29,9 +29,7 @@ fn expr(p: &Program, id: Id, name_definitions: bool) -> (String, Prec) {
         Node::Const(c) => (coef(g.value(c)), Prec::Atom),
         Node::Add(a, b) => (format!("{} + {}", op(p, a, Prec::Sum, false), op(p, b, Prec::Sum, false)), Prec::Sum),
         Node::Sub(a, b) => (format!("{} − {}", op(p, a, Prec::Sum, false), op(p, b, Prec::Sum, true)), Prec::Sum),
-        Node::Mul(a, b) if a == b && matches!(g.node(a), Node::Var(_)) => {
-            (format!("{}²", expr(p, a, true).0), Prec::Atom)
-        }
+        Node::Mul(..) if let Some((v, e)) = power_of(p, id) => (crate::algebra::power(&p.vars[v].math, e), Prec::Atom),
         Node::Mul(a, b) => {
             (format!("{}·{}", op(p, a, Prec::Product, false), op(p, b, Prec::Product, false)), Prec::Product)
         }
@@ -40,6 +38,22 @@ fn expr(p: &Program, id: Id, name_definitions: bool) -> (String, Prec) {
         }
         Node::Neg(a) if matches!(g.node(a), Node::Mul(..)) => (format!("−{}", expr(p, a, true).0), Prec::Product),
         Node::Neg(a) => (format!("−{}", op(p, a, Prec::Unary, false)), Prec::Unary),
+    }
+}
+
+/// `Some((v, e))` when node `id` is the product `x_v^e` (the emitted code's
+/// powers by repeated squaring, `t = x·x; t·t`): shown as `x⁴`, not `x²·x²`.
+fn power_of(p: &Program, id: Id) -> Option<(usize, u32)> {
+    if p.definitions.iter().any(|d| d.root == id) {
+        return None;
+    }
+    match p.graph.node(id) {
+        Node::Var(v) => Some((v, 1)),
+        Node::Mul(a, b) => match (power_of(p, a)?, power_of(p, b)?) {
+            ((v, e), (w, f)) if v == w => Some((v, e + f)),
+            _ => None,
+        },
+        _ => None,
     }
 }
 

@@ -52,6 +52,10 @@ pub(crate) struct Lowering {
     pub(crate) prefer_named: bool,
 }
 
+/// Above this degree in a coordinate of `Hs`, a polynomial is emitted as
+/// derived, not reduced modulo `hs − Hs(x)` ([`Lowering::place`]).
+const MAX_REDUCED_DEGREE: u16 = 32;
+
 impl Lowering {
     pub(crate) fn new(ring: &Ring, shifted_energy: &Poly, inputs: usize) -> Lowering {
         let n = ring.nstate();
@@ -101,6 +105,12 @@ impl Lowering {
     /// modulo `hs − Hs(x)` (exact multivariate division, lex order).
     pub(crate) fn place(&mut self, p: &Poly) -> usize {
         let direct = self.lift(p);
+        if (0..p.nvars()).any(|v| self.shifted.degree(v) > 0 && p.degree(v) > MAX_REDUCED_DEGREE) {
+            // The remainder of a high power of a coordinate of Hs has about
+            // (degree/2)² terms (z1^1000: 125 751, seconds and gigabytes to
+            // compute), and the expanded form wins anyway.
+            return self.place_exact(&direct);
+        }
         let reduced = reduction::remainder(p, &self.shifted, &direct, &self.hs_relation, &self.ext, self.hs_var);
         let chosen = if !reduced.contains(self.hs_var) {
             direct
@@ -109,6 +119,11 @@ impl Lowering {
         } else if direct.nterms() > 4 * self.hs.nterms() && 2 * reduced.nterms() < direct.nterms() {
             // Far shorter once written in Hs (Q, V): skip costing the expansion.
             reduced
+        } else if reduced.nterms() > 8 * direct.nterms() + 64 {
+            // Far longer once written in Hs (a high power of a coordinate of
+            // Hs: z1^200 has 5151 terms in Hs and z2): skip costing it, which
+            // took seconds, for a form that cannot win.
+            direct
         } else if self.cost(&reduced).arithmetic() <= self.cost(&direct).arithmetic() {
             // Ties go to the form in Hs: the paper's form, at no extra cost.
             reduced

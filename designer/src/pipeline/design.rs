@@ -57,6 +57,21 @@ pub fn work_of_chained(n: usize) -> Result<crate::work_counters::Work, crate::Er
     chained_with_work(n, Some(crate::work_counters::SEED)).map(|(_, work)| work)
 }
 
+/// Designs the system of a spec file as [`from_spec`] does and returns the
+/// work its symbolic thread did (the regression guard of high degrees).
+pub fn work_of_spec(spec: crate::spec::Spec) -> Result<crate::work_counters::Work, crate::Error> {
+    symbolic_thread::try_run(move || {
+        crate::work_counters::take();
+        crate::work_counters::fix_seed(Some(crate::work_counters::SEED));
+        let (plant, design) = spec.build()?;
+        let law = ControlLaw::derive(&plant, &design);
+        let certificate = Certificate::certify(&plant, &design, &law);
+        let inputs = spec_inputs(spec.formulas(), &plant);
+        finish(spec.name(), &plant, &design, &law, certificate, false, &inputs)?;
+        Ok(crate::work_counters::take())
+    })?
+}
+
 /// Designs, certifies and emits the system of a spec file.
 pub fn from_spec(spec: crate::spec::Spec) -> Result<Controller, crate::Error> {
     symbolic_thread::try_run(move || {

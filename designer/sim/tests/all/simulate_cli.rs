@@ -442,7 +442,10 @@ fn extreme_numbers_are_refused_with_the_limit_named() {
         (sweep(&["--budget", "500", "--t-end", "400"]), "--budget 500 is beyond --t-end 400"),
         // extreme magnitudes in messages: short, not 300 digits
         (sweep(&["--budget", "1e308", "--t-end", "10"]), "error: --budget 1e308 is beyond --t-end 10: "),
-        (simulate(&["--noise", "0.1", "--noise-dt", "1e-300"]), "--step must be in (0, --noise-dt = 1e-300], got 0.001"),
+        (
+            simulate(&["--noise", "0.1", "--noise-dt", "1e-300"]),
+            "--step must be in (0, --noise-dt = 1e-300], got 0.001",
+        ),
         (simulate(&["--t-end", "-5e-324"]), "--t-end must be > 0, got -5e-324"),
         (sweep(&["--budget", "-1"]), "--budget must be > 0, got -1"),
         (sweep(&["--check-every", "1e-9"]), "class checks per run; at most 10000000"),
