@@ -554,7 +554,7 @@ R_zero = [["b^2"]]
         }
         // Near misses stay usable.
         assert!(parse(Path::new("t.toml"), third_state("c")).is_ok(), "the renaming keeps GOOD good");
-        for name in ["none", "NONE", "linux2", "epd", "x_epd_", "controls", "f65"] {
+        for name in ["none", "none_2", "linux2", "epd", "x_epd_", "controls", "f65"] {
             assert!(parse(Path::new("t.toml"), third_state(name)).is_ok(), "{name}");
         }
     }

@@ -1,13 +1,11 @@
 //! Exact linear algebra over ℚ for the ansatz: the reduced row echelon form
 //! of a sparse system `M c = 0` and the basis of its solutions.
 
-use std::collections::BTreeMap;
-
 use num_rational::BigRational;
 use num_traits::{One, Zero};
 
 /// A sparse row: column → nonzero coefficient.
-pub type SparseRow = BTreeMap<usize, BigRational>;
+pub type SparseRow = super::modular::SparseRow;
 
 /// `M` in reduced row echelon form: each row has a leading 1 in its pivot
 /// column, and no other row has an entry there.
@@ -80,19 +78,7 @@ impl Echelon {
     /// A basis of `{c : M c = 0}`: for each free column `f`, `c_f = 1`, the
     /// other free columns 0, and each pivot column set by its row.
     pub fn kernel(&self) -> Vec<SparseRow> {
-        self.free()
-            .into_iter()
-            .map(|f| {
-                let mut v = SparseRow::new();
-                v.insert(f, BigRational::one());
-                for (p, row) in &self.rows {
-                    if let Some(a) = row.get(&f) {
-                        v.insert(*p, -a.clone());
-                    }
-                }
-                v
-            })
-            .collect()
+        super::modular::kernel(self.cols, &self.rows)
     }
 }
 
@@ -121,6 +107,7 @@ pub fn apply(rows: &[SparseRow], c: &[BigRational]) -> Vec<BigRational> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rand::{Rng, SeedableRng};
 
     fn q(n: i64) -> BigRational {
         BigRational::from_integer(n.into())
@@ -151,5 +138,43 @@ mod tests {
         let e = Echelon::reduce(2, rows);
         assert_eq!(e.rank(), 2);
         assert!(e.kernel().is_empty());
+    }
+
+    /// Random sparse systems with large fractions and planted dependencies:
+    /// the modular RREF equals the exact one entry for entry.
+    #[test]
+    fn the_modular_rref_is_the_exact_one() {
+        let mut rng = rand::rngs::StdRng::seed_from_u64(23);
+        for case in 0..40 {
+            let cols = rng.random_range(1..30);
+            let mut rows: Vec<SparseRow> = Vec::new();
+            for _ in 0..rng.random_range(1..25) {
+                let mut row = SparseRow::new();
+                for c in 0..cols {
+                    if rng.random_bool(0.3) {
+                        let v = BigRational::new(
+                            rng.random_range(-1_000_000_000i64..1_000_000_000).into(),
+                            rng.random_range(1i64..1000).into(),
+                        );
+                        if !v.is_zero() {
+                            row.insert(c, v);
+                        }
+                    }
+                }
+                rows.push(row);
+            }
+            // a dependent row: a combination of two others
+            if rows.len() >= 2 {
+                let mut dep = SparseRow::new();
+                for (k, v) in rows[0].iter().chain(rows[1].iter()) {
+                    *dep.entry(*k).or_insert_with(BigRational::zero) += v * BigRational::new(7.into(), 3.into());
+                }
+                dep.retain(|_, v| !v.is_zero());
+                rows.push(dep);
+            }
+            let exact = Echelon::reduce_exact(cols, rows.clone());
+            let modular = super::super::modular::reduce(cols, &rows).expect("the primes settle");
+            assert_eq!(modular, exact.rows, "case {case}");
+        }
     }
 }

@@ -18,7 +18,9 @@ use num_integer::Integer;
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
 
-use super::linear::SparseRow;
+/// A sparse row over ℚ: column → nonzero coefficient (`linear::SparseRow`,
+/// which builds on this module).
+pub type SparseRow = std::collections::BTreeMap<usize, BigRational>;
 
 /// A sparse row modulo a prime: `(column, value)`, columns increasing.
 type Row = Vec<(usize, u64)>;
@@ -221,7 +223,6 @@ fn rational(a: &BigInt, m: &BigInt, bound: &BigInt) -> Option<BigRational> {
 
 /// `M·N = 0` exactly for the kernel `N` of `candidate` (the module's check).
 fn verified(cols: usize, rows: &[SparseRow], candidate: &[(usize, SparseRow)]) -> bool {
-    let echelon = super::linear::Echelon { cols, rows: candidate.to_vec() };
     if candidate.iter().any(|(c, r)| !r.get(c).is_some_and(One::is_one)) {
         return false;
     }
@@ -230,7 +231,7 @@ fn verified(cols: usize, rows: &[SparseRow], candidate: &[(usize, SparseRow)]) -
     if candidate.iter().any(|(c, r)| r.keys().any(|k| k != c && pivots.contains(k))) {
         return false;
     }
-    echelon.kernel().iter().all(|v| {
+    kernel(cols, candidate).iter().all(|v| {
         rows.iter().all(|r| {
             let (short, long) = if r.len() <= v.len() { (r, v) } else { (v, r) };
             short
@@ -240,6 +241,25 @@ fn verified(cols: usize, rows: &[SparseRow], candidate: &[(usize, SparseRow)]) -
                 .is_zero()
         })
     })
+}
+
+/// For each free column `f` of the RREF `rows`: `c_f = 1`, the other free
+/// columns 0, each pivot column `−row[f]`.
+pub fn kernel(cols: usize, rows: &[(usize, SparseRow)]) -> Vec<SparseRow> {
+    let pivots: std::collections::BTreeSet<usize> = rows.iter().map(|(c, _)| *c).collect();
+    (0..cols)
+        .filter(|c| !pivots.contains(c))
+        .map(|f| {
+            let mut v = SparseRow::new();
+            v.insert(f, BigRational::one());
+            for (p, row) in rows {
+                if let Some(a) = row.get(&f) {
+                    v.insert(*p, -a.clone());
+                }
+            }
+            v
+        })
+        .collect()
 }
 
 /// Primes below a bound, downwards (Miller–Rabin with the bases that are
@@ -308,8 +328,6 @@ fn is_prime(n: u64) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::synthesis::linear::Echelon;
-    use rand::{Rng, SeedableRng};
 
     fn q(n: i64, d: i64) -> BigRational {
         BigRational::new(n.into(), d.into())
@@ -330,41 +348,6 @@ mod tests {
         for (n, d) in [(3, 7), (-5, 12), (0, 1), (123_456, 7_891)] {
             let a = (BigInt::from(n) * BigInt::from(d).modinv(&m).unwrap()).mod_floor(&m);
             assert_eq!(rational(&a, &m, &bound), Some(q(n, d)));
-        }
-    }
-
-    /// Random sparse systems with large fractions and planted dependencies:
-    /// the modular RREF equals the exact one entry for entry.
-    #[test]
-    fn the_modular_rref_is_the_exact_one() {
-        let mut rng = rand::rngs::StdRng::seed_from_u64(23);
-        for case in 0..40 {
-            let cols = rng.random_range(1..30);
-            let mut rows: Vec<SparseRow> = Vec::new();
-            for _ in 0..rng.random_range(1..25) {
-                let mut row = SparseRow::new();
-                for c in 0..cols {
-                    if rng.random_bool(0.3) {
-                        let v = q(rng.random_range(-1_000_000_000..1_000_000_000), rng.random_range(1..1000));
-                        if !v.is_zero() {
-                            row.insert(c, v);
-                        }
-                    }
-                }
-                rows.push(row);
-            }
-            // a dependent row: a combination of two others
-            if rows.len() >= 2 {
-                let mut dep = SparseRow::new();
-                for (k, v) in rows[0].iter().chain(rows[1].iter()) {
-                    *dep.entry(*k).or_insert_with(BigRational::zero) += v * q(7, 3);
-                }
-                dep.retain(|_, v| !v.is_zero());
-                rows.push(dep);
-            }
-            let exact = Echelon::reduce_exact(cols, rows.clone());
-            let modular = reduce(cols, &rows).expect("the primes settle");
-            assert_eq!(modular, exact.rows, "case {case}");
         }
     }
 
