@@ -170,7 +170,7 @@ fn summary(s: &Synthesis) -> String {
         f.echelon.rank(),
         f.dimension()
     );
-    let admissible = f.basis.iter().filter(|v| f.admissible(&f.dense(v))).count();
+    let admissible = f.basis.iter().filter(|v| f.basis_vector_admissible(v)).count();
     out.push_str(&format!("  admissible basis vectors (R̃, R_0 ≠ 0, damping ≥ 0): {admissible} of {}\n", f.dimension()));
     if let Outcome::Chosen { member, .. } = &s.outcome {
         let terms: Vec<String> = member
@@ -203,7 +203,7 @@ fn family_json(s: &Synthesis) -> Value {
         .map(|v| {
             let d = f.dense(v);
             let damping_nonnegative = f.unknowns.iter().zip(&d).all(|(u, c)| !u.block.is_damping() || !c.is_negative());
-            json!({ "coefficients": named(&d), "damping_nonnegative": damping_nonnegative, "admissible": f.admissible(&d) })
+            json!({ "coefficients": named(&d), "damping_nonnegative": damping_nonnegative, "admissible": f.basis_vector_admissible(v) })
         })
         .collect();
     let outcome = match &s.outcome {

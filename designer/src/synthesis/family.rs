@@ -87,6 +87,17 @@ impl Family {
             && nonzero(super::ansatz::Block::RZero)
     }
 
+    /// Whether the basis vector `v` is admissible: [`Family::admissible`]
+    /// without re-checking `M·v = 0`, which holds by construction (`v` is a
+    /// kernel vector of the exact, verified RREF) and cost `nnz(M)` big
+    /// rational products per vector (order 8 at degree 3: 4 s for the count).
+    pub fn basis_vector_admissible(&self, v: &SparseRow) -> bool {
+        let block = |k: &usize| self.unknowns[*k].block;
+        v.iter().all(|(k, c)| !block(k).is_damping() || !c.is_negative())
+            && v.iter().any(|(k, c)| block(k) == super::ansatz::Block::RTilde && !c.is_zero())
+            && v.iter().any(|(k, c)| block(k) == super::ansatz::Block::RZero && !c.is_zero())
+    }
+
     /// The damping unknowns (their columns) and the echelon rows whose pivot
     /// is one of them, dense over those columns: they constrain the damping
     /// alone (their entries left of the pivot are 0, and the damping unknowns

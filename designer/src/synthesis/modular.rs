@@ -62,17 +62,20 @@ pub fn reduce(cols: usize, rows: &[SparseRow]) -> Option<Vec<(usize, SparseRow)>
             residues = reduced.iter().map(|(_, r)| r.iter().map(|&(c, v)| (c, BigInt::from(v))).collect()).collect();
             modulus = BigInt::from(p);
             last = None;
-            continue;
-        }
-        let pb = BigInt::from(p);
-        for ((_, r), acc) in reduced.iter().zip(residues.iter_mut()) {
-            for (&(_, v), (_, a)) in r.iter().zip(acc.iter_mut()) {
-                *a = crt(a, &modulus, v, &pb);
+        } else {
+            let pb = BigInt::from(p);
+            for ((_, r), acc) in reduced.iter().zip(residues.iter_mut()) {
+                for (&(_, v), (_, a)) in r.iter().zip(acc.iter_mut()) {
+                    *a = crt(a, &modulus, v, &pb);
+                }
             }
+            modulus *= &pb;
         }
-        modulus *= &pb;
+        // Verified as soon as the fractions read back, and again only when
+        // another prime changes them: the check is exact, so one prime
+        // suffices when the entries are small (one elimination, not three).
         let Some(candidate) = reconstruct(&pivots, &residues, &modulus) else { continue };
-        if last.as_ref() == Some(&candidate) && verified(cols, rows, &candidate) {
+        if last.as_ref() != Some(&candidate) && verified(rows, &candidate) {
             return Some(candidate);
         }
         last = Some(candidate);
@@ -221,25 +224,33 @@ fn rational(a: &BigInt, m: &BigInt, bound: &BigInt) -> Option<BigRational> {
     Some(BigRational::new(n, d))
 }
 
-/// `M·N = 0` exactly for the kernel `N` of `candidate` (the module's check).
-fn verified(cols: usize, rows: &[SparseRow], candidate: &[(usize, SparseRow)]) -> bool {
+/// `M·N = 0` exactly for the kernel `N` of `candidate` (the module's
+/// check), computed as: `candidate` is reduced (a 1 at each pivot, 0 at the
+/// other pivots) and every row `r` of `M` is `Σ_p r_p·R_p`, the combination
+/// of the rows `R_p` its pivot entries select. The two are equivalent: each
+/// `R_p` annihilates `N`, so such an `r` does; and an `r` with `r·N = 0` lies
+/// in `(span N)^⊥`, the span of the `R_p`, where the pivot entries fix the
+/// coefficients. This costs the products of `M`'s pivot entries with their
+/// rows, not `rows × kernel vectors` (order 8 at degree 5: 20.8 s before).
+fn verified(rows: &[SparseRow], candidate: &[(usize, SparseRow)]) -> bool {
     if candidate.iter().any(|(c, r)| !r.get(c).is_some_and(One::is_one)) {
         return false;
     }
-    // Reduced: no row has an entry in another row's pivot column.
-    let pivots: std::collections::BTreeSet<usize> = candidate.iter().map(|(c, _)| *c).collect();
-    if candidate.iter().any(|(c, r)| r.keys().any(|k| k != c && pivots.contains(k))) {
+    let by_pivot: std::collections::BTreeMap<usize, &SparseRow> = candidate.iter().map(|(c, r)| (*c, r)).collect();
+    if candidate.iter().any(|(c, r)| r.keys().any(|k| k != c && by_pivot.contains_key(k))) {
         return false;
     }
-    kernel(cols, candidate).iter().all(|v| {
-        rows.iter().all(|r| {
-            let (short, long) = if r.len() <= v.len() { (r, v) } else { (v, r) };
-            short
-                .iter()
-                .filter_map(|(k, a)| long.get(k).map(|b| a * b))
-                .fold(BigRational::zero(), |s, t| s + t)
-                .is_zero()
-        })
+    rows.iter().all(|r| {
+        let mut combination = SparseRow::new();
+        for (k, a) in r {
+            if let Some(row) = by_pivot.get(k) {
+                for (c, v) in row.iter() {
+                    *combination.entry(*c).or_insert_with(BigRational::zero) += a * v;
+                }
+            }
+        }
+        combination.retain(|_, v| !v.is_zero());
+        combination == *r
     })
 }
 
@@ -358,8 +369,8 @@ mod tests {
             [(1, q(1, 1)), (2, q(1, 3))].into_iter().collect(),
         ];
         let mut right = reduce(3, &rows).expect("settles");
-        assert!(verified(3, &rows, &right));
+        assert!(verified(&rows, &right));
         *right[0].1.get_mut(&2).expect("an entry") += q(1, 1_000_000);
-        assert!(!verified(3, &rows, &right));
+        assert!(!verified(&rows, &right));
     }
 }
