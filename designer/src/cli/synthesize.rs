@@ -27,6 +27,9 @@ pub struct SynthesizeArgs {
     /// The degree of the polynomial entries of J (1..=6); R's squares have degree ≤ this.
     #[arg(long, value_name = "D", default_value_t = 2)]
     degree: u32,
+    /// Refuse an ansatz of more unknowns than this, before building it (order 8 at degree 6 has 64383: about 25 s).
+    #[arg(long, value_name = "N", default_value_t = synthesis::MAX_UNKNOWNS)]
+    max_unknowns: u64,
     /// Also write the whole family (basis, dimension, which members are admissible) as JSON.
     #[arg(long, value_name = "FILE.json")]
     family: Option<PathBuf>,
@@ -111,7 +114,7 @@ pub(super) fn run(args: SynthesizeArgs, out: &mut dyn std::io::Write) -> Result<
         targets.push(("--compare-out", "a comparison file", f));
     }
     output::distinct(&targets)?;
-    let s = synthesis::synthesize(&args.spec, args.degree)?;
+    let s = synthesis::synthesize_within(&args.spec, args.degree, args.max_unknowns)?;
     say!("{}", summary(&s));
     let mut batch = Batch::new();
     if let Some(f) = &args.family {

@@ -76,6 +76,18 @@ pub fn monomials(n: usize, d: u32) -> Vec<Vec<u32>> {
     out
 }
 
+/// The number of unknowns [`unknowns`] would list, without listing them
+/// (saturating: a huge ansatz is refused, not built).
+pub fn count(n: usize, n_ell: usize, n_zero: usize, degree: u32) -> u64 {
+    // monomials of degree exactly d in n variables: C(n + d − 1, d)
+    let monomials =
+        |d: u32| -> u64 { (1..=u64::from(d)).fold(1u64, |acc, k| acc.saturating_mul(n as u64 + k - 1) / k) };
+    let pairs = |s: usize| (s * s.saturating_sub(1) / 2) as u64;
+    let skew = (0..=degree).map(|d| monomials(d).saturating_mul(pairs(n_ell) + pairs(n_zero)));
+    let diagonal = (0..=degree / 2).map(|d| monomials(d).saturating_mul((n_ell + n_zero) as u64));
+    skew.chain(diagonal).fold(0u64, u64::saturating_add)
+}
+
 /// The unknowns of the ansatz of degree `degree`, in the order of preference
 /// (lower degree first, then by entry and monomial): the reduced row echelon
 /// form makes the leftmost independent unknowns its pivots.
@@ -239,5 +251,17 @@ mod tests {
         assert_eq!(u.iter().filter(|k| k.block == Block::RTilde).count(), 15);
         assert_eq!(u.iter().filter(|k| k.block == Block::RZero).count(), 5);
         assert!(u.iter().filter(|k| k.block.is_damping()).all(|k| k.monomial.iter().all(|e| e % 2 == 0)));
+    }
+
+    #[test]
+    fn the_count_is_the_number_of_unknowns_listed() {
+        for (n, n_ell, n_zero) in [(3, 2, 1), (4, 3, 1), (8, 7, 1), (5, 2, 3)] {
+            for degree in 1..=4 {
+                assert_eq!(count(n, n_ell, n_zero, degree), unknowns(n, n_ell, n_zero, degree).len() as u64);
+            }
+        }
+        assert_eq!(count(8, 7, 1, 6), 64_383, "order 8 at degree 6, as the report says");
+        // order 400 at degree 6: about 2.8e20 unknowns, counted without overflow and refused
+        assert!(count(400, 399, 1, 6) > 100_000_000_000_000_000, "{}", count(400, 399, 1, 6));
     }
 }

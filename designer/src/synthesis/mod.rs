@@ -163,10 +163,22 @@ pub fn law_is_zero(controller: &Controller) -> bool {
     !controller.formulas.u.is_empty() && controller.formulas.u.iter().all(|u| u == "0")
 }
 
+/// The default budget of the ansatz's unknowns ([`synthesize_within`]): order
+/// 8 at degree 6 (64 383 unknowns) synthesizes in about 25 s in a release
+/// build; the elimination grows about quadratically beyond.
+pub const MAX_UNKNOWNS: u64 = 100_000;
+
+/// [`synthesize_within`] the default budget [`MAX_UNKNOWNS`].
+pub fn synthesize(path: &Path, degree: u32) -> Result<Synthesis, Error> {
+    synthesize_within(path, degree, MAX_UNKNOWNS)
+}
+
 /// Reads the spec at `path` (J and R left out), finds the family of degree
 /// `degree`, chooses a member and certifies it. Bad input is an error; an
-/// empty family or a member whose certificate fails is a result.
-pub fn synthesize(path: &Path, degree: u32) -> Result<Synthesis, Error> {
+/// empty family or a member whose certificate fails is a result. An ansatz of
+/// more than `max_unknowns` unknowns (counted before anything is built,
+/// [`ansatz::count`]) is refused up front.
+pub fn synthesize_within(path: &Path, degree: u32, max_unknowns: u64) -> Result<Synthesis, Error> {
     if !DEGREES.contains(&degree) {
         return Err(Error::Synthesis(format!(
             "--degree {degree} is outside {}..={} (the degree of the polynomial entries of J)",
@@ -185,6 +197,13 @@ pub fn synthesize(path: &Path, degree: u32) -> Result<Synthesis, Error> {
     let name = spec.name().to_string();
     let states: Vec<String> = spec.file.state.get_ref().iter().map(|s| s.get_ref().clone()).collect();
     let n = states.len();
+    let count = ansatz::count(n, n_ell, n_zero, degree);
+    if count > max_unknowns {
+        return Err(Error::Synthesis(format!(
+            "--degree {degree} gives an ansatz of {count} unknowns for {n} states, above the budget of {max_unknowns} \
+             (raise it with --max-unknowns, or lower --degree)"
+        )));
+    }
     let (unknowns, equations) = crate::symbolic_thread::try_run(move || -> Result<_, Error> {
         let (plant, design) = spec.build()?;
         let unknowns = ansatz::unknowns(n, n_ell, n_zero, degree);

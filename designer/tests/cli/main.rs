@@ -470,6 +470,11 @@ fn synthesize_writes_a_spec_only_when_it_certifies() {
         (vec!["--spec", synth, "--degree", "0"], "--degree 0"),
         (vec!["--spec", synth, "--degree", "7"], "--degree 7"),
         (vec!["--spec", "/nonexistent/spec.toml"], "cannot read"),
+        // counted before it is built: order 4 at degree 6 has 770 unknowns
+        (
+            vec!["--spec", synth, "--degree", "6", "--max-unknowns", "700"],
+            "--degree 6 gives an ansatz of 770 unknowns for 4 states, above the budget of 700 (raise it with --max-unknowns",
+        ),
     ] {
         let bad = dir.path().join("bad.toml");
         let mut all = vec!["synthesize", "--out", bad.to_str().unwrap()];
