@@ -214,14 +214,14 @@ pub struct SimulateArgs {
     /// Measurement noise: uniform in [−A, A] on every state, held for --noise-dt.
     #[arg(long, value_name = "A", allow_hyphen_values = true)]
     noise: Option<f64>,
-    /// Sample time of the noise (a new sample every DT seconds).
-    #[arg(long, value_name = "DT", default_value_t = 0.01, allow_hyphen_values = true)]
+    /// Sample time of the noise (a new sample every DT seconds; needs --noise).
+    #[arg(long, value_name = "DT", default_value_t = 0.01, allow_hyphen_values = true, requires = "noise")]
     noise_dt: f64,
     /// Seed of the noise.
     #[arg(long, value_name = "S", default_value_t = 1)]
     seed: u64,
-    /// Fixed RK4 step of noisy runs (shortened to divide each hold interval).
-    #[arg(long, value_name = "H", default_value_t = 0.001, allow_hyphen_values = true)]
+    /// Fixed RK4 step of noisy runs (shortened to divide each hold interval; needs --noise).
+    #[arg(long, value_name = "H", default_value_t = 0.001, allow_hyphen_values = true, requires = "noise")]
     step: f64,
     /// Interval between the rows of trajectory.csv.
     #[arg(long, value_name = "DT", default_value_t = 0.01, allow_hyphen_values = true)]

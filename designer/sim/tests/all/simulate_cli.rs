@@ -447,6 +447,9 @@ fn extreme_numbers_are_refused_with_the_limit_named() {
             "--step must be in (0, --noise-dt = 1e-300], got 0.001",
         ),
         (simulate(&["--t-end", "-5e-324"]), "--t-end must be > 0, got -5e-324"),
+        // a flag that would be ignored is refused: without --noise the run is adaptive
+        (simulate(&["--step", "0"]), "required arguments were not provided: --noise"),
+        (simulate(&["--noise-dt", "0.5"]), "required arguments were not provided: --noise"),
         (sweep(&["--budget", "-1"]), "--budget must be > 0, got -1"),
         (sweep(&["--check-every", "1e-9"]), "class checks per run; at most 10000000"),
         (sweep(&["--from", "-1e308", "--to", "1e308"]), "the interval must be finite"),
