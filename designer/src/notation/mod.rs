@@ -105,7 +105,7 @@ impl Lowering {
     /// modulo `hs − Hs(x)` (exact multivariate division, lex order).
     pub(crate) fn place(&mut self, p: &Poly) -> usize {
         let direct = self.lift(p);
-        if (0..p.nvars()).any(|v| self.shifted.degree(v) > 0 && p.degree(v) > MAX_REDUCED_DEGREE) {
+        if self.high_power_of_hs_variable(p) {
             // The remainder of a high power of a coordinate of Hs has about
             // (degree/2)² terms (z1^1000: 125 751, seconds and gigabytes to
             // compute), and the expanded form wins anyway.
@@ -131,6 +131,17 @@ impl Lowering {
             direct
         };
         self.place_exact(&chosen)
+    }
+
+    /// Whether a term of `p` has a power above [`MAX_REDUCED_DEGREE`] of a
+    /// variable of `Hs` (one pass over the terms, stopping at the first).
+    fn high_power_of_hs_variable(&self, p: &Poly) -> bool {
+        let high = |e: &[u16]| e.iter().any(|&d| d > MAX_REDUCED_DEGREE);
+        if !p.into_iter().any(|t| high(t.exponents)) {
+            return false;
+        }
+        let in_hs: Vec<usize> = (0..self.shifted.nvars()).filter(|&v| self.shifted.degree(v) > 0).collect();
+        p.into_iter().any(|t| in_hs.iter().any(|&v| t.exponents.get(v).is_some_and(|&d| d > MAX_REDUCED_DEGREE)))
     }
 
     /// Places `num / den`: a division node last, unless `den` is 1.
