@@ -104,5 +104,19 @@ fn head(w: &mut String, c: &Controller) {
         let _ = writeln!(w, "  {key:<width$}  {value}");
     }
     let _ = writeln!(w);
-    let _ = writeln!(w, "Certificate (exact identities over ℚ[x, γ, β], γ > 0, β ≥ 0)");
+    let _ = writeln!(w, "Certificate (exact identities over {})", ring(&c.parameters));
+}
+
+/// `ℚ[x, γ, β], γ > 0, β ≥ 0` for the declared parameters, in order.
+fn ring(parameters: &[crate::algebra::Parameter]) -> String {
+    use crate::algebra::Assumption;
+    let names: Vec<&str> = parameters.iter().map(|p| p.math.as_str()).collect();
+    let signs = parameters.iter().map(|p| match p.assumption {
+        Assumption::Positive => format!("{} > 0", p.math),
+        Assumption::Nonnegative => format!("{} ≥ 0", p.math),
+    });
+    std::iter::once(format!("ℚ[{}]", std::iter::once("x").chain(names).collect::<Vec<_>>().join(", ")))
+        .chain(signs)
+        .collect::<Vec<_>>()
+        .join(", ")
 }

@@ -418,3 +418,25 @@ fn a_missing_spec_file_is_a_clear_error() {
     let e = Config::from_spec(Path::new("/nonexistent/spec.toml")).design().unwrap_err().to_string();
     assert!(e.contains("/nonexistent/spec.toml") && e.contains("cannot read"), "{e}");
 }
+
+/// The certificate's header names every declared parameter and its sign
+/// (it said `γ > 0, β ≥ 0` whatever the spec declared).
+#[test]
+fn the_certificate_header_names_every_parameter_and_its_sign() {
+    let text = std::fs::read_to_string(spec("brockett.toml")).unwrap().replacen(
+        "[[parameter]]\nname = \"beta\"",
+        "[[parameter]]\nname = \"k\"\nsign = \">= 0\"\n\n[[parameter]]\nname = \"beta\"",
+        1,
+    );
+    assert!(text.contains("name = \"k\""), "the edit applies");
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("with_k.toml");
+    std::fs::write(&path, text).unwrap();
+    let c = Config::from_spec(&path).design().unwrap();
+    let report = designer::report::text(&c);
+    assert!(
+        report.contains("Certificate (exact identities over ℚ[x, γ, k, β], γ > 0, k ≥ 0, β ≥ 0)"),
+        "{}",
+        report.lines().find(|l| l.starts_with("Certificate")).unwrap_or("no header")
+    );
+}
