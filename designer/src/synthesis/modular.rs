@@ -233,7 +233,8 @@ fn rational(a: &BigInt, m: &BigInt, bound: &BigInt) -> Option<BigRational> {
 /// coefficients. This costs the products of `M`'s pivot entries with their
 /// rows, not `rows × kernel vectors` (order 8 at degree 5: 20.8 s before).
 fn verified(rows: &[SparseRow], candidate: &[(usize, SparseRow)]) -> bool {
-    if candidate.iter().any(|(c, r)| !r.get(c).is_some_and(One::is_one)) {
+    // A 1 at each pivot, the row's leftmost entry (echelon form).
+    if candidate.iter().any(|(c, r)| !r.get(c).is_some_and(One::is_one) || r.keys().next() != Some(c)) {
         return false;
     }
     let by_pivot: std::collections::BTreeMap<usize, &SparseRow> = candidate.iter().map(|(c, r)| (*c, r)).collect();
