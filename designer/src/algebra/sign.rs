@@ -52,8 +52,10 @@ pub struct Witness {
 impl std::fmt::Display for Witness {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let point: Vec<String> = self.point.iter().map(|(k, v)| format!("{k} = {v}")).collect();
-        let at = if point.is_empty() { "everywhere".to_string() } else { point.join(", ") };
-        write!(f, "{} at {at}", self.value)
+        if point.is_empty() {
+            return write!(f, "{} everywhere", self.value);
+        }
+        write!(f, "{} at {}", self.value, point.join(", "))
     }
 }
 
@@ -70,7 +72,7 @@ pub fn nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Sign {
                     proof.render(&names(ring))
                 )),
                 designer_sos::Nonnegativity::Fails { witness, value } => {
-                    match admissible_witness(ring, &witness, &value) {
+                    match admissible_witness(ring, p, &witness, &value) {
                         Some(w) => Sign::Negative(w),
                         None => Sign::Unknown(reason),
                     }
@@ -99,6 +101,7 @@ fn names(ring: &Ring) -> Vec<&str> {
 /// A counterexample of the prover as a [`Witness`], when its parameters are admissible.
 fn admissible_witness(
     ring: &Ring,
+    p: &Poly,
     point: &[num_rational::BigRational],
     value: &num_rational::BigRational,
 ) -> Option<Witness> {
@@ -112,7 +115,7 @@ fn admissible_witness(
     });
     (admissible && value.is_negative() && !value.is_zero()).then(|| {
         let exact: Vec<Rational> = point.iter().map(crate::algebra::from_big).collect();
-        witness(ring, &exact, &crate::algebra::from_big(value))
+        witness(ring, p, &exact, &crate::algebra::from_big(value))
     })
 }
 
@@ -194,7 +197,7 @@ pub fn positive(p: &Poly, ring: &Ring) -> Sign {
     }
     let vanishing = sample_points(ring).into_iter().find_map(|point| {
         let value = eval(p, &point);
-        (value.is_negative() || value.is_zero()).then(|| witness(ring, &point, &value))
+        (value.is_negative() || value.is_zero()).then(|| witness(ring, p, &point, &value))
     });
     match vanishing {
         Some(w) => Sign::Negative(w),
@@ -241,15 +244,17 @@ fn split_monomial(p: &Poly, ring: &Ring) -> (Vec<u16>, Poly) {
 pub fn find_negative_point(p: &Poly, ring: &Ring) -> Option<Witness> {
     sample_points(ring).into_iter().find_map(|point| {
         let value = eval(p, &point);
-        value.is_negative().then(|| witness(ring, &point, &value))
+        value.is_negative().then(|| witness(ring, p, &point, &value))
     })
 }
 
-fn witness(ring: &Ring, point: &[Rational], value: &Rational) -> Witness {
+/// The nonzero coordinates of `point` that `p` reads (a target of
+/// parameters alone is not shown at a state coordinate), and the value.
+fn witness(ring: &Ring, p: &Poly, point: &[Rational], value: &Rational) -> Witness {
     let point = point
         .iter()
         .enumerate()
-        .filter(|(_, v)| !v.is_zero())
+        .filter(|(i, v)| !v.is_zero() && p.degree(*i) > 0)
         .map(|(i, v)| (ring.name(i).to_string(), v.to_string()))
         .collect();
     Witness { point, value: value.to_string() }

@@ -276,9 +276,13 @@ fn the_target_must_be_a_nonnegative_constant() {
     let refused: &[(&str, &str)] = &[
         (
             "-1",
-            "42:10: design.target: the target level `-1` must be ≥ 0 for every admissible parameter value (the sign certificates rely on it), but it is -1",
+            "42:10: design.target: the target level `-1` must be ≥ 0 for every admissible parameter value (the sign certificates rely on it), but it is -1 everywhere",
         ),
-        ("beta - gamma", "42:10: design.target: the target level `beta - gamma` must be ≥ 0"),
+        // the witness names the parameters the target reads, not a state coordinate
+        (
+            "beta - gamma",
+            "42:10: design.target: the target level `beta - gamma` must be ≥ 0 for every admissible parameter value (the sign certificates rely on it), but it is -1/2 at gamma = 1/2",
+        ),
         (
             "z1",
             "42:10: design.target: the target level must be a constant: it may use the parameters only, not the state coordinate `z1`",
