@@ -230,12 +230,10 @@ fn check_cited(root: &Path, file: &Path, cited: &str) -> Option<String> {
         Some((p, a)) => (p, Some(a)),
         None => (cited, None),
     };
-    let from_root = check_target(root, Path::new(path), anchor);
-    if from_root.is_none() {
-        return None;
-    }
+    // a citation that resolves from the workspace root is fine
+    let from_root = check_target(root, Path::new(path), anchor)?;
     let from_crate = check_target(root, &crate_dir(root, file).join(path), anchor);
-    from_crate.and(from_root).map(|why| format!("{}: `{cited}` {why}", file.display()))
+    from_crate.map(|_| format!("{}: `{cited}` {from_root}", file.display()))
 }
 
 /// The problems with a Markdown link `destination` in `file`.

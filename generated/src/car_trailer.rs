@@ -327,6 +327,12 @@ fn finite(u: [f64; 2]) -> Result<[f64; 2], Refusal> {
 /// into `|v| ≤ speed`, `|turn| ≤ turn` ([`time_scale`]): the path does not
 /// change. Kick and approach are planned so that the steering angle stays
 /// within `tan_steer` and the pose within the domain; the law needs `β = 0`.
+#[allow(
+    clippy::neg_cmp_op_on_partial_ord,
+    clippy::nonminimal_bool,
+    clippy::eq_op,
+    clippy::approx_constant
+)]
 pub mod park {
     use super::{ORDER, Params, Pose, chained_coordinates, inputs};
     pub use supervisor::Mode;
@@ -1377,6 +1383,12 @@ pub mod single {
     /// into `|v| ≤ speed`, `|turn| ≤ turn` ([`time_scale`]): the path does not
     /// change. Kick and approach are planned so that the steering angle stays
     /// within `tan_steer` and the pose within the domain; the law needs `β = 0`.
+    #[allow(
+        clippy::neg_cmp_op_on_partial_ord,
+        clippy::nonminimal_bool,
+        clippy::eq_op,
+        clippy::approx_constant
+    )]
     pub mod park {
         use super::{ORDER, Params, Pose, chained_coordinates, inputs};
         pub use supervisor::Mode;

@@ -41,7 +41,7 @@ pub fn time_scale<const M: usize>(
     let mut i = 0;
     while i < M {
         let a = (if u[i] < 0.0 { -u[i] } else { u[i] }) / limits[i];
-        if a > r || a != a {
+        if a > r || a.is_nan() {
             r = a;
         }
         i += 1;
@@ -89,7 +89,7 @@ pub mod single {
         let mut i = 0;
         while i < M {
             let a = (if u[i] < 0.0 { -u[i] } else { u[i] }) / limits[i];
-            if a > r || a != a {
+            if a > r || a.is_nan() {
                 r = a;
             }
             i += 1;

@@ -31,7 +31,7 @@ const MAX_PRIMES: usize = 64;
 /// The RREF of `rows` over `cols` columns, as `(pivot column, row)` sorted
 /// by pivot, verified exactly; `None` if the primes did not settle.
 pub fn reduce(cols: usize, rows: &[SparseRow]) -> Option<Vec<(usize, SparseRow)>> {
-    let integer: Vec<Vec<(usize, BigInt)>> = rows.iter().filter(|r| !r.is_empty()).map(|r| integer_row(r)).collect();
+    let integer: Vec<Vec<(usize, BigInt)>> = rows.iter().filter(|r| !r.is_empty()).map(integer_row).collect();
     let mut primes = Primes::below(1 << 62);
     // The structure (pivots, and the support of each row) of the best prime
     // so far, the CRT residues of its entries and their modulus.
@@ -311,7 +311,7 @@ fn pow(mut b: u64, mut e: u64, m: u64) -> u64 {
 }
 
 fn is_prime(n: u64) -> bool {
-    if n < 2 || n % 2 == 0 {
+    if n < 2 || n.is_multiple_of(2) {
         return n == 2;
     }
     let (mut d, mut s) = (n - 1, 0);

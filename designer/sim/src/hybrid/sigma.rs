@@ -34,6 +34,7 @@ pub fn gains(poles: &[f64]) -> Vec<f64> {
     let open_roots: Vec<f64> = (0..m).map(|i| i as f64).collect();
     let mut rest = sub(&target, &poly_from_roots(&open_roots));
     let mut k = vec![0.0; m];
+    #[allow(clippy::needless_range_loop)] // j is the coefficient's index in the formula, not only k's
     for j in 0..m {
         // c_j = (−1)^j ∏_{i=j+1}^{m−1}(s − i): degree m−1−j, leading coefficient (−1)^j
         let roots: Vec<f64> = (j + 1..m).map(|i| i as f64).collect();

@@ -288,7 +288,8 @@ impl RobotArgs {
             park.limits.turn,
         )?;
         park.limits.steer = positive("--steer-max", self.steer_max, park.limits.steer)?;
-        if !(park.limits.steer < std::f64::consts::FRAC_PI_2) {
+        // (positive() has refused NaN already)
+        if park.limits.steer >= std::f64::consts::FRAC_PI_2 {
             return Err(Refusal::SteerRange { value: park.limits.steer });
         }
         park.length_scale = positive("--length-scale", self.length_scale, park.length_scale)?;

@@ -591,6 +591,7 @@ mod measure {
     use crate::robot::summary::{distance, heading_error, summarize};
     use rand::{Rng, SeedableRng};
 
+    #[allow(clippy::approx_constant)] // the headings' range as first drawn: the seeded poses stay the same
     fn poses(robot: Vehicle, count: usize, seed: u64) -> Vec<Vec<f64>> {
         let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
         (0..count)
