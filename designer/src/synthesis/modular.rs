@@ -41,7 +41,7 @@ pub fn reduce(cols: usize, rows: &[SparseRow]) -> Option<Vec<(usize, SparseRow)>
     let mut last: Option<Vec<(usize, SparseRow)>> = None;
     for _ in 0..MAX_PRIMES {
         let p = primes.next()?;
-        let Some(reduced) = rref_mod(cols, &integer, p) else { continue };
+        let reduced = rref_mod(cols, &integer, p);
         let these: Vec<usize> = reduced.iter().map(|(c, _)| *c).collect();
         let supports_agree = these == pivots
             && reduced.iter().zip(&residues).all(|((_, a), b)| a.iter().map(|e| e.0).eq(b.iter().map(|e| e.0)));
@@ -63,13 +63,13 @@ pub fn reduce(cols: usize, rows: &[SparseRow]) -> Option<Vec<(usize, SparseRow)>
             modulus = BigInt::from(p);
             last = None;
         } else {
-            let pb = BigInt::from(p);
+            let m_inverse = inverse(residue(&modulus, p), p);
             for ((_, r), acc) in reduced.iter().zip(residues.iter_mut()) {
                 for (&(_, v), (_, a)) in r.iter().zip(acc.iter_mut()) {
-                    *a = crt(a, &modulus, v, &pb);
+                    *a = crt(a, &modulus, m_inverse, v, p);
                 }
             }
-            modulus *= &pb;
+            modulus *= p;
         }
         // Verified as soon as the fractions read back, and again only when
         // another prime changes them: the check is exact, so one prime
@@ -100,30 +100,22 @@ fn mul(a: u64, b: u64, p: u64) -> u64 {
     ((a as u128 * b as u128) % p as u128) as u64
 }
 
+/// `a⁻¹ mod p` (Fermat: `a^(p−2)`).
 fn inverse(a: u64, p: u64) -> u64 {
-    // Fermat: a^(p−2)
-    let (mut base, mut e, mut out) = (a, p - 2, 1u64);
-    while e > 0 {
-        if e & 1 == 1 {
-            out = mul(out, base, p);
-        }
-        base = mul(base, base, p);
-        e >>= 1;
-    }
-    out
+    pow(a, p - 2, p)
 }
 
 /// Gauss–Jordan modulo `p` (pivot of each column from the shortest row that
-/// has it); `None` if a denominator of the input vanishes mod `p` (not here:
-/// the input is integer) — kept for symmetry with the caller's `continue`.
-fn rref_mod(cols: usize, rows: &[Vec<(usize, BigInt)>], p: u64) -> Option<Vec<(usize, Row)>> {
+/// has it) of the integer rows.
+fn rref_mod(cols: usize, rows: &[Vec<(usize, BigInt)>], p: u64) -> Vec<(usize, Row)> {
     let mut pending: Vec<Row> = rows
         .iter()
         .map(|r| r.iter().map(|(c, v)| (*c, residue(v, p))).filter(|e| e.1 != 0).collect::<Row>())
         .filter(|r| !r.is_empty())
         .collect();
     let mut done: Vec<(usize, Row)> = Vec::new();
-    // Column of each pending row's first entry, to find pivots without scanning entries.
+    // Every column left of `col` is eliminated from the pending rows, so a
+    // row has an entry in `col` exactly when its first entry is there.
     for col in 0..cols {
         let Some(at) =
             pending.iter().enumerate().filter(|(_, r)| r[0].0 == col).min_by_key(|(_, r)| r.len()).map(|(i, _)| i)
@@ -145,7 +137,7 @@ fn rref_mod(cols: usize, rows: &[Vec<(usize, BigInt)>], p: u64) -> Option<Vec<(u
         done.push((col, pivot));
     }
     done.sort_by_key(|(c, _)| *c);
-    Some(done)
+    done
 }
 
 /// `row + f·pivot` modulo `p`, zeros dropped.
@@ -180,18 +172,12 @@ fn axpy(row: &Row, pivot: &Row, f: u64, p: u64) -> Row {
     out
 }
 
-/// The `x` mod `m·p` with `x ≡ a (mod m)`, `x ≡ b (mod p)`.
-fn crt(a: &BigInt, m: &BigInt, b: u64, p: &BigInt) -> BigInt {
+/// The `x` mod `m·p` with `x ≡ a (mod m)`, `x ≡ b (mod p)`, given
+/// `m_inverse = m⁻¹ mod p` (the same for every entry of a prime).
+fn crt(a: &BigInt, m: &BigInt, m_inverse: u64, b: u64, p: u64) -> BigInt {
     // x = a + m·((b − a)·m⁻¹ mod p)
-    let m_mod = residue(m, residue_u64(p));
-    let a_mod = residue(a, residue_u64(p));
-    let pu = residue_u64(p);
-    let t = mul((b + pu - a_mod) % pu, inverse(m_mod, pu), pu);
+    let t = mul((b + p - residue(a, p)) % p, m_inverse, p);
     a + m * BigInt::from(t)
-}
-
-fn residue_u64(p: &BigInt) -> u64 {
-    p.to_u64_digits().1.first().copied().unwrap_or(0)
 }
 
 /// Every entry as a fraction `n/d` with `|n|, d ≤ √(m/2)`; `None` if one has none.
