@@ -134,14 +134,11 @@ impl Lowering {
     }
 
     /// Whether a term of `p` has a power above [`MAX_REDUCED_DEGREE`] of a
-    /// variable of `Hs` (one pass over the terms, stopping at the first).
+    /// variable of `Hs` (one pass over the terms; `Hs` is asked only about
+    /// such a power, which is rare).
     fn high_power_of_hs_variable(&self, p: &Poly) -> bool {
-        let high = |e: &[u16]| e.iter().any(|&d| d > MAX_REDUCED_DEGREE);
-        if !p.into_iter().any(|t| high(t.exponents)) {
-            return false;
-        }
-        let in_hs: Vec<usize> = (0..self.shifted.nvars()).filter(|&v| self.shifted.degree(v) > 0).collect();
-        p.into_iter().any(|t| in_hs.iter().any(|&v| t.exponents.get(v).is_some_and(|&d| d > MAX_REDUCED_DEGREE)))
+        p.into_iter()
+            .any(|t| t.exponents.iter().enumerate().any(|(v, &d)| d > MAX_REDUCED_DEGREE && self.shifted.degree(v) > 0))
     }
 
     /// Places `num / den`: a division node last, unless `den` is 1.
