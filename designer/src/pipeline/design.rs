@@ -63,24 +63,23 @@ pub fn work_of_spec(spec: crate::spec::Spec) -> Result<crate::work_counters::Wor
     symbolic_thread::try_run(move || {
         crate::work_counters::take();
         crate::work_counters::fix_seed(Some(crate::work_counters::SEED));
-        let (plant, design) = spec.build()?;
-        let law = ControlLaw::derive(&plant, &design);
-        let certificate = Certificate::certify(&plant, &design, &law);
-        let inputs = spec_inputs(spec.formulas(), &plant);
-        finish(spec.name(), &plant, &design, &law, certificate, false, &inputs)?;
+        design_spec(&spec)?;
         Ok(crate::work_counters::take())
     })?
 }
 
 /// Designs, certifies and emits the system of a spec file.
 pub fn from_spec(spec: crate::spec::Spec) -> Result<Controller, crate::Error> {
-    symbolic_thread::try_run(move || {
-        let (plant, design) = spec.build()?;
-        let law = ControlLaw::derive(&plant, &design);
-        let certificate = Certificate::certify(&plant, &design, &law);
-        let inputs = spec_inputs(spec.formulas(), &plant);
-        Ok(finish(spec.name(), &plant, &design, &law, certificate, false, &inputs)?)
-    })?
+    symbolic_thread::try_run(move || design_spec(&spec))?
+}
+
+/// The design of a spec, on the symbolic thread: build, derive, certify, finish.
+fn design_spec(spec: &crate::spec::Spec) -> Result<Controller, crate::Error> {
+    let (plant, design) = spec.build()?;
+    let law = ControlLaw::derive(&plant, &design);
+    let certificate = Certificate::certify(&plant, &design, &law);
+    let inputs = spec_inputs(spec.formulas(), &plant);
+    Ok(finish(spec.name(), &plant, &design, &law, certificate, false, &inputs)?)
 }
 
 /// The cross-check's inputs of a spec: its own parsed expressions.
