@@ -294,7 +294,7 @@ fn check_text(spec: Source<'_>, f: &SpecFile) -> Result<(), SpecError> {
 /// text-direction overrides U+202A–U+202E and isolates U+2066–U+2069, which
 /// rustc and `gcc -Werror` reject, zero-width characters, the BOM) and the
 /// line and paragraph separators (Zl, Zp).
-pub(crate) fn unprintable(c: char) -> Option<&'static str> {
+fn unprintable(c: char) -> Option<&'static str> {
     use unicode_properties::{GeneralCategory, UnicodeGeneralCategory};
     match c.general_category() {
         GeneralCategory::Control => Some("a control character"),

@@ -122,18 +122,17 @@ impl Unstarted {
     /// the failures (`(law, 0-based start, reason)`), in order.
     pub fn collect<T>(results: Vec<Result<T, (String, usize, NotStarted)>>) -> Result<Vec<T>, Unstarted> {
         let total = results.len();
-        let mut ok = Vec::with_capacity(total);
-        let mut failed = Vec::new();
+        let count = results.iter().filter(|r| r.is_err()).count();
+        let mut ok = Vec::with_capacity(total - count);
         for r in results {
             match r {
                 Ok(v) => ok.push(v),
-                Err(e) => failed.push(e),
+                Err((law, index, NotStarted(why))) => {
+                    return Err(Unstarted { count, total, law, index: index + 1, why });
+                }
             }
         }
-        match failed.into_iter().next().map(|first| (first, total - ok.len())) {
-            None => Ok(ok),
-            Some(((law, index, NotStarted(why)), count)) => Err(Unstarted { count, total, law, index: index + 1, why }),
-        }
+        Ok(ok)
     }
 }
 
