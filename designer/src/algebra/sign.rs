@@ -123,7 +123,17 @@ fn prove_nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Result<S
     if p.is_zero() {
         return Ok("identically zero".into());
     }
-    let (monomial, mut rest) = split_monomial(p, ring);
+    let (monomial, rest) = split_monomial(p, ring);
+    let (factors, rest) = factor_hints(rest, hints);
+    argue(&monomial, &rest, &factors, ring)
+}
+
+/// A named factor `h^k` of a polynomial: the hint's name, the hint and `k`.
+type Factor<'a> = (&'a str, &'a Poly, u32);
+
+/// Divides `rest` by each non-constant hint as often as it divides exactly:
+/// the factors found (in the hints' order) and what remains.
+fn factor_hints<'a>(mut rest: Poly, hints: &[(&'a str, &'a Poly)]) -> (Vec<Factor<'a>>, Poly) {
     let mut factors = Vec::new();
     for &(name, hint) in hints {
         if hint.is_constant() {
@@ -138,6 +148,35 @@ fn prove_nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Result<S
             factors.push((name, hint, k));
         }
     }
+    (factors, rest)
+}
+
+/// `p·h ≥ 0` for the single hint `h` (`hints == [(name, h)]`), without
+/// forming the product: `p = c·m·h^k·r` gives `p·h = c·m·h^(k+1)·r` when `h`
+/// has no monomial factor, by unique factorisation the same monomial, factors
+/// and remainder the product would be split into, so the same argument. `None`
+/// when that shortcut does not apply or the argument fails (the caller then
+/// decides the product itself, counterexamples included).
+fn prove_nonnegative_times(p: &Poly, h: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Option<String> {
+    let [(_, hint)] = hints else { return None };
+    if *hint != h || h.is_constant() || split_monomial(h, ring).0.iter().any(|&e| e > 0) {
+        return None;
+    }
+    if p.is_zero() {
+        return Some("identically zero".into());
+    }
+    let (monomial, rest) = split_monomial(p, ring);
+    let (mut factors, rest) = factor_hints(rest, hints);
+    match factors.first_mut() {
+        Some(f) => f.2 += 1,
+        None => factors.push((hints[0].0, h, 1)),
+    }
+    argue(&monomial, &rest, &factors, ring).ok()
+}
+
+/// The argument for `p = m·Π factors·rest ≥ 0`: the monomial's and the
+/// factors' signs, then the remainder's.
+fn argue(monomial: &[u16], rest: &Poly, factors: &[Factor<'_>], ring: &Ring) -> Result<String, String> {
     let mut argument = Vec::new();
     let mut flips = 0usize;
     for (var, &exp) in monomial.iter().enumerate().filter(|(_, e)| **e > 0) {
@@ -149,7 +188,7 @@ fn prove_nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Result<S
             None => return Err(format!("odd power {p} of a state coordinate")),
         }
     }
-    for &(name, hint, k) in &factors {
+    for &(name, hint, k) in factors {
         let p = power(name, k);
         if k.is_multiple_of(2) {
             argument.push(format!("{p} ≥ 0 (even power)"));
@@ -164,7 +203,7 @@ fn prove_nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Result<S
             }
         }
     }
-    match definite_sign(&rest, ring) {
+    match definite_sign(rest, ring) {
         Some(sign) => {
             let rest_positive = sign > 0;
             if rest_positive == flips.is_multiple_of(2) {
@@ -179,7 +218,7 @@ fn prove_nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Result<S
                 Err("the factors multiply to a nonpositive quantity".into())
             }
         }
-        None => Err(format!("remaining factor {} has terms of both signs", crate::algebra::display(&rest, 4))),
+        None => Err(format!("remaining factor {} has terms of both signs", crate::algebra::display(rest, 4))),
     }
 }
 
@@ -348,6 +387,36 @@ pub fn positive_semidefinite(m: &PolyMatrix, ring: &Ring, hints: &[(&str, &Poly)
     }
 }
 
+/// `M·h ⪰ 0` for a scalar `h` that is also the only hint (`C2`: `(R_ℓ + R_ℓᵀ)·Hs`).
+/// The verdict and its text are those of [`positive_semidefinite`] on the
+/// product; a diagonal `M` is decided entry by entry without forming `M·h`
+/// (whose entries at high order are `O(n²)` terms, only to be divided by `h`
+/// again).
+pub fn positive_semidefinite_times(
+    m: &PolyMatrix,
+    h: &Poly,
+    ring: &Ring,
+    hints: &[(&str, &Poly)],
+    labels: &[&str],
+) -> Sign {
+    let product = || positive_semidefinite(&m.map(|p| crate::algebra::mul(p, h)), ring, hints, labels);
+    let active: Vec<usize> =
+        (0..m.rows()).filter(|&i| (0..m.cols()).any(|j| !m.get(i, j).is_zero() || !m.get(j, i).is_zero())).collect();
+    let sub = m.submatrix(&active, &active);
+    if active.is_empty() || h.is_zero() || !sub.is_diagonal() {
+        return product();
+    }
+    let label = |i: usize| labels.get(i).map_or_else(|| (i + 1).to_string(), |l| (*l).to_string());
+    let mut proofs = Vec::new();
+    for (k, &i) in active.iter().enumerate() {
+        match prove_nonnegative_times(sub.get(k, k), h, ring, hints) {
+            Some(proof) => proofs.push(format!("entry [{0},{0}]: {proof}", label(i))),
+            None => return product(),
+        }
+    }
+    Sign::Nonnegative(format!("diagonal once zero rows and columns are dropped; {}", proofs.join("; ")))
+}
+
 /// `M ⪰ 0` by a sum of squares of `yᵀM(x)y`, when one is found.
 fn psd_by_sos(m: &PolyMatrix, ring: &Ring) -> Option<Sign> {
     let rows: Vec<Vec<designer_sos::Poly>> =
@@ -432,7 +501,7 @@ pub fn constant_rank(rows: &[Vec<Rational>]) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::algebra::{mul, neg, sub};
+    use crate::algebra::{add, mul, neg, sub};
 
     fn ring() -> Ring {
         Ring::chained(4)
@@ -468,6 +537,41 @@ mod tests {
             // Without the hint the expanded form has terms of both signs: not proven,
             // and no negative point exists, so it must not be refuted either.
             assert!(matches!(nonnegative(&p, &r, &[]), Sign::Unknown(_)));
+        });
+    }
+
+    #[test]
+    fn psd_times_a_hint_says_what_psd_of_the_product_says() {
+        crate::symbolic_thread::run(|| {
+            let r = ring();
+            let (x1, x2, x3) = (r.x(1), r.x(2), r.x(3));
+            let gamma = r.param("gamma");
+            let hs = sub(&add(&mul(&x1, &x1), &mul(&x2, &x2)), &r.param("beta"));
+            let zero = r.zero();
+            let diag = |a: Poly, b: Poly| PolyMatrix::from_rows(vec![vec![a, zero.clone()], vec![zero.clone(), b]], 2);
+            let cases = [
+                // the chained design's 2γ·Hs (the product is 2γ·Hs²), and Hs² itself
+                diag(mul(&gamma, &hs), zero.clone()),
+                diag(mul(&hs, &hs), mul(&x3, &x3)),
+                // Hs alone: the product Hs² is nonnegative; γ·x3²: odd in Hs, not proven
+                diag(hs.clone(), zero.clone()),
+                diag(mul(&gamma, &mul(&x3, &x3)), hs.clone()),
+                // a negative entry (refuted), an indefinite one, the zero matrix
+                diag(neg(&mul(&hs, &hs)), zero.clone()),
+                diag(mul(&x1, &x2), zero.clone()),
+                diag(zero.clone(), zero.clone()),
+                // not diagonal: decided on the product
+                PolyMatrix::from_rows(vec![vec![hs.clone(), hs.clone()], vec![hs.clone(), hs.clone()]], 2),
+            ];
+            for m in &cases {
+                let product = m.map(|p| mul(p, &hs));
+                let hints = [("Hs", &hs)];
+                let expected = positive_semidefinite(&product, &r, &hints, &["x1", "x2"]);
+                assert_eq!(positive_semidefinite_times(m, &hs, &r, &hints, &["x1", "x2"]), expected, "{m:?}");
+            }
+            // proven without the product in the chained design's case
+            let m = diag(mul(&gamma, &hs), zero.clone());
+            assert!(matches!(positive_semidefinite_times(&m, &hs, &r, &[("Hs", &hs)], &[]), Sign::Nonnegative(_)));
         });
     }
 

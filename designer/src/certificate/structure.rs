@@ -2,8 +2,8 @@
 //! `R_0 = R_0ᵀ ⪰ 0` (eq. (conintdam)) and the EPD condition C2 (eq. (sigrl)).
 
 use super::{Check, RESIDUAL_TERMS};
-use crate::algebra::sign::{Sign, positive_semidefinite};
-use crate::algebra::{PolyMatrix, display, mul};
+use crate::algebra::sign::{Sign, positive_semidefinite, positive_semidefinite_times};
+use crate::algebra::{PolyMatrix, display};
 use crate::design::Design;
 use crate::plant::Plant;
 
@@ -76,9 +76,10 @@ pub fn damping_zero(plant: &Plant, design: &Design) -> Check {
 pub fn epd(plant: &Plant, design: &Design) -> Check {
     let builder = Check::new("C2.epd", "C2, eq. (sigrl)", "(R_ℓ + R_ℓᵀ)·Hs ⪰ 0 for γ > 0, β ≥ 0");
     let hs = design.shifted_energy();
-    let m = design.r_ell.add(&design.r_ell.transpose()).map(|p| mul(p, &hs));
+    let m = design.r_ell.add(&design.r_ell.transpose());
     let labels: Vec<&str> = plant.partition.ell.iter().map(|&i| plant.state_name(i)).collect();
-    sign_verdict(builder, positive_semidefinite(&m, &plant.ring, &[("Hs", &hs)], &labels), "(R_ℓ + R_ℓᵀ)·Hs")
+    let sign = positive_semidefinite_times(&m, &hs, &plant.ring, &[("Hs", &hs)], &labels);
+    sign_verdict(builder, sign, "(R_ℓ + R_ℓᵀ)·Hs")
 }
 
 pub(super) fn sign_verdict(builder: super::CheckBuilder, sign: Sign, what: &str) -> Check {
