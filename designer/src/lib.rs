@@ -45,6 +45,7 @@
 #![warn(missing_docs)]
 
 mod algebra;
+mod budget;
 mod certificate;
 mod cli;
 mod codegen;

@@ -118,7 +118,7 @@ impl Config {
     pub fn emit_to(&self, path: impl AsRef<Path>) -> Result<Certified, Error> {
         let path = path.as_ref();
         let loaded = self.validate(Action::EmitTo(path))?;
-        let controller = Self::design_loaded(loaded)?;
+        let controller = self.design_loaded(loaded)?;
         let mut batch = self.report_batch(&controller);
         let code = match controller.files(Lang::Rust) {
             Ok(files) => files.into_iter().next().map(|f| f.text).unwrap_or_default(),

@@ -31,6 +31,7 @@ pub use emit::{Certified, default_c_dir};
 pub use files::{File, Files};
 pub use lang::Lang;
 
+use crate::budget::MAX_EXPANSION;
 use crate::error::Error;
 use crate::pipeline::{self, Controller};
 use crate::report::json::Report;
@@ -46,6 +47,7 @@ pub struct Config {
     source: Source,
     out_dir: PathBuf,
     report: Option<PathBuf>,
+    max_expansion: u64,
 }
 
 /// What is designed: the chained form of an order, the system of a spec
@@ -135,12 +137,12 @@ impl Config {
     /// Designs the chained form of order `order` (3 ≤ order ≤ 400), writing to
     /// the workspace's `generated/src` unless told otherwise.
     pub fn new(order: usize) -> Config {
-        Config { source: Source::Chained(order), out_dir: default_out_dir(), report: None }
+        Config { source: Source::Chained(order), out_dir: default_out_dir(), report: None, max_expansion: MAX_EXPANSION }
     }
 
     /// Designs the system described by the spec file at `path`.
     pub fn from_spec(path: impl Into<PathBuf>) -> Config {
-        Config { source: Source::Spec(path.into()), out_dir: default_out_dir(), report: None }
+        Config { source: Source::Spec(path.into()), out_dir: default_out_dir(), report: None, max_expansion: MAX_EXPANSION }
     }
 
     /// Designs the controller of a robot in its own coordinates: the
@@ -148,7 +150,7 @@ impl Config {
     /// `epd_carf.{h,c}`, written with the chained law's `epd_orderN` files
     /// they include).
     pub fn robot(kind: RobotKind) -> Config {
-        Config { source: Source::Robot(kind), out_dir: default_out_dir(), report: None }
+        Config { source: Source::Robot(kind), out_dir: default_out_dir(), report: None, max_expansion: MAX_EXPANSION }
     }
 
     /// The directory that receives the controller, `<module>.rs` (and
@@ -162,6 +164,14 @@ impl Config {
     /// Also write the certificate as JSON to `path`.
     pub fn report(mut self, path: impl Into<PathBuf>) -> Config {
         self.report = Some(path.into());
+        self
+    }
+
+    /// The budget of a spec design's largest product, in terms (default
+    /// [`MAX_EXPANSION`]): a spec whose a-priori bound is above it is refused
+    /// before any algebra, with one line naming the bound and the budget.
+    pub fn max_expansion(mut self, terms: u64) -> Config {
+        self.max_expansion = terms;
         self
     }
 
@@ -256,14 +266,14 @@ impl Config {
 
     /// Designs and certifies in memory; writes nothing.
     pub fn design(&self) -> Result<Controller, Error> {
-        Self::design_loaded(self.load()?)
+        self.design_loaded(self.load()?)
     }
 
     /// Designs and certifies what [`Config::validate`] read.
-    pub(crate) fn design_loaded(loaded: Loaded) -> Result<Controller, Error> {
+    pub(crate) fn design_loaded(&self, loaded: Loaded) -> Result<Controller, Error> {
         match loaded {
             Loaded::Chained(n) => pipeline::chained(n),
-            Loaded::Spec(spec) => pipeline::from_spec(*spec),
+            Loaded::Spec(spec) => pipeline::from_spec_within(*spec, self.max_expansion),
             Loaded::Robot(kind) => pipeline::robot(kind),
         }
     }
@@ -289,7 +299,7 @@ impl Config {
     /// code of `lang` (with `lib.rs` for Rust) in one batch.
     fn write(&self, lang: Lang) -> Result<Emission, Error> {
         let loaded = self.validate(Action::Emit(lang))?;
-        let controller = Self::design_loaded(loaded)?;
+        let controller = self.design_loaded(loaded)?;
         let mut batch = self.report_batch(&controller);
         let mut library_skipped = None;
         if controller.holds() {
@@ -318,7 +328,7 @@ impl Config {
     fn compare(&self, lang: Lang) -> Result<Drift, Error> {
         let loaded = self.validate(Action::Check(lang))?;
         let dir = self.existing_out_dir()?;
-        let controller = Self::design_loaded(loaded)?;
+        let controller = self.design_loaded(loaded)?;
         self.report_batch(&controller).commit()?;
         let mut differences = Vec::new();
         if controller.holds() {

@@ -63,19 +63,26 @@ pub fn work_of_spec(spec: crate::spec::Spec) -> Result<crate::work_counters::Wor
     symbolic_thread::try_run(move || {
         crate::work_counters::take();
         crate::work_counters::fix_seed(Some(crate::work_counters::SEED));
-        design_spec(&spec)?;
+        design_spec(&spec, crate::budget::MAX_EXPANSION)?;
         Ok(crate::work_counters::take())
     })?
 }
 
 /// Designs, certifies and emits the system of a spec file.
 pub fn from_spec(spec: crate::spec::Spec) -> Result<Controller, crate::Error> {
-    symbolic_thread::try_run(move || design_spec(&spec))?
+    from_spec_within(spec, crate::budget::MAX_EXPANSION)
+}
+
+/// [`from_spec`], refused up front when the bound of its largest product
+/// ([`crate::budget::estimate`]) is above `budget` terms.
+pub fn from_spec_within(spec: crate::spec::Spec, budget: u64) -> Result<Controller, crate::Error> {
+    symbolic_thread::try_run(move || design_spec(&spec, budget))?
 }
 
 /// The design of a spec, on the symbolic thread: build, derive, certify, finish.
-fn design_spec(spec: &crate::spec::Spec) -> Result<Controller, crate::Error> {
+fn design_spec(spec: &crate::spec::Spec, budget: u64) -> Result<Controller, crate::Error> {
     let (plant, design) = spec.build()?;
+    crate::budget::check(&plant, &design, budget)?;
     let law = ControlLaw::derive(&plant, &design);
     let certificate = Certificate::certify(&plant, &design, &law);
     let inputs = spec_inputs(spec.formulas(), &plant);

@@ -22,7 +22,7 @@ mod summary;
 
 pub use checks::code_checks;
 pub use controller::{Controller, FunctionCost, RobotCode};
-pub use design::{chained, chained_inputs, chained_with_work, finish, from_spec, work_of_chained, work_of_spec};
+pub use design::{chained, chained_inputs, chained_with_work, finish, from_spec, from_spec_within, work_of_chained, work_of_spec};
 pub use formulas::Formulas;
 pub use robot::robot;
 pub use summary::DesignSummary;

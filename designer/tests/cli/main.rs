@@ -229,6 +229,25 @@ fn spec_files_exit_0_when_certified_1_when_wrong_and_2_when_malformed() {
     let o = designer(&["--order", "3", "--spec", bad.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("cannot be used with"));
+
+    // Each expression within its limits (7381 terms), but V = ½Hs² alone is
+    // bounded by 7382² terms: refused before any algebra, one line naming the
+    // largest bound and the budget.
+    let text = std::fs::read_to_string(specs.join("brockett.toml")).unwrap();
+    let text = text.split("[claims]").next().unwrap();
+    let big = dir.path().join("big.toml");
+    std::fs::write(&big, text.replace("H_ell = \"(z1^2 + z2^2)/2\"", "H_ell = \"(z1 + z2 + 1)^120\"")).unwrap();
+    let empty = tempfile::tempdir().unwrap();
+    let o = designer(&["--spec", big.to_str().unwrap(), "--out-dir", empty.path().to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(files(empty.path()).is_empty(), "nothing written: {:?}", files(empty.path()));
+    let err = stderr(&o);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("terms before expansion, above the budget of 10000000"), "{err}");
+    // a smaller budget refuses the shipped design, naming the flag
+    let o = designer(&["--spec", specs.join("brockett.toml").to_str().unwrap(), "--out-dir", out, "--max-expansion", "3"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("(raise it with --max-expansion"), "{}", stderr(&o));
 }
 
 #[test]
