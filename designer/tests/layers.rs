@@ -35,6 +35,7 @@ fn no_crate_has_an_import_cycle() {
         ("designer-sim", "sim/src", 30, 100),
         ("designer-sos", "sos/src", 7, 10),
         ("designer-common", "common/src", 3, 0),
+        ("designer-check", "check/src", 6, 8),
     ];
     for (name, dir, modules, edges) in crates {
         let graph = crate_graph(dir);
@@ -109,12 +110,16 @@ fn the_numeric_crates_reach_no_symbolica() {
         seen
     };
     assert!(reach("designer").contains("symbolica"), "the scan of Cargo.lock sees the design step's Symbolica");
-    for light in ["designer-common", "designer-sim", "designer-sos"] {
+    for light in ["designer-common", "designer-sim", "designer-sos", "designer-check"] {
         let below = reach(light);
         assert!(below.len() > 3, "{light} has dependencies: {below:?}");
         for heavy in ["symbolica", "numerica", "graphica", "designer"] {
             assert!(!below.contains(heavy), "{light} reaches {heavy}");
         }
+    }
+    // The checker shares nothing with the prover: not even the SOS crate's arithmetic.
+    for prover in ["designer-sos", "designer-common", "designer-sim"] {
+        assert!(!reach("designer-check").contains(prover), "designer-check reaches the prover's {prover}");
     }
     let common = &locked["designer-common"];
     for member in ["designer-sim", "designer-sos", "generated", "acceptance"] {

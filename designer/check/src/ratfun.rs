@@ -1,0 +1,245 @@
+//! Rational functions `num / den` over the certificate's ring.
+//!
+//! The **ring** is ℚ[x_0 … x_{n−1}] modulo the trig relations
+//! `c² + s² − 1` of the declared pairs. Every polynomial the checker builds
+//! is kept in trig normal form ([`Ring::reduce`]): products are reduced as
+//! they are formed, sums and derivatives of reduced polynomials are already
+//! reduced. So "zero in the ring" is "the reduced polynomial has no terms".
+//!
+//! A **rational function** is a pair of polynomials, kept *unreduced*: no
+//! gcd is ever taken. The only normalisation is that a constant denominator
+//! `c` is divided into the numerator, so polynomial-valued functions always
+//! have denominator exactly `1`. Then
+//!
+//! - `a/b` is zero iff `a` is zero (the denominator is never zero),
+//! - `a/b = c/d` iff `a·d − c·b` is zero (cross-multiplication),
+//!
+//! and identities hold as identities of rational functions, i.e. wherever
+//! the denominators do not vanish. Denominators stay nonzero because the
+//! ring is an integral domain (each `c² + s² − 1` is absolutely irreducible)
+//! and every division checks its divisor.
+
+use num_rational::BigRational;
+use num_traits::{One, Zero};
+
+use crate::Failure;
+use crate::poly::Poly;
+
+/// The certificate's ring: variable names and trig pairs `(c, s)`.
+#[derive(Clone, Debug)]
+pub struct Ring {
+    /// The variable names; position `i` is variable `x_i`.
+    pub names: Vec<String>,
+    /// The trig pairs, as variable indices `(c, s)` with `c² + s² = 1`.
+    pub trig: Vec<(usize, usize)>,
+}
+
+impl Ring {
+    /// The number of variables.
+    pub fn nvars(&self) -> usize {
+        self.names.len()
+    }
+
+    /// The index of a variable name.
+    pub fn index(&self, name: &str) -> Option<usize> {
+        self.names.iter().position(|n| n == name)
+    }
+
+    /// Is variable `i` one of a trig pair?
+    pub fn is_trig(&self, i: usize) -> bool {
+        self.trig.iter().any(|&(c, s)| c == i || s == i)
+    }
+
+    /// The trig normal form of `p`.
+    pub fn reduce(&self, p: Poly) -> Result<Poly, Failure> {
+        self.trig.iter().try_fold(p, |p, &(c, s)| p.trig_reduce(c, s))
+    }
+
+    /// The product, in normal form.
+    pub fn mul(&self, a: &Poly, b: &Poly) -> Result<Poly, Failure> {
+        self.reduce(a.mul(b)?)
+    }
+
+    /// A polynomial for a message: written out, cut at 200 characters.
+    pub fn show(&self, p: &Poly) -> String {
+        let text = p.display(&self.names);
+        match text.char_indices().nth(200) {
+            Some((cut, _)) => format!("{}… ({} terms)", &text[..cut], p.terms().count()),
+            None => text,
+        }
+    }
+}
+
+/// A rational function `num / den`; `den` is never zero.
+#[derive(Clone, Debug)]
+pub struct RatFun {
+    /// The numerator.
+    pub num: Poly,
+    /// The denominator (exactly `1` for a polynomial).
+    pub den: Poly,
+}
+
+impl RatFun {
+    /// `num / den`, dividing a constant denominator into the numerator.
+    /// The caller guarantees `den ≠ 0`.
+    pub fn new(num: Poly, den: Poly) -> RatFun {
+        match den.constant_value() {
+            Some(c) if !c.is_zero() => {
+                let one = Poly::constant(den.nvars(), BigRational::one());
+                RatFun { num: num.scale(&c.recip()), den: one }
+            }
+            _ => RatFun { num, den },
+        }
+    }
+
+    /// The polynomial `p` as a rational function.
+    pub fn poly(p: Poly) -> RatFun {
+        let den = Poly::constant(p.nvars(), BigRational::one());
+        RatFun { num: p, den }
+    }
+
+    /// The constant `c` in `nvars` variables.
+    pub fn constant(nvars: usize, c: BigRational) -> RatFun {
+        RatFun::poly(Poly::constant(nvars, c))
+    }
+
+    /// The numerator if this is a polynomial (denominator `1`).
+    pub fn as_poly(&self) -> Option<&Poly> {
+        (self.den.constant_value() == Some(BigRational::one())).then_some(&self.num)
+    }
+
+    /// Is this the zero function? (The numerator is reduced again first.)
+    pub fn is_zero(&self, ring: &Ring) -> Result<bool, Failure> {
+        Ok(ring.reduce(self.num.clone())?.is_zero())
+    }
+
+    /// `−self`.
+    pub fn neg(&self) -> RatFun {
+        RatFun { num: self.num.neg(), den: self.den.clone() }
+    }
+
+    /// `self + other`; equal denominators are kept, others multiplied.
+    pub fn add(&self, other: &RatFun, ring: &Ring) -> Result<RatFun, Failure> {
+        if self.den == other.den {
+            return Ok(RatFun::new(self.num.add(&other.num)?, self.den.clone()));
+        }
+        let num = ring.mul(&self.num, &other.den)?.add(&ring.mul(&other.num, &self.den)?)?;
+        Ok(RatFun::new(num, ring.mul(&self.den, &other.den)?))
+    }
+
+    /// `self − other`.
+    pub fn sub(&self, other: &RatFun, ring: &Ring) -> Result<RatFun, Failure> {
+        self.add(&other.neg(), ring)
+    }
+
+    /// `self · other`.
+    pub fn mul(&self, other: &RatFun, ring: &Ring) -> Result<RatFun, Failure> {
+        let num = ring.mul(&self.num, &other.num)?;
+        Ok(RatFun::new(num, ring.mul(&self.den, &other.den)?))
+    }
+
+    /// `self / other`; a zero divisor is a failure of the statement.
+    pub fn div(&self, other: &RatFun, ring: &Ring) -> Result<RatFun, Failure> {
+        if other.is_zero(ring)? {
+            return Err(Failure::Fails("division by zero".to_string()));
+        }
+        let num = ring.mul(&self.num, &other.den)?;
+        Ok(RatFun::new(num, ring.mul(&self.den, &other.num)?))
+    }
+
+    /// `self^k` by repeated squaring.
+    pub fn pow(&self, k: u32, ring: &Ring) -> Result<RatFun, Failure> {
+        let mut result = RatFun::constant(ring.nvars(), BigRational::one());
+        let mut base = self.clone();
+        let mut k = k;
+        while k > 0 {
+            if k % 2 == 1 {
+                result = result.mul(&base, ring)?;
+            }
+            k /= 2;
+            if k > 0 {
+                base = base.mul(&base, ring)?;
+            }
+        }
+        Ok(result)
+    }
+
+    /// `∂self/∂x_i` by the quotient rule `(a′b − ab′)/b²` (just `a′` when
+    /// the denominator is `1`). Only for variables outside trig pairs, where
+    /// differentiation respects the relations.
+    pub fn deriv(&self, i: usize, ring: &Ring) -> Result<RatFun, Failure> {
+        if self.as_poly().is_some() {
+            return Ok(RatFun::poly(self.num.deriv(i)));
+        }
+        let top = ring.mul(&self.num.deriv(i), &self.den)?;
+        let top = top.sub(&ring.mul(&self.num, &self.den.deriv(i))?)?;
+        Ok(RatFun::new(top, ring.mul(&self.den, &self.den)?))
+    }
+
+    /// The numerator of `self − other` over a common denominator:
+    /// `a·d − c·b`. Zero exactly when the two functions are equal.
+    pub fn residual(&self, other: &RatFun, ring: &Ring) -> Result<Poly, Failure> {
+        if self.den == other.den {
+            return ring.reduce(self.num.sub(&other.num)?);
+        }
+        let ad = ring.mul(&self.num, &other.den)?;
+        ring.reduce(ad.sub(&ring.mul(&other.num, &self.den)?)?)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::poly::parse_rational;
+
+    fn ring() -> Ring {
+        Ring { names: vec!["x".into(), "c".into(), "s".into()], trig: vec![(1, 2)] }
+    }
+
+    fn p(terms: &[(&str, [u32; 3])]) -> Poly {
+        Poly::from_terms(3, terms.iter().map(|(c, m)| (parse_rational(c).unwrap(), m.to_vec()))).unwrap()
+    }
+
+    #[test]
+    fn quotient_rule_and_cross_multiplication() {
+        let r = ring();
+        // d/dx (1/x) = -1/x^2
+        let inv = RatFun::new(p(&[("1", [0, 0, 0])]), p(&[("1", [1, 0, 0])]));
+        let d = inv.deriv(0, &r).unwrap();
+        let want = RatFun::new(p(&[("-1", [0, 0, 0])]), p(&[("1", [2, 0, 0])]));
+        assert!(d.residual(&want, &r).unwrap().is_zero());
+        // x^2/x = x, but x^2/x != 2x
+        let x2x = RatFun::new(p(&[("1", [2, 0, 0])]), p(&[("1", [1, 0, 0])]));
+        assert!(x2x.residual(&RatFun::poly(p(&[("1", [1, 0, 0])])), &r).unwrap().is_zero());
+        assert!(!x2x.residual(&RatFun::poly(p(&[("2", [1, 0, 0])])), &r).unwrap().is_zero());
+    }
+
+    #[test]
+    fn constant_denominators_are_divided_in_and_zero_divisors_refused() {
+        let r = ring();
+        let half_x = RatFun::new(p(&[("1", [1, 0, 0])]), p(&[("2", [0, 0, 0])]));
+        assert_eq!(half_x.as_poly(), Some(&p(&[("1/2", [1, 0, 0])])));
+        // c^2 + s^2 - 1 is zero in the ring, so dividing by it is refused.
+        let circle = RatFun::poly(p(&[("1", [0, 2, 0]), ("1", [0, 0, 2]), ("-1", [0, 0, 0])]));
+        assert!(circle.is_zero(&r).unwrap());
+        assert!(matches!(half_x.div(&circle, &r), Err(Failure::Fails(_))));
+    }
+
+    #[test]
+    fn sums_products_and_powers_agree() {
+        let r = ring();
+        let a = RatFun::new(p(&[("1", [1, 1, 0])]), p(&[("1", [1, 0, 0]), ("1", [0, 0, 0])]));
+        let b = RatFun::new(p(&[("3", [0, 0, 1])]), p(&[("1", [0, 0, 0]), ("-1", [2, 0, 0])]));
+        // (a + b)^2 = a^2 + 2ab + b^2
+        let lhs = a.add(&b, &r).unwrap().pow(2, &r).unwrap();
+        let two = RatFun::constant(3, parse_rational("2").unwrap());
+        let rhs = a.mul(&a, &r).unwrap();
+        let rhs = rhs.add(&two.mul(&a, &r).unwrap().mul(&b, &r).unwrap(), &r).unwrap();
+        let rhs = rhs.add(&b.mul(&b, &r).unwrap(), &r).unwrap();
+        assert!(lhs.residual(&rhs, &r).unwrap().is_zero());
+        // (a / b) * b = a
+        let back = a.div(&b, &r).unwrap().mul(&b, &r).unwrap();
+        assert!(back.residual(&a, &r).unwrap().is_zero());
+        assert!(!back.residual(&b, &r).unwrap().is_zero());
+    }
+}
