@@ -16,7 +16,7 @@
 //! | `V̇ = ∇V·f` | `Σ_{i∈ℓ} T(Hs)·T(g_i)·T(f_i) + Σ_{i∈0} T(g0_i)·T(f_i)` |
 //!
 //! The budget, [`MAX_EXPANSION`] terms by default, is far above every shipped
-//! design (order 400 of the chained form: about 0.8 million) and below what
+//! design (the chained form of order 100: under 40 000, growing as `n²`) and below what
 //! takes minutes and gigabytes; `--max-expansion` raises it.
 
 use crate::algebra::{Poly, PolyMatrix};
@@ -116,6 +116,16 @@ mod tests {
                 // and it grows like the real sizes (V has O(n²) terms), not exponentially
                 assert!(e.terms <= 50 * (n as u64).pow(3), "order {n}: bound {} far above the O(n³) it should be", e.terms);
             }
+        });
+    }
+
+    /// What `docs/cli.md` says: the largest chained design is far inside the budget.
+    #[test]
+    fn the_chained_form_of_order_100_is_bounded_by_under_forty_thousand_terms() {
+        crate::symbolic_thread::run(|| {
+            let plant = Plant::chained(100);
+            let e = estimate(&plant, &Design::proposition4(&plant));
+            assert!(e.terms < 40_000, "{e:?}");
         });
     }
 
