@@ -62,6 +62,7 @@ mod notation;
 mod paper;
 mod pipeline;
 mod plant;
+mod progress;
 pub mod report;
 mod robot;
 mod spec;

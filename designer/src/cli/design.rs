@@ -85,11 +85,18 @@ pub(super) fn run_config(
     if let Some(path) = outputs.report {
         config = config.report(path);
     }
+    let what = match config.source() {
+        config::Source::Chained(n) => format!("order {n}"),
+        config::Source::Spec(path) => path.file_name().map_or_else(|| path.display().to_string(), |f| f.to_string_lossy().into_owned()),
+        config::Source::Robot(kind) => kind.module().to_string(),
+    };
+    let progress = crate::progress::running(&what);
     if outputs.check {
         let drift = match lang {
             Lang::Rust => config.check()?,
             Lang::C => config.check_c()?,
         };
+        drop(progress);
         say!("{}", report::text(&drift.controller));
         if !drift.controller.holds() {
             return Ok(certificate_failed(&drift.controller));
@@ -121,6 +128,7 @@ pub(super) fn run_config(
         Lang::Rust => config.emit()?,
         Lang::C => config.emit_c()?,
     };
+    drop(progress);
     say!("{}", report::text(&emission.controller));
     for path in &emission.written {
         say!("wrote {}\n", path.display());

@@ -114,7 +114,9 @@ pub(super) fn run(args: SynthesizeArgs, out: &mut dyn std::io::Write) -> Result<
         targets.push(("--compare-out", "a comparison file", f));
     }
     output::distinct(&targets)?;
+    let progress = crate::progress::running(&format!("synthesize {}", args.spec.display()));
     let s = synthesis::synthesize_within(&args.spec, args.degree, args.max_unknowns)?;
+    drop(progress);
     say!("{}", summary(&s));
     let mut batch = Batch::new();
     if let Some(f) = &args.family {

@@ -32,9 +32,11 @@ pub fn chained_with_work(
     let (mut controller, work) = symbolic_thread::try_run(move || {
         crate::work_counters::take();
         crate::work_counters::fix_seed(seed);
+        crate::progress::stage("design");
         let plant = Plant::chained(n);
         let design = Design::proposition4(&plant);
         let law = ControlLaw::derive(&plant, &design);
+        crate::progress::stage("certificate");
         let certificate = Certificate::certify(&plant, &design, &law);
         finish(&format!("order{n}"), &plant, &design, &law, certificate, true, &inputs)
             .map(|controller| (controller, crate::work_counters::take()))
@@ -81,9 +83,11 @@ pub fn from_spec_within(spec: crate::spec::Spec, budget: u64) -> Result<Controll
 
 /// The design of a spec, on the symbolic thread: build, derive, certify, finish.
 fn design_spec(spec: &crate::spec::Spec, budget: u64) -> Result<Controller, crate::Error> {
+    crate::progress::stage("design");
     let (plant, design) = spec.build()?;
     crate::budget::check(&plant, &design, budget)?;
     let law = ControlLaw::derive(&plant, &design);
+    crate::progress::stage("certificate");
     let certificate = Certificate::certify(&plant, &design, &law);
     let inputs = spec_inputs(spec.formulas(), &plant);
     Ok(finish(spec.name(), &plant, &design, &law, certificate, false, &inputs)?)
@@ -144,6 +148,7 @@ pub fn finish(
         controller.checks = checks;
         return Ok(controller);
     };
+    crate::progress::stage("formulas");
     let hs = design.shifted_energy();
     let notation = codegen::Notation::new(&plant.ring, &hs);
     let fractions = |v: &crate::control_law::RationalVector| (0..v.len()).map(|i| v.component(i)).collect::<Vec<_>>();
@@ -153,8 +158,11 @@ pub fn finish(
         controller.errata = paper::errata(plant, design, derived);
     }
 
+    crate::progress::stage("code");
     let mut emitted = codegen::lower(&code::law(plant, design, derived, &u, &es, &epd));
+    crate::progress::stage("code checks");
     checks.extend(checks::code_checks_of(&emitted, checks::Reads::Chained));
+    crate::progress::stage("cross-check");
     checks.push(cross_check(&checks, Some(&emitted.program)));
     controller.costs =
         emitted.counts().into_iter().map(|(function, ops)| FunctionCost { function, ops, hand: None }).collect();

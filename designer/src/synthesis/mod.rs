@@ -204,18 +204,22 @@ pub fn synthesize_within(path: &Path, degree: u32, max_unknowns: u64) -> Result<
              (raise it with --max-unknowns, or lower --degree)"
         )));
     }
+    crate::progress::stage("ansatz");
     let (unknowns, equations) = crate::symbolic_thread::try_run(move || -> Result<_, Error> {
         let (plant, design) = spec.build()?;
         let unknowns = ansatz::unknowns(n, n_ell, n_zero, degree);
         let equations = ansatz::equations(&plant, &design, &unknowns);
         Ok((unknowns, equations))
     })??;
+    crate::progress::stage("elimination");
     let family = Family::new(unknowns, equations);
+    crate::progress::stage("members");
     let outcome = match family.choose() {
         Choice::Infeasible { reason, farkas } => Outcome::Infeasible { reason, farkas },
         Choice::Member(member) => {
             let spec_text = input.complete(&family, &member, &states, degree)?;
             let spec = crate::spec::parse(path, spec_text.clone())?;
+            crate::progress::stage("certificate of the member");
             let controller = crate::pipeline::from_spec(spec)?;
             Outcome::Chosen { member, spec: spec_text, controller: Box::new(controller) }
         }
