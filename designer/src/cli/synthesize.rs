@@ -186,6 +186,19 @@ fn summary(s: &Synthesis) -> String {
             .collect();
         out.push_str(&format!("  chosen ({} nonzero): {}\n", terms.len(), terms.join(", ")));
     }
+    let inputs = |v: &[usize]| v.iter().map(|i| format!("u{}", i + 1)).collect::<Vec<_>>().join(", ");
+    if !s.moving.revived.is_empty() {
+        out.push_str(&format!(
+            "  every input moves: the cheapest member left {} identically 0; the chosen one damps the coordinate each input drives alone\n",
+            inputs(&s.moving.revived)
+        ));
+    }
+    if !s.moving.dead.is_empty() {
+        out.push_str(&format!(
+            "  warning: {} is identically 0 in the chosen member (no admissible member damps the coordinate it drives alone)\n",
+            inputs(&s.moving.dead)
+        ));
+    }
     out
 }
 

@@ -162,22 +162,36 @@ impl Family {
 
     /// The deterministic choice of the module docs.
     pub fn choose(&self) -> Choice {
+        self.choose_with(&[])
+    }
+
+    /// [`Family::choose`] with more normalisations: for each set in `extra`
+    /// (damping unknowns, by column), their coefficients also sum to at
+    /// least 1. The sets of [`Family::choose_moving`] are the damping of
+    /// one input's own coordinate.
+    pub fn choose_with(&self, extra: &[Vec<usize>]) -> Choice {
+        use super::ansatz::Block;
         let (damping, rows) = self.damping_system();
-        // Columns: the damping coefficients, then two slacks for
-        // Σ R̃ − s1 = 1 and Σ R_0 − s2 = 1 (that is, each sum ≥ 1).
-        let width = damping.len() + 2;
+        // Columns: the damping coefficients, then one slack per normalisation
+        // Σ_{k∈set} r_k − s = 1 (that is, the sum ≥ 1): R̃, R_0, then `extra`.
+        let sets: Vec<Vec<bool>> = [Block::RTilde, Block::RZero]
+            .into_iter()
+            .map(|block| damping.iter().map(|&k| self.unknowns[k].block == block).collect())
+            .chain(extra.iter().map(|set| damping.iter().map(|k| set.contains(k)).collect()))
+            .collect();
+        let slacks = sets.len();
+        let width = damping.len() + slacks;
         let mut e: Vec<Vec<BigRational>> = rows
             .into_iter()
             .map(|mut r| {
-                r.extend([BigRational::zero(), BigRational::zero()]);
+                r.extend((0..slacks).map(|_| BigRational::zero()));
                 r
             })
             .collect();
         let mut b = vec![BigRational::zero(); e.len()];
-        for (slack, block) in [super::ansatz::Block::RTilde, super::ansatz::Block::RZero].into_iter().enumerate() {
-            let mut row: Vec<BigRational> =
-                damping.iter().map(|&k| indicator(self.unknowns[k].block == block)).collect();
-            row.extend((0..2).map(|j| if j == slack { -BigRational::one() } else { BigRational::zero() }));
+        for (slack, set) in sets.iter().enumerate() {
+            let mut row: Vec<BigRational> = set.iter().map(|&on| indicator(on)).collect();
+            row.extend((0..slacks).map(|j| if j == slack { -BigRational::one() } else { BigRational::zero() }));
             debug_assert_eq!(row.len(), width);
             e.push(row);
             b.push(BigRational::one());
@@ -186,14 +200,14 @@ impl Family {
             .iter()
             .map(|&k| BigRational::from_integer((1 + self.unknowns[k].monomial.iter().sum::<u32>()).into()))
             .collect();
-        w.extend([BigRational::zero(), BigRational::zero()]);
+        w.extend((0..slacks).map(|_| BigRational::zero()));
         match simplex::minimize(&e, &b, &w) {
             Lp::Optimal(z) => Choice::Member(self.with_damping(&damping, &z[..damping.len()])),
             Lp::Infeasible(y) if simplex::farkas_holds(&e, &b, &y) => Choice::Infeasible {
                 reason: format!(
                     "no member of the family has R̃ ⪰ 0 and R_0 ⪰ 0 (nonnegative coefficients of squares) with both nonzero: \
-                     a Farkas certificate over the {} damping equations and the two normalisations (each sum ≥ 1), re-checked exactly",
-                    e.len() - 2
+                     a Farkas certificate over the {} damping equations and the {slacks} normalisations (each sum ≥ 1), re-checked exactly",
+                    e.len() - slacks
                 ),
                 farkas: y,
             },
@@ -204,6 +218,89 @@ impl Family {
             // w ≥ 0 and z ≥ 0: bounded below; kept for completeness.
             Lp::Unbounded => Choice::Infeasible { reason: "the linear program is unbounded (a bug: please report it)".into(), farkas: vec![] },
         }
+    }
+}
+
+/// The coordinate an input drives alone: the state whose row of `S` is the
+/// unit vector of that input (`ż_s = u_i`). With the matching PDE holding, the
+/// closed loop is `S·u = (J − R)∇H`, so `u_i` is row `s` of `(J − R)∇H`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct OwnCoordinate {
+    /// `R̃` when the coordinate is in `x_ℓ`, `R_0` when it is in `x_0`.
+    pub damping: super::ansatz::Block,
+    /// Its position in `x_ℓ` (or `x_0`).
+    pub slot: usize,
+}
+
+/// What [`Family::choose_moving`] did about inputs that would never move.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Moving {
+    /// The inputs (0-based) that were identically 0 in the cheapest member
+    /// and are damped in the chosen one.
+    pub revived: Vec<usize>,
+    /// The inputs identically 0 in the chosen member (no admissible member
+    /// damps them all).
+    pub dead: Vec<usize>,
+}
+
+impl OwnCoordinate {
+    fn j_block(self) -> super::ansatz::Block {
+        match self.damping {
+            super::ansatz::Block::RTilde => super::ansatz::Block::JEll,
+            _ => super::ansatz::Block::JZero,
+        }
+    }
+
+    /// Whether unknown `u` can move this coordinate: its damping, or a `J`
+    /// entry in its row or column.
+    fn touched_by(self, u: &Unknown) -> bool {
+        (u.block == self.damping && u.row == self.slot)
+            || (u.block == self.j_block() && (u.row == self.slot || u.col == self.slot))
+    }
+}
+
+impl Family {
+    /// The inputs (0-based, among those with an own coordinate) that are
+    /// identically 0 in member `c`: their row of `J − R` is zero, so row `s`
+    /// of `(J − R)∇H`, which is `u_i`, is the zero polynomial.
+    pub fn dead_inputs(&self, c: &[BigRational], own: &[Option<OwnCoordinate>]) -> Vec<usize> {
+        own.iter()
+            .enumerate()
+            .filter_map(|(i, o)| o.map(|o| (i, o)))
+            .filter(|(_, o)| self.unknowns.iter().zip(c).all(|(u, v)| v.is_zero() || !o.touched_by(u)))
+            .map(|(i, _)| i)
+            .collect()
+    }
+
+    /// [`Family::choose`], then, when an input is identically 0 in that
+    /// member, the cheapest member that damps the own coordinate of every
+    /// input (its `R̃` or `R_0` diagonal entry summing to at least 1), or
+    /// failing that of each dead input; when no admissible member does
+    /// either, the first choice stands and the inputs are reported as dead.
+    pub fn choose_moving(&self, own: &[Option<OwnCoordinate>]) -> (Choice, Moving) {
+        let first = self.choose();
+        let Choice::Member(c) = &first else { return (first, Moving::default()) };
+        let dead = self.dead_inputs(c, own);
+        if dead.is_empty() {
+            return (first, Moving::default());
+        }
+        let damping_of = |o: OwnCoordinate| -> Vec<usize> {
+            (0..self.unknowns.len())
+                .filter(|&k| self.unknowns[k].block == o.damping && self.unknowns[k].row == o.slot)
+                .collect()
+        };
+        // Every input's own coordinate damped (full damping of the actuated
+        // directions) if some member allows it, else only the dead inputs'.
+        let all: Vec<Vec<usize>> = own.iter().flatten().map(|&o| damping_of(o)).collect();
+        let only_dead: Vec<Vec<usize>> = dead.iter().filter_map(|&i| own[i]).map(damping_of).collect();
+        for sets in [all, only_dead] {
+            if let Choice::Member(moving) = self.choose_with(&sets) {
+                let still = self.dead_inputs(&moving, own);
+                let revived = dead.iter().copied().filter(|i| !still.contains(i)).collect();
+                return (Choice::Member(moving), Moving { revived, dead: still });
+            }
+        }
+        (first, Moving { revived: vec![], dead })
     }
 }
 

@@ -33,7 +33,7 @@ use std::path::{Path, PathBuf};
 use num_rational::BigRational;
 
 pub use ansatz::{Block, GAIN, Unknown};
-pub use family::{Choice, Family};
+pub use family::{Choice, Family, Moving, OwnCoordinate};
 pub use linear::{Echelon, SparseRow};
 
 use crate::error::Error;
@@ -58,6 +58,8 @@ pub struct Synthesis {
     pub family: Family,
     /// The chosen member and its certificate, or why there is none.
     pub outcome: Outcome,
+    /// Inputs the cheapest member left identically 0, and what the choice did about them.
+    pub moving: Moving,
     /// The input spec, as read.
     input: Input,
 }
@@ -88,9 +90,17 @@ impl Input {
 
     /// The complete spec of member `c` of `family`: the input with the
     /// member's `J`, `R` in `[design]`.
-    fn complete(&self, family: &Family, c: &[BigRational], states: &[String], degree: u32) -> Result<String, Error> {
+    fn complete(
+        &self,
+        family: &Family,
+        c: &[BigRational],
+        states: &[String],
+        degree: u32,
+        moving: &Moving,
+    ) -> Result<String, Error> {
         let name = self.path.file_name().map_or_else(String::new, |f| f.to_string_lossy().into_owned());
-        complete(&name, &self.source, family, c, &Layout { states, n_ell: self.n_ell, n_zero: self.n_zero, degree })
+        let layout = Layout { states, n_ell: self.n_ell, n_zero: self.n_zero, degree };
+        complete(&name, &self.source, family, c, &layout, moving)
             .ok_or_else(|| Error::Synthesis(format!("{}: no [design] table header", self.path.display())))
     }
 }
@@ -130,7 +140,7 @@ impl Synthesis {
     /// The complete spec text of member `c` of the family, and the input's
     /// path (which names it in errors).
     pub(crate) fn spec_text(&self, c: &[BigRational]) -> Result<(String, &Path), Error> {
-        Ok((self.input.complete(&self.family, c, &self.states, self.degree)?, &self.input.path))
+        Ok((self.input.complete(&self.family, c, &self.states, self.degree, &Moving::default())?, &self.input.path))
     }
 
     /// A readable name of unknown `k` (`J_ℓ[x1,x2]·x3²`).
@@ -205,26 +215,47 @@ pub fn synthesize_within(path: &Path, degree: u32, max_unknowns: u64) -> Result<
         )));
     }
     crate::progress::stage("ansatz");
-    let (unknowns, equations) = crate::symbolic_thread::try_run(move || -> Result<_, Error> {
+    let (unknowns, equations, own) = crate::symbolic_thread::try_run(move || -> Result<_, Error> {
         let (plant, design) = spec.build()?;
         let unknowns = ansatz::unknowns(n, n_ell, n_zero, degree);
         let equations = ansatz::equations(&plant, &design, &unknowns);
-        Ok((unknowns, equations))
+        Ok((unknowns, equations, own_coordinates(&plant)))
     })??;
     crate::progress::stage("elimination");
     let family = Family::new(unknowns, equations);
     crate::progress::stage("members");
-    let outcome = match family.choose() {
+    let (choice, moving) = family.choose_moving(&own);
+    let outcome = match choice {
         Choice::Infeasible { reason, farkas } => Outcome::Infeasible { reason, farkas },
         Choice::Member(member) => {
-            let spec_text = input.complete(&family, &member, &states, degree)?;
+            let spec_text = input.complete(&family, &member, &states, degree, &moving)?;
             let spec = crate::spec::parse(path, spec_text.clone())?;
             crate::progress::stage("certificate of the member");
             let controller = crate::pipeline::from_spec(spec)?;
             Outcome::Chosen { member, spec: spec_text, controller: Box::new(controller) }
         }
     };
-    Ok(Synthesis { name, degree, states, family, outcome, input })
+    Ok(Synthesis { name, degree, states, family, outcome, moving, input })
+}
+
+/// For each input, the coordinate it drives alone (its row of `S` is the
+/// input's unit vector), if any.
+fn own_coordinates(plant: &crate::plant::Plant) -> Vec<Option<OwnCoordinate>> {
+    let s = &plant.s;
+    let unit = |row: usize, i: usize| {
+        (0..s.cols()).all(|j| if j == i { s.get(row, j).is_one() } else { s.get(row, j).is_zero() })
+    };
+    (0..s.cols())
+        .map(|i| {
+            let row = (0..s.rows()).find(|&r| unit(r, i))?;
+            let at = |part: &[usize]| part.iter().position(|&x| x == row);
+            match (at(&plant.partition.ell), at(&plant.partition.zero)) {
+                (Some(slot), _) => Some(OwnCoordinate { damping: Block::RTilde, slot }),
+                (None, Some(slot)) => Some(OwnCoordinate { damping: Block::RZero, slot }),
+                (None, None) => None,
+            }
+        })
+        .collect()
 }
 
 /// The sizes of `x_ℓ` and `x_0`, after checking that `[design]` leaves `J`
@@ -280,15 +311,35 @@ struct Layout<'a> {
 }
 
 /// The complete spec: `source` with the member's `J`, `R` in `[design]`.
-fn complete(input: &str, source: &str, family: &Family, c: &[BigRational], layout: &Layout<'_>) -> Option<String> {
+fn complete(
+    input: &str,
+    source: &str,
+    family: &Family,
+    c: &[BigRational],
+    layout: &Layout<'_>,
+    moving: &Moving,
+) -> Option<String> {
     let Layout { states, n_ell, n_zero, degree } = *layout;
+    let inputs = |v: &[usize]| v.iter().map(|i| format!("u{}", i + 1)).collect::<Vec<_>>().join(", ");
+    let moves = match (moving.revived.is_empty(), moving.dead.is_empty()) {
+        (true, true) => String::new(),
+        (false, _) => format!(
+            "# The cheapest such member left {} identically 0; this one damps the coordinate each input drives\n\
+             # alone where a member can (its diagonal entry of R̃ or R_0 summing to at least 1), so every input moves.\n",
+            inputs(&moving.revived)
+        ),
+        (true, false) => format!(
+            "# {} is identically 0 in this member: no admissible member damps the coordinate it drives alone.\n",
+            inputs(&moving.dead)
+        ),
+    };
     let m = |block, size| text::matrix(&family.unknowns, c, block, size, states);
     let lines = [
         format!(
             "# J and R found by `designer synthesize --degree {degree}` (from {input}): the ansatz has {} unknowns, C1 gives {} equations of rank {},\n\
              # so the family of solutions has dimension {}. The member below minimises Σ(1 + deg m)·r_m over the\n\
              # damping coefficients r_m ≥ 0 (those of R̃ and those of R_0 each summing to at least 1), with every\n\
-             # free J coordinate 0. The certificate of `designer --spec` decides it.\n",
+             # free J coordinate 0. The certificate of `designer --spec` decides it.\n{moves}",
             family.unknowns.len(),
             family.equations.len(),
             family.echelon.rank(),

@@ -6,7 +6,7 @@
 
 use std::path::{Path, PathBuf};
 
-use designer::internal::synthesis::{self, Family, Outcome, synthesize};
+use designer::internal::synthesis::{self, Block, Choice, Family, Outcome, OwnCoordinate, synthesize};
 use designer::{Error, Verdict};
 
 fn specs() -> PathBuf {
@@ -146,4 +146,23 @@ fn bad_input_is_one_line_naming_the_problem() {
     assert!(matches!(&e, Error::Spec(s) if s.at.map(|a| a.0) == Some(line)), "{e}");
     // Not TOML.
     one_line(synthesize(&write(dir.path(), "d.toml", "name = \n"), 2).unwrap_err(), "d.toml");
+}
+
+/// The Heisenberg system: the cheapest member leaves u3 ≡ 0 (z3 undamped, no
+/// `J` entry in its row); the choice damps every input's own coordinate, and
+/// the certified law moves every input.
+#[test]
+fn every_input_of_the_heisenberg_system_moves() {
+    let s = synthesize(&specs().join("synth").join("heisenberg.toml"), 2).expect("synthesize");
+    let Choice::Member(cheapest) = s.family.choose() else { panic!("an admissible member") };
+    let own: Vec<Option<OwnCoordinate>> =
+        (0..3).map(|slot| Some(OwnCoordinate { damping: Block::RTilde, slot })).collect();
+    assert_eq!(s.family.dead_inputs(&cheapest, &own), vec![2], "the cheapest member leaves u3 identically 0");
+    assert_eq!(s.moving.revived, vec![2]);
+    assert!(s.moving.dead.is_empty(), "{:?}", s.moving);
+    assert!(s.certified(), "the chosen member certifies");
+    let Outcome::Chosen { member, controller, .. } = &s.outcome else { panic!("chosen") };
+    assert!(s.family.admissible(member) && s.family.dead_inputs(member, &own).is_empty());
+    assert_eq!(controller.formulas.u.len(), 3);
+    assert!(controller.formulas.u.iter().all(|u| u != "0"), "every input moves: {:?}", controller.formulas.u);
 }
