@@ -8,6 +8,7 @@
 
 mod c_output;
 mod certificate_cannot_lie;
+mod certificate_file;
 mod cross_check;
 mod drift;
 mod emitted_code_compiles;

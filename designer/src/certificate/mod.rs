@@ -9,6 +9,7 @@
 
 mod check;
 pub mod closed_loop;
+pub mod file;
 pub mod hybrid;
 pub mod identities;
 pub mod matching;

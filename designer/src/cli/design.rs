@@ -34,6 +34,9 @@ pub struct DesignArgs {
     /// Write the certificate as JSON to FILE.
     #[arg(long, value_name = "FILE")]
     report: Option<PathBuf>,
+    /// Also write the certificate as a file for the separate checker `designer-check` (docs/certificate-file.md), when every condition holds.
+    #[arg(long, value_name = "FILE")]
+    certificate: Option<PathBuf>,
     /// Refuse a spec whose largest product (the closed loop, the law, Q, V or V̇) is bounded, before any algebra, by more than N terms.
     #[arg(long, value_name = "N", default_value_t = crate::budget::MAX_EXPANSION)]
     max_expansion: u64,
@@ -48,6 +51,10 @@ pub(super) fn run(args: DesignArgs, out: &mut dyn std::io::Write) -> Result<Exit
         (None, None) => unreachable!("clap requires --order or --spec"),
     }
     .max_expansion(args.max_expansion);
+    let config = match args.certificate {
+        Some(path) => config.certificate(path),
+        None => config,
+    };
     let outputs =
         Outputs { lang: Lang::from(args.lang), out_dir: args.out_dir, report: args.report, check: args.check };
     run_config(config, outputs, out)

@@ -41,12 +41,27 @@ use designer_common::output::{self, Difference};
 /// The supported orders of the chained form (one constant for both crates).
 pub use designer_common::ORDERS;
 
+use files as config_files;
+
+/// `target` as a path relative to the directory `base` (both made absolute
+/// first; `..` where they part), with `/` separators.
+fn relative(base: &Path, target: &Path) -> String {
+    let absolute = |p: &Path| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf());
+    let (base, target) = (absolute(base), absolute(target));
+    let (b, t): (Vec<_>, Vec<_>) = (base.components().collect(), target.components().collect());
+    let common = b.iter().zip(&t).take_while(|(x, y)| x == y).count();
+    let mut parts: Vec<String> = std::iter::repeat_n("..".to_string(), b.len() - common).collect();
+    parts.extend(t[common..].iter().map(|c| c.as_os_str().to_string_lossy().into_owned()));
+    parts.join("/")
+}
+
 /// What to design and where its outputs go.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Config {
     source: Source,
     out_dir: PathBuf,
     report: Option<PathBuf>,
+    certificate: Option<PathBuf>,
     max_expansion: u64,
 }
 
@@ -137,12 +152,12 @@ impl Config {
     /// Designs the chained form of order `order` (3 ≤ order ≤ 400), writing to
     /// the workspace's `generated/src` unless told otherwise.
     pub fn new(order: usize) -> Config {
-        Config { source: Source::Chained(order), out_dir: default_out_dir(), report: None, max_expansion: MAX_EXPANSION }
+        Config { source: Source::Chained(order), out_dir: default_out_dir(), report: None, certificate: None, max_expansion: MAX_EXPANSION }
     }
 
     /// Designs the system described by the spec file at `path`.
     pub fn from_spec(path: impl Into<PathBuf>) -> Config {
-        Config { source: Source::Spec(path.into()), out_dir: default_out_dir(), report: None, max_expansion: MAX_EXPANSION }
+        Config { source: Source::Spec(path.into()), out_dir: default_out_dir(), report: None, certificate: None, max_expansion: MAX_EXPANSION }
     }
 
     /// Designs the controller of a robot in its own coordinates: the
@@ -150,7 +165,7 @@ impl Config {
     /// `epd_carf.{h,c}`, written with the chained law's `epd_orderN` files
     /// they include).
     pub fn robot(kind: RobotKind) -> Config {
-        Config { source: Source::Robot(kind), out_dir: default_out_dir(), report: None, max_expansion: MAX_EXPANSION }
+        Config { source: Source::Robot(kind), out_dir: default_out_dir(), report: None, certificate: None, max_expansion: MAX_EXPANSION }
     }
 
     /// The directory that receives the controller, `<module>.rs` (and
@@ -164,6 +179,16 @@ impl Config {
     /// Also write the certificate as JSON to `path`.
     pub fn report(mut self, path: impl Into<PathBuf>) -> Config {
         self.report = Some(path.into());
+        self
+    }
+
+    /// Also write the certificate as a file for the separate checker
+    /// `designer-check` (`docs/certificate-file.md`), when every condition
+    /// holds: the objects as exact term lists, each condition as a statement
+    /// with its witness, the emitted program and the SHA-256 of each file
+    /// the run writes. For `--order` and `--spec` designs.
+    pub fn certificate(mut self, path: impl Into<PathBuf>) -> Config {
+        self.certificate = Some(path.into());
         self
     }
 
@@ -249,6 +274,16 @@ impl Config {
                 output::regular_or_absent(what, path)?;
             }
         }
+        if let Some(certificate) = &self.certificate {
+            if matches!(self.source, Source::Robot(_)) {
+                return Err(Error::Output {
+                    what: "--certificate",
+                    path: certificate.clone(),
+                    reason: "certificate files are written for --order and --spec designs, not yet for robots".into(),
+                });
+            }
+            output::writable_file("--certificate", certificate)?;
+        }
         if let Some(report) = &self.report {
             output::writable_file("--report", report)?;
         }
@@ -311,6 +346,10 @@ impl Config {
                     return Err(e);
                 }
             };
+            if let Some(path) = &self.certificate {
+                let file = self.certificate_file(path, &controller, &files)?;
+                batch.add("--certificate", path, file);
+            }
             files.add_to(&mut batch, "--out-dir", &self.out_dir);
             if lang == Lang::Rust {
                 match self.library(&controller.name)? {
@@ -321,6 +360,27 @@ impl Config {
         }
         let written = batch.commit()?;
         Ok(Emission { controller, written, library_skipped })
+    }
+
+    /// The certificate file's bytes: the design rebuilt, its program, and
+    /// each of `files` by its path relative to the certificate's directory.
+    fn certificate_file(&self, path: &Path, controller: &Controller, files: &config_files::Files) -> Result<Vec<u8>, Error> {
+        use sha2::Digest;
+        let base = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+        let hashes: Vec<(String, String)> = files
+            .iter()
+            .map(|f| {
+                let hex: String = sha2::Sha256::digest(f.text.as_bytes()).iter().map(|b| format!("{b:02x}")).collect();
+                (relative(base, &self.out_dir.join(&f.name)), hex)
+            })
+            .collect();
+        let program = controller.program.clone();
+        let value = match &self.source {
+            Source::Chained(n) => pipeline::certificate_file::of_chained(*n, program, hashes)?,
+            Source::Spec(spec) => pipeline::certificate_file::of_spec(spec, program, hashes)?,
+            Source::Robot(_) => unreachable!("refused by validate"),
+        };
+        Ok(serde_json::to_vec_pretty(&value).expect("JSON values serialise"))
     }
 
     /// validate → design → the report, then the code of `lang` (with `lib.rs`

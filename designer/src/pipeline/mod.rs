@@ -15,6 +15,7 @@ mod checks;
 mod claimed;
 mod code;
 mod controller;
+pub mod certificate_file;
 mod design;
 mod formulas;
 mod robot;

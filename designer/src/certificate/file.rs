@@ -1,0 +1,352 @@
+//! The certificate as a file anyone can re-check: `designer … --certificate
+//! FILE.json` writes the design's objects as exact term lists over ℚ and each
+//! condition as an explicit statement, in the format of the separate checker
+//! `designer-check` (`docs/certificate-file.md`, schema `epd-certificate/1`).
+//!
+//! What the file carries (each statement re-verified by full expansion):
+//!
+//! | statement | what it states |
+//! |---|---|
+//! | `plant.annihilator` | `AᵀS = 0` |
+//! | `structure.j_skew` | `J = −Jᵀ` (the embedding of `J_ℓ` and `J_0`) |
+//! | `structure.r_zero_symmetric` | `R_0 = R_0ᵀ` |
+//! | `structure.r_zero_psd`, `C2.epd` | `R_0 ⪰ 0`, `(R_ℓ + R_ℓᵀ)·Hs ⪰ 0`, with rank-one witnesses, when the matrix is diagonal with entries `Hs^(2k)·Σ c·params·x^(2b)` |
+//! | `C1.matching` | `Aᵀ(J − R)∇H = 0` |
+//! | `law.closed_loop` | `S·u = (J − R)∇H` |
+//! | `identity.shifted_energy`, `identity.lyapunov` | `Hs = H_ℓ − β`, `V = ½Hs² + H_0` |
+//! | `identity.lyapunov_rate` | `∇Vᵀ(J − R)∇H = −Q` |
+//! | `identity.dissipation_nonnegative` | `Q ≥ 0`, a sum of squares built from the two witnesses above, when both exist |
+//! | `emit.program` | the straight-line program of the emitted `control` equals `u` |
+//!
+//! and the emitted files with their SHA-256. A condition whose witness this
+//! writer cannot build (a non-diagonal damping, a sign proven by the SOS
+//! prover; the program of a plant given in other coordinates, which computes
+//! `u(φ(z))`) is listed under `input.not_carried`, so a reader sees what the
+//! file does not prove. Not carried by any file yet: the minimum condition C3,
+//! the cross-check, and robots.
+
+use serde_json::{Value, json};
+
+use crate::algebra::{Assumption, Poly, PolyMatrix, Ring, mul};
+use crate::control_law::ControlLaw;
+use crate::design::Design;
+use crate::notation::expr::{Node, VarKind};
+use crate::notation::program::Program;
+use crate::plant::Plant;
+
+/// The schema the checker reads.
+pub const SCHEMA: &str = "epd-certificate/1";
+
+/// One term `weight · Π multiplier · square²` of a sum-of-squares witness.
+struct Square {
+    weight: num_rational::BigRational,
+    multiplier: Vec<String>,
+    square: Poly,
+}
+
+/// The certificate file of a design: `input` (free-form, echoed), the
+/// program of the emitted `control` if any, and `files` (name relative to the
+/// certificate's directory, SHA-256 in hex).
+pub fn certificate_file(
+    input: Value,
+    plant: &Plant,
+    design: &Design,
+    law: &ControlLaw,
+    program: Option<&Program>,
+    files: &[(String, String)],
+) -> Value {
+    let ring = &plant.ring;
+    let n = plant.n();
+    let (j, r) = (embed(plant, &design.j_ell, &design.j_zero), embed(plant, &design.r_ell, &design.r_zero));
+    let hs = design.shifted_energy();
+    let q = design.dissipation_definition(plant);
+    let u: Vec<Value> = (0..law.u.len())
+        .map(|i| {
+            let (num, den) = law.u.component(i);
+            if den.is_one() { poly(&num, ring) } else { json!({ "num": poly(&num, ring), "den": poly(&den, ring) }) }
+        })
+        .collect();
+    let states: Vec<&str> = (0..n).map(|i| ring.name(i)).collect();
+    let grad = |name: &str| json!({ "grad": { "ref": name }, "wrt": states });
+    let field = json!({ "mul": [ { "sub": [ { "ref": "J" }, { "ref": "R" } ] }, grad("H") ] });
+    let mut statements = vec![
+        json!({ "id": "plant.annihilator", "kind": "identity", "expr": { "mul": [ { "transpose": { "ref": "A" } }, { "ref": "S" } ] } }),
+        json!({ "id": "structure.j_skew", "kind": "skew", "expr": { "ref": "J" } }),
+        json!({ "id": "structure.r_zero_symmetric", "kind": "symmetric", "expr": { "ref": "R_zero" } }),
+        json!({ "id": "C1.matching", "kind": "identity", "expr": { "mul": [ { "transpose": { "ref": "A" } }, field ] } }),
+        json!({ "id": "law.closed_loop", "kind": "identity", "expr": { "mul": [ { "ref": "S" }, { "ref": "u" } ] }, "equals": field }),
+        json!({ "id": "identity.shifted_energy", "kind": "identity", "expr": { "ref": "Hs" },
+                "equals": { "sub": [ { "ref": "H_ell" }, { "ref": "beta_ell" } ] } }),
+        json!({ "id": "identity.lyapunov", "kind": "identity", "expr": { "ref": "V" },
+                "equals": { "add": [ { "mul": [ { "const": "1/2" }, { "pow": [ { "ref": "Hs" }, 2 ] } ] }, { "ref": "H_zero" } ] } }),
+        json!({ "id": "identity.lyapunov_rate", "kind": "identity",
+                "expr": { "mul": [ { "transpose": grad("V") }, field ] }, "equals": { "neg": { "ref": "Q" } } }),
+    ];
+    let mut not_carried = Vec::new();
+    let zero_witness = diagonal_witness(&design.r_zero, &plant.partition.zero, None, ring);
+    let epd_m = design.r_ell.add(&design.r_ell.transpose());
+    let epd_witness = diagonal_witness(&epd_m, &plant.partition.ell, Some(&hs), ring);
+    match &zero_witness {
+        Some(w) => statements.push(psd("structure.r_zero_psd", json!({ "ref": "R_zero" }), w, &plant.partition.zero, ring)),
+        None => not_carried.push("structure.r_zero_psd"),
+    }
+    let epd_expr = json!({ "mul": [ { "add": [ { "ref": "R_ell" }, { "transpose": { "ref": "R_ell" } } ] }, { "ref": "Hs" } ] });
+    match &epd_witness {
+        Some(w) => statements.push(psd("C2.epd", epd_expr, w, &plant.partition.ell, ring)),
+        None => not_carried.push("C2.epd"),
+    }
+    match (&zero_witness, &epd_witness) {
+        (Some(z), Some(e)) => {
+            // Q = Σ_0 g0ᵢ²·R0ᵢᵢ + ½·Σ_ℓ gᵢ²·((R_ℓ + R_ℓᵀ)·Hs)ᵢᵢ: each witness term times gᵢ.
+            let (g0, g) = (design.grad_zero(plant), design.grad_ell(plant));
+            let mut sos = Vec::new();
+            for (terms, grads, factor) in [(z, &g0, (1, 1)), (e, &g, (1, 2))] {
+                for (slot, squares) in terms {
+                    for s in squares {
+                        let weight = &s.weight * num_rational::BigRational::new(factor.0.into(), factor.1.into());
+                        sos.push(Square { weight, multiplier: s.multiplier.clone(), square: mul(&s.square, &grads[*slot]) });
+                    }
+                }
+            }
+            statements.push(json!({ "id": "identity.dissipation_nonnegative", "kind": "nonnegative",
+                                    "expr": { "ref": "Q" }, "sos": sos_json(&sos, ring) }));
+        }
+        _ => not_carried.push("identity.dissipation_nonnegative"),
+    }
+    // The program of a plant given in other coordinates computes u(φ(z)) in
+    // those coordinates; binding it needs φ in the file (not written yet).
+    if let Some(program) = program.filter(|_| plant.coordinates.is_none()) {
+        if let Some(statement) = program_statement(program) {
+            statements.push(statement);
+        } else {
+            not_carried.push("emit.program");
+        }
+    } else if program.is_some() {
+        not_carried.push("emit.program");
+    }
+    let mut input = input;
+    if let Value::Object(map) = &mut input {
+        map.insert("not_carried".into(), json!(not_carried));
+    }
+    let objects = json!({
+        "S": matrix(&plant.s, ring),
+        "A": matrix(&plant.a, ring),
+        "J": matrix(&j, ring),
+        "R": matrix(&r, ring),
+        "R_ell": matrix(&design.r_ell, ring),
+        "R_zero": matrix(&design.r_zero, ring),
+        "H": scalar(&design.total_energy(), ring),
+        "H_ell": scalar(&design.h_ell, ring),
+        "H_zero": scalar(&design.h_zero, ring),
+        "beta_ell": scalar(&design.beta, ring),
+        "Hs": scalar(&hs, ring),
+        "V": scalar(&design.lyapunov(), ring),
+        "Q": scalar(&q, ring),
+        "u": { "rows": u.len(), "cols": 1, "entries": u },
+    });
+    let files: Vec<Value> = files.iter().map(|(path, sha)| json!({ "path": path, "sha256": sha })).collect();
+    json!({
+        "schema": SCHEMA,
+        "input": input,
+        "variables": ring.names(),
+        "assumptions": assumptions(ring),
+        "objects": objects,
+        "statements": statements,
+        "files": files,
+    })
+}
+
+fn assumptions(ring: &Ring) -> Vec<Value> {
+    ring.parameters()
+        .iter()
+        .map(|p| {
+            let sign = match p.assumption {
+                Assumption::Positive => "positive",
+                Assumption::Nonnegative => "nonnegative",
+            };
+            json!({ "variable": p.name, "sign": sign })
+        })
+        .collect()
+}
+
+/// `p` as `{"terms": [[coefficient, exponents], …]}` over the ring's variables.
+fn poly(p: &Poly, ring: &Ring) -> Value {
+    let width = ring.nvars();
+    let terms: Vec<Value> = p
+        .into_iter()
+        .map(|t| {
+            let mut e: Vec<u32> = t.exponents.iter().map(|&x| u32::from(x)).collect();
+            e.resize(width, 0);
+            json!([crate::algebra::to_big(t.coefficient).to_string(), e])
+        })
+        .collect();
+    json!({ "terms": terms })
+}
+
+fn scalar(p: &Poly, ring: &Ring) -> Value {
+    json!({ "rows": 1, "cols": 1, "entries": [poly(p, ring)] })
+}
+
+fn matrix(m: &PolyMatrix, ring: &Ring) -> Value {
+    let entries: Vec<Value> = (0..m.rows()).flat_map(|i| (0..m.cols()).map(move |j| (i, j))).map(|(i, j)| poly(m.get(i, j), ring)).collect();
+    json!({ "rows": m.rows(), "cols": m.cols(), "entries": entries })
+}
+
+/// The `n × n` matrix with `ell` block at the indices of `x_ℓ` and `zero` at those of `x_0`.
+fn embed(plant: &Plant, ell: &PolyMatrix, zero: &PolyMatrix) -> PolyMatrix {
+    let n = plant.n();
+    let mut rows = vec![vec![plant.ring.zero(); n]; n];
+    for (block, part) in [(ell, &plant.partition.ell), (zero, &plant.partition.zero)] {
+        for (a, &i) in part.iter().enumerate() {
+            for (b, &k) in part.iter().enumerate() {
+                rows[i][k] = block.get(a, b).clone();
+            }
+        }
+    }
+    PolyMatrix::from_rows(rows, n)
+}
+
+/// For a diagonal `m` (indexed by the slots of `part`), optionally times
+/// `factor`: per nonzero diagonal slot, the terms `c·Π params·square²` of its
+/// entry, when the entry is `factor^(2k)`-free-of-sign: `h^(2k)·Σ c·params·x^(2b)`
+/// with every `c > 0` (`h` the factor, divided out as often as it divides).
+fn diagonal_witness(m: &PolyMatrix, part: &[usize], factor: Option<&Poly>, ring: &Ring) -> Option<Vec<(usize, Vec<Square>)>> {
+    let k = part.len();
+    if (0..k).any(|a| (0..k).any(|b| a != b && !m.get(a, b).is_zero())) {
+        return None;
+    }
+    let mut out = Vec::new();
+    for a in 0..k {
+        let entry = match factor {
+            Some(h) => mul(m.get(a, a), h),
+            None => m.get(a, a).clone(),
+        };
+        if entry.is_zero() {
+            continue;
+        }
+        out.push((a, entry_witness(&entry, factor, ring)?));
+    }
+    Some(out)
+}
+
+fn entry_witness(p: &Poly, hint: Option<&Poly>, ring: &Ring) -> Option<Vec<Square>> {
+    let mut rest = p.clone();
+    let mut k = 0u32;
+    if let Some(h) = hint.filter(|h| !h.is_constant()) {
+        while let Some(q) = rest.try_div(h) {
+            rest = q;
+            k += 1;
+        }
+    }
+    if !k.is_multiple_of(2) {
+        return None;
+    }
+    let half_power = match hint {
+        Some(h) if k > 0 => (0..k / 2).fold(ring.rational(1, 1), |acc, _| mul(&acc, h)),
+        _ => ring.rational(1, 1),
+    };
+    let nstate = ring.nstate();
+    rest.into_iter()
+        .map(|t| {
+            let c = crate::algebra::to_big(t.coefficient);
+            if c <= num_rational::BigRational::from_integer(0.into()) {
+                return None;
+            }
+            let mut half = vec![0u16; ring.nvars()];
+            let mut multiplier = Vec::new();
+            for (v, &e) in t.exponents.iter().enumerate() {
+                if v < nstate {
+                    if e % 2 != 0 {
+                        return None;
+                    }
+                    half[v] = e / 2;
+                } else {
+                    multiplier.extend(std::iter::repeat_n(ring.name(v).to_string(), usize::from(e)));
+                }
+            }
+            let monomial = ring.rational(1, 1).monomial(symbolica::domains::rational::Rational::one(), half);
+            Some(Square { weight: c, multiplier, square: mul(&monomial, &half_power) })
+        })
+        .collect()
+}
+
+fn sos_json(squares: &[Square], ring: &Ring) -> Vec<Value> {
+    squares
+        .iter()
+        .map(|s| json!({ "weight": s.weight.to_string(), "multiplier": s.multiplier, "square": poly(&s.square, ring) }))
+        .collect()
+}
+
+/// A `psd` statement for a diagonal matrix: `Σ_a W_a·e_a e_aᵀ`, each weight
+/// the entry itself with its witness.
+fn psd(id: &str, expr: Value, witness: &[(usize, Vec<Square>)], part: &[usize], ring: &Ring) -> Value {
+    let k = part.len();
+    let ldl: Vec<Value> = witness
+        .iter()
+        .map(|(a, squares)| {
+            let vector: Vec<Value> = (0..k)
+                .map(|b| poly(&if b == *a { ring.rational(1, 1) } else { ring.zero() }, ring))
+                .collect();
+            let weight = json!({ "entry": [expr.clone(), a, a] });
+            json!({ "weight": { "expr": weight, "sos": sos_json(squares, ring) }, "vector": vector })
+        })
+        .collect();
+    json!({ "id": id, "kind": "psd", "expr": expr, "ldl": ldl })
+}
+
+/// The emitted `control` as a straight-line program, equal to `u`: every node
+/// its outputs reach, in id order (children first), named definitions (`hs`)
+/// by their root. `None` when the program has no `control`.
+fn program_statement(program: &Program) -> Option<Value> {
+    let f = program.function("control")?;
+    let roots = program.roots(f);
+    // the named definitions' nodes first (a `let` of `hs` before its uses), then the rest;
+    // within each, id order is children first (the graph is hash-consed bottom-up)
+    let definitions: Vec<usize> = roots.iter().copied().filter(|r| !f.outputs.contains(r)).collect();
+    let mut ids = program.graph.reachable(&definitions);
+    ids.sort_unstable();
+    let mut rest: Vec<usize> = program.graph.reachable(&roots).into_iter().filter(|i| !ids.contains(i)).collect();
+    rest.sort_unstable();
+    ids.extend(rest);
+    // `%` is in no variable's name (spec names are identifiers) and in no numeral
+    let name_of = |id: usize| format!("%{id}");
+    let arg = |id: usize| -> String {
+        match program.graph.node(id) {
+            Node::Var(v) => match program.vars[v].kind {
+                VarKind::Named => program.definition(v).map_or_else(|| program.vars[v].ident.clone(), |d| name_of(d.root)),
+                _ => program.vars[v].ident.clone(),
+            },
+            Node::Const(c) => program.graph.value(c).to_string(),
+            _ => name_of(id),
+        }
+    };
+    let mut lets = Vec::new();
+    for &id in &ids {
+        let (op, args): (&str, Vec<String>) = match program.graph.node(id) {
+            Node::Var(_) | Node::Const(_) => continue,
+            Node::Add(a, b) => ("add", vec![arg(a), arg(b)]),
+            Node::Sub(a, b) => ("sub", vec![arg(a), arg(b)]),
+            Node::Mul(a, b) => ("mul", vec![arg(a), arg(b)]),
+            Node::Div(a, b) => ("div", vec![arg(a), arg(b)]),
+            Node::Neg(a) => ("neg", vec![arg(a)]),
+        };
+        lets.push(json!({ "let": name_of(id), "op": op, "args": args }));
+    }
+    let mut outputs = serde_json::Map::new();
+    let mut equals = serde_json::Map::new();
+    for (k, &root) in f.outputs.iter().enumerate() {
+        let out = format!("u{}", k + 1);
+        let value = arg(root);
+        // an output that is a bare variable or constant gets a `let` of its own
+        let bound = if !value.starts_with('%') {
+            let name = format!("out{}", k + 1);
+            lets.push(json!({ "let": name, "op": "add", "args": [value] }));
+            name
+        } else {
+            value
+        };
+        outputs.insert(out.clone(), json!(bound));
+        equals.insert(out, json!({ "entry": [ { "ref": "u" }, k, 0 ] }));
+    }
+    Some(json!({ "id": "emit.program", "kind": "program", "program": lets, "outputs": outputs, "equals": equals }))
+}
