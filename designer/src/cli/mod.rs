@@ -94,7 +94,7 @@ pub fn main_to(args: impl IntoIterator<Item = OsString>, out: &mut dyn std::io::
     };
     match result {
         Ok(code) => code,
-        Err(e @ Error::Template(_)) => {
+        Err(e @ (Error::Template(_) | Error::CertificateFile(_))) => {
             eprintln!("error: {e}");
             ExitCode::from(3)
         }

@@ -43,6 +43,16 @@ pub use designer_common::ORDERS;
 
 use files as config_files;
 
+/// A fresh scratch directory under the system's temporary directory.
+fn tempfile_dir() -> std::io::Result<PathBuf> {
+    use std::sync::atomic::{AtomicU64, Ordering};
+    static NEXT: AtomicU64 = AtomicU64::new(0);
+    let dir = std::env::temp_dir()
+        .join(format!("designer-check-{}-{}", std::process::id(), NEXT.fetch_add(1, Ordering::Relaxed)));
+    std::fs::create_dir(&dir)?;
+    Ok(dir)
+}
+
 /// `target` as a path relative to the directory `base` (both made absolute
 /// first; `..` where they part), with `/` separators.
 fn relative(base: &Path, target: &Path) -> String {
@@ -380,7 +390,34 @@ impl Config {
             Source::Spec(spec) => pipeline::certificate_file::of_spec(spec, program, hashes)?,
             Source::Robot(_) => unreachable!("refused by validate"),
         };
-        Ok(serde_json::to_vec_pretty(&value).expect("JSON values serialise"))
+        let bytes = serde_json::to_vec_pretty(&value).expect("JSON values serialise");
+        self.check_certificate_file(&bytes, files)?;
+        Ok(bytes)
+    }
+
+    /// The separate checker run on the certificate file about to be written,
+    /// with the emitted files staged beside it: a file it would reject is a
+    /// bug of the writer, and nothing is written (exit 3).
+    fn check_certificate_file(&self, bytes: &[u8], files: &config_files::Files) -> Result<(), Error> {
+        let bug = Error::CertificateFile;
+        let scratch = tempfile_dir().map_err(|e| bug(format!("no scratch directory to check it in: {e}")))?;
+        let text = std::str::from_utf8(bytes).map_err(|e| bug(e.to_string()))?;
+        let mut value: serde_json::Value = serde_json::from_str(text).map_err(|e| bug(e.to_string()))?;
+        // the files as the checker will find them: under their names, in the scratch directory
+        for f in files.iter() {
+            std::fs::write(scratch.join(&f.name), &f.text).map_err(|e| bug(e.to_string()))?;
+        }
+        if let Some(list) = value["files"].as_array_mut() {
+            for (entry, f) in list.iter_mut().zip(files.iter()) {
+                entry["path"] = serde_json::Value::String(f.name.clone());
+            }
+        }
+        let result = designer_check::parse(&value.to_string())
+            .and_then(|cert| designer_check::check(&cert, &scratch))
+            .map(|_| ())
+            .map_err(|e| bug(e.to_string()));
+        let _ = std::fs::remove_dir_all(&scratch);
+        result
     }
 
     /// validate → design → the report, then the code of `lang` (with `lib.rs`

@@ -74,6 +74,10 @@ pub enum Error {
     /// The file template failed to produce Rust (a bug: please report it).
     #[error(transparent)]
     Template(#[from] TemplateError),
+    /// The certificate file about to be written does not pass the separate
+    /// checker (a bug of its writer: please report it); nothing was written.
+    #[error("the certificate file would not pass designer-check (a bug: please report it): {0}")]
+    CertificateFile(String),
 }
 
 /// The file checks and writes of [`designer_common::output`], as this crate's
