@@ -1,7 +1,13 @@
-//! The a-priori bound on a design's work: before the law is derived and the
-//! certificate expands anything, the number of terms of the largest product
-//! it will form is bounded from the term counts of the inputs alone, and a
-//! design whose bound is above the budget is refused with one line.
+//! The a-priori bound on a design's work: once the spec is built (its
+//! expressions expanded, each within the parser's limits) and before the law
+//! is derived and the certificate expands anything, the number of terms of
+//! the largest product below is bounded from the term counts of the inputs
+//! alone, and a design whose bound is above the budget is refused with one line.
+//!
+//! What it does not bound: the least-squares law of an `S` whose columns are
+//! not orthogonal (`adj(SᵀS)`, `det(SᵀS)`), the principal minors and the
+//! sum-of-squares fallback of the sign checks, and `V̇` along `S·u` for a
+//! design whose matching fails (the bound assumes `S·u = (J − R)∇H`).
 //!
 //! Every bound is structural, valid whatever cancels: `T(a ± b) ≤ T(a) + T(b)`
 //! and `T(a·b) ≤ T(a)·T(b)`, where `T(p)` is the number of terms of `p`. With

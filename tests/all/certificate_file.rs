@@ -27,7 +27,7 @@ fn the_checker_accepts_the_certificates_of_chained_orders_and_every_shipped_spec
     for n in [3, 4, 5, 6, 8, 12] {
         let dir = tempfile::tempdir().unwrap();
         let report = check_file(&emit(designer::Config::new(n), dir.path())).unwrap_or_else(|e| panic!("order {n}: {e}"));
-        assert_eq!((report.statements, report.files), (12, 1), "order {n}: every statement carried, one file bound");
+        assert_eq!((report.statements, report.files), (16, 1), "order {n}: every statement carried, one file bound");
         checked += 1;
     }
     let mut shipped: Vec<PathBuf> = Vec::new();
@@ -46,7 +46,7 @@ fn the_checker_accepts_the_certificates_of_chained_orders_and_every_shipped_spec
         let report = check_file(&path).unwrap_or_else(|e| panic!("{}: {e}", spec.display()));
         let file: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
         let not_carried = file["input"]["not_carried"].as_array().unwrap().len();
-        assert_eq!(report.statements + not_carried, 12, "{}: each statement carried or named as not carried", spec.display());
+        assert_eq!(report.statements + not_carried, 16, "{}: each statement carried or named as not carried", spec.display());
         checked += 1;
     }
     assert!(checked >= 20);
@@ -64,6 +64,14 @@ fn a_robot_certificate_is_refused_up_front() {
 /// The first term of the first entry of object `name`.
 fn first_term<'a>(v: &'a mut Value, name: &str) -> &'a mut Value {
     &mut v["objects"][name]["entries"][0]["terms"][0]
+}
+
+/// `2·c` for a rational literal `a` or `a/b`.
+fn double(c: &str) -> String {
+    match c.split_once('/') {
+        Some((a, b)) => format!("{}/{b}", 2 * a.parse::<i64>().unwrap()),
+        None => (2 * c.parse::<i64>().unwrap()).to_string(),
+    }
 }
 
 fn statement<'a>(v: &'a mut Value, id: &str) -> &'a mut Value {
@@ -85,7 +93,20 @@ fn one_change_of_each_kind_in_a_real_certificate_is_rejected() {
             let entries = v["objects"]["J"]["entries"].as_array_mut().unwrap();
             let k = entries.iter().position(|e| !e["terms"].as_array().unwrap().is_empty()).unwrap();
             entries[k]["terms"].as_array_mut().unwrap().pop();
-        }, "structure.j_skew"),
+        }, "structure.j_blocks"),
+        ("R_ell doubled with the witnesses of C2", |v| {
+            // C2 still holds of the doubled R_ell; it is no longer the R of the closed loop
+            for e in v["objects"]["R_ell"]["entries"].as_array_mut().unwrap() {
+                for t in e["terms"].as_array_mut().unwrap() {
+                    t[0] = double(t[0].as_str().unwrap()).into();
+                }
+            }
+            for l in statement(v, "C2.epd")["ldl"].as_array_mut().unwrap() {
+                for t in l["weight"]["sos"].as_array_mut().unwrap() {
+                    t["weight"] = double(t["weight"].as_str().unwrap()).into();
+                }
+            }
+        }, "structure.r_blocks"),
         ("an entry of S", |v| v["objects"]["S"]["entries"][0] = serde_json::json!({"terms": [["2", [0, 0, 0, 0, 0, 0]]]}), "plant.annihilator"),
         ("a component of u", |v| first_term(v, "u")[0] = "3".into(), "law.closed_loop"),
         ("a witness weight of C2", |v| statement(v, "C2.epd")["ldl"][0]["weight"]["sos"][0]["weight"] = "5".into(), "C2.epd"),
@@ -121,6 +142,20 @@ fn one_change_of_each_kind_in_a_real_certificate_is_rejected() {
             other => panic!("{what}: expected statement {id} to fail, got {other:?}"),
         }
     }
+    // without the tie of R_ell to R, the doubled R_ell would pass: the tie is what catches it
+    let mut v = good.clone();
+    for e in v["objects"]["R_ell"]["entries"].as_array_mut().unwrap() {
+        for t in e["terms"].as_array_mut().unwrap() {
+            t[0] = double(t[0].as_str().unwrap()).into();
+        }
+    }
+    for l in statement(&mut v, "C2.epd")["ldl"].as_array_mut().unwrap() {
+        for t in l["weight"]["sos"].as_array_mut().unwrap() {
+            t["weight"] = double(t["weight"].as_str().unwrap()).into();
+        }
+    }
+    v["statements"].as_array_mut().unwrap().retain(|s| s["id"] != "structure.r_blocks");
+    assert!(check(&parse(&v.to_string()).unwrap(), dir.path()).is_ok(), "C2 holds of the doubled R_ell");
     // the bound file: a hash digit, then one byte of the emitted code
     let mut v = good.clone();
     let hash = v["files"][0]["sha256"].as_str().unwrap().to_string();

@@ -7,6 +7,8 @@
 //!
 //! | statement | what it states |
 //! |---|---|
+//! | `structure.partition`, `structure.energy` | `H_ℓ = H_ℓ(x_ℓ)`, `H_0 = H_0(x_0)`, `H = H_ℓ + H_0` |
+//! | `structure.j_blocks`, `structure.r_blocks` | `J`, `R` are the embeddings of their blocks (`P_ℓX_ℓP_ℓᵀ + P_0X_0P_0ᵀ`) |
 //! | `plant.annihilator` | `AᵀS = 0` |
 //! | `structure.j_skew` | `J = −Jᵀ` (the embedding of `J_ℓ` and `J_0`) |
 //! | `structure.r_zero_symmetric` | `R_0 = R_0ᵀ` |
@@ -69,7 +71,24 @@ pub fn certificate_file(
     let states: Vec<&str> = (0..n).map(|i| ring.name(i)).collect();
     let grad = |name: &str| json!({ "grad": { "ref": name }, "wrt": states });
     let field = json!({ "mul": [ { "sub": [ { "ref": "J" }, { "ref": "R" } ] }, grad("H") ] });
+    let names = |part: &[usize]| part.iter().map(|&i| ring.name(i)).collect::<Vec<&str>>();
+    let (ell, zero) = (names(&plant.partition.ell), names(&plant.partition.zero));
+    // X = P_ℓ·X_ℓ·P_ℓᵀ + P_0·X_0·P_0ᵀ: the blocks the conditions are stated on are the matrices of the field
+    let embedded = |x: &str| {
+        json!({ "add": [
+            { "mul": [ { "ref": "P_ell" }, { "ref": format!("{x}_ell") }, { "transpose": { "ref": "P_ell" } } ] },
+            { "mul": [ { "ref": "P_zero" }, { "ref": format!("{x}_zero") }, { "transpose": { "ref": "P_zero" } } ] },
+        ] })
+    };
     let mut statements = vec![
+        // H_ℓ reads x_ℓ only, H_0 reads x_0 only (so ∇H is the blocks' gradients):
+        // Σ (∂H_ℓ/∂x_0)² + Σ (∂H_0/∂x_ℓ)² = 0
+        json!({ "id": "structure.partition", "kind": "identity", "expr": { "add": [
+            squared_gradient("H_ell", &zero), squared_gradient("H_zero", &ell), { "const": "0" } ] } }),
+        json!({ "id": "structure.energy", "kind": "identity", "expr": { "ref": "H" },
+                "equals": { "add": [ { "ref": "H_ell" }, { "ref": "H_zero" } ] } }),
+        json!({ "id": "structure.j_blocks", "kind": "identity", "expr": { "ref": "J" }, "equals": embedded("J") }),
+        json!({ "id": "structure.r_blocks", "kind": "identity", "expr": { "ref": "R" }, "equals": embedded("R") }),
         json!({ "id": "plant.annihilator", "kind": "identity", "expr": { "mul": [ { "transpose": { "ref": "A" } }, { "ref": "S" } ] } }),
         json!({ "id": "structure.j_skew", "kind": "skew", "expr": { "ref": "J" } }),
         json!({ "id": "structure.r_zero_symmetric", "kind": "symmetric", "expr": { "ref": "R_zero" } }),
@@ -133,6 +152,10 @@ pub fn certificate_file(
         "A": matrix(&plant.a, ring),
         "J": matrix(&j, ring),
         "R": matrix(&r, ring),
+        "J_ell": matrix(&design.j_ell, ring),
+        "J_zero": matrix(&design.j_zero, ring),
+        "P_ell": matrix(&selection(plant, &plant.partition.ell), ring),
+        "P_zero": matrix(&selection(plant, &plant.partition.zero), ring),
         "R_ell": matrix(&design.r_ell, ring),
         "R_zero": matrix(&design.r_zero, ring),
         "H": scalar(&design.total_energy(), ring),
@@ -190,6 +213,24 @@ fn scalar(p: &Poly, ring: &Ring) -> Value {
 fn matrix(m: &PolyMatrix, ring: &Ring) -> Value {
     let entries: Vec<Value> = (0..m.rows()).flat_map(|i| (0..m.cols()).map(move |j| (i, j))).map(|(i, j)| poly(m.get(i, j), ring)).collect();
     json!({ "rows": m.rows(), "cols": m.cols(), "entries": entries })
+}
+
+/// `∇ᵀX·∇X` over `wrt` (the constant 0 when `wrt` is empty).
+fn squared_gradient(x: &str, wrt: &[&str]) -> Value {
+    if wrt.is_empty() {
+        return json!({ "const": "0" });
+    }
+    let g = json!({ "grad": { "ref": x }, "wrt": wrt });
+    json!({ "mul": [ { "transpose": g.clone() }, g ] })
+}
+
+/// `P`, `n × |part|`: column `a` is the unit vector of state `part[a]`.
+fn selection(plant: &Plant, part: &[usize]) -> PolyMatrix {
+    let n = plant.n();
+    let rows = (0..n)
+        .map(|i| part.iter().map(|&k| if k == i { plant.ring.rational(1, 1) } else { plant.ring.zero() }).collect())
+        .collect();
+    PolyMatrix::from_rows(rows, part.len())
 }
 
 /// The `n × n` matrix with `ell` block at the indices of `x_ℓ` and `zero` at those of `x_0`.
@@ -310,7 +351,17 @@ fn program_statement(program: &Program) -> Option<Value> {
     ids.extend(rest);
     // `%` is in no variable's name (spec names are identifiers) and in no numeral
     let name_of = |id: usize| format!("%{id}");
+    let leaf = |id: usize| -> String {
+        match program.graph.node(id) {
+            Node::Var(v) => program.vars[v].ident.clone(),
+            Node::Const(c) => program.graph.value(c).to_string(),
+            _ => name_of(id),
+        }
+    };
     let arg = |id: usize| -> String {
+        if definitions.contains(&id) {
+            return name_of(id);
+        }
         match program.graph.node(id) {
             Node::Var(v) => match program.vars[v].kind {
                 VarKind::Named => program.definition(v).map_or_else(|| program.vars[v].ident.clone(), |d| name_of(d.root)),
@@ -323,6 +374,8 @@ fn program_statement(program: &Program) -> Option<Value> {
     let mut lets = Vec::new();
     for &id in &ids {
         let (op, args): (&str, Vec<String>) = match program.graph.node(id) {
+            // a definition that is a bare variable or constant still gets its `let`
+            Node::Var(_) | Node::Const(_) if definitions.contains(&id) => ("add", vec![leaf(id)]),
             Node::Var(_) | Node::Const(_) => continue,
             Node::Add(a, b) => ("add", vec![arg(a), arg(b)]),
             Node::Sub(a, b) => ("sub", vec![arg(a), arg(b)]),
@@ -339,7 +392,7 @@ fn program_statement(program: &Program) -> Option<Value> {
         let value = arg(root);
         // an output that is a bare variable or constant gets a `let` of its own
         let bound = if !value.starts_with('%') {
-            let name = format!("out{}", k + 1);
+            let name = format!("%out{}", k + 1);
             lets.push(json!({ "let": name, "op": "add", "args": [value] }));
             name
         } else {

@@ -37,7 +37,7 @@ pub struct DesignArgs {
     /// Also write the certificate as a file for the separate checker `designer-check` (docs/certificate-file.md), when every condition holds.
     #[arg(long, value_name = "FILE")]
     certificate: Option<PathBuf>,
-    /// Refuse a spec whose largest product (the closed loop, the law, Q, V or V̇) is bounded, before any algebra, by more than N terms.
+    /// Refuse a spec whose largest product (the closed loop, the law, Q, V or V̇) is bounded, before the law and the certificate, by more than N terms.
     #[arg(long, value_name = "N", default_value_t = crate::budget::MAX_EXPANSION)]
     max_expansion: u64,
 }

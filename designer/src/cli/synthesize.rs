@@ -188,8 +188,16 @@ fn summary(s: &Synthesis) -> String {
     }
     let inputs = |v: &[usize]| v.iter().map(|i| format!("u{}", i + 1)).collect::<Vec<_>>().join(", ");
     if !s.moving.revived.is_empty() {
+        // what the certified law says, not the damping pattern
+        let zero: Vec<usize> = match &s.outcome {
+            Outcome::Chosen { controller, .. } => {
+                controller.formulas.u.iter().enumerate().filter(|(_, u)| u.as_str() == "0").map(|(i, _)| i).collect()
+            }
+            Outcome::Infeasible { .. } => vec![],
+        };
+        let moves = if zero.is_empty() && s.moving.dead.is_empty() { "every input moves" } else { "some inputs still do not move" };
         out.push_str(&format!(
-            "  every input moves: the cheapest member left {} identically 0; the chosen one damps the coordinate each input drives alone\n",
+            "  {moves}: the cheapest member left {} identically 0; the chosen one damps the coordinate each drives alone\n",
             inputs(&s.moving.revived)
         ));
     }

@@ -43,26 +43,39 @@ pub use designer_common::ORDERS;
 
 use files as config_files;
 
-/// A fresh scratch directory under the system's temporary directory.
-fn tempfile_dir() -> std::io::Result<PathBuf> {
-    use std::sync::atomic::{AtomicU64, Ordering};
-    static NEXT: AtomicU64 = AtomicU64::new(0);
-    let dir = std::env::temp_dir()
-        .join(format!("designer-check-{}-{}", std::process::id(), NEXT.fetch_add(1, Ordering::Relaxed)));
-    std::fs::create_dir(&dir)?;
-    Ok(dir)
+/// Checks the certificate `bytes` with the emitted `files` written into
+/// `scratch` under their names (the file's paths, which name them relative to
+/// the certificate, are replaced by those names; `relative` checks its own
+/// paths).
+fn check_staged(bytes: &[u8], files: &config_files::Files, scratch: &Path) -> Result<(), String> {
+    let text = std::str::from_utf8(bytes).map_err(|e| e.to_string())?;
+    let mut value: serde_json::Value = serde_json::from_str(text).map_err(|e| e.to_string())?;
+    for f in files.iter() {
+        std::fs::write(scratch.join(&f.name), &f.text).map_err(|e| e.to_string())?;
+    }
+    if let Some(list) = value["files"].as_array_mut() {
+        for (entry, f) in list.iter_mut().zip(files.iter()) {
+            entry["path"] = serde_json::Value::String(f.name.clone());
+        }
+    }
+    let certificate = designer_check::parse(&value.to_string()).map_err(|e| e.to_string())?;
+    designer_check::check(&certificate, scratch).map(|_| ()).map_err(|e| e.to_string())
 }
 
-/// `target` as a path relative to the directory `base` (both made absolute
-/// first; `..` where they part), with `/` separators.
-fn relative(base: &Path, target: &Path) -> String {
-    let absolute = |p: &Path| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf());
-    let (base, target) = (absolute(base), absolute(target));
-    let (b, t): (Vec<_>, Vec<_>) = (base.components().collect(), target.components().collect());
+/// The file `name` in the directory `dir` as a path relative to the
+/// directory `base`, with `/` separators: both directories canonical (they
+/// exist: validated before the design), so no `..` or symbolic link of theirs
+/// is read wrongly; `..` where they part. `None` when one cannot be resolved.
+fn relative(base: &Path, dir: &Path, name: &str) -> Option<String> {
+    let (base, dir) = (std::fs::canonicalize(base).ok()?, std::fs::canonicalize(dir).ok()?);
+    let (b, t): (Vec<_>, Vec<_>) = (base.components().collect(), dir.components().collect());
     let common = b.iter().zip(&t).take_while(|(x, y)| x == y).count();
     let mut parts: Vec<String> = std::iter::repeat_n("..".to_string(), b.len() - common).collect();
     parts.extend(t[common..].iter().map(|c| c.as_os_str().to_string_lossy().into_owned()));
-    parts.join("/")
+    parts.push(name.to_string());
+    let joined = parts.join("/");
+    // the path, resolved from `base`, names the file in `dir` (a check of this function)
+    (std::fs::canonicalize(base.join(parts[..parts.len() - 1].join("/"))).ok()? == dir).then_some(joined)
 }
 
 /// What to design and where its outputs go.
@@ -204,7 +217,7 @@ impl Config {
 
     /// The budget of a spec design's largest product, in terms (default
     /// [`MAX_EXPANSION`]): a spec whose a-priori bound is above it is refused
-    /// before any algebra, with one line naming the bound and the budget.
+    /// before the law and the certificate, with one line naming the bound and the budget.
     pub fn max_expansion(mut self, terms: u64) -> Config {
         self.max_expansion = terms;
         self
@@ -285,6 +298,13 @@ impl Config {
             }
         }
         if let Some(certificate) = &self.certificate {
+            if !writes {
+                return Err(Error::Output {
+                    what: "--certificate",
+                    path: certificate.clone(),
+                    reason: "--check writes nothing; write the certificate file without --check".into(),
+                });
+            }
             if matches!(self.source, Source::Robot(_)) {
                 return Err(Error::Output {
                     what: "--certificate",
@@ -381,9 +401,14 @@ impl Config {
             .iter()
             .map(|f| {
                 let hex: String = sha2::Sha256::digest(f.text.as_bytes()).iter().map(|b| format!("{b:02x}")).collect();
-                (relative(base, &self.out_dir.join(&f.name)), hex)
+                let rel = relative(base, &self.out_dir, &f.name).ok_or_else(|| Error::Output {
+                    what: "--certificate",
+                    path: path.to_path_buf(),
+                    reason: format!("cannot name {} relative to the certificate's directory", f.name),
+                })?;
+                Ok((rel, hex))
             })
-            .collect();
+            .collect::<Result<_, Error>>()?;
         let program = controller.program.clone();
         let value = match &self.source {
             Source::Chained(n) => pipeline::certificate_file::of_chained(*n, program, hashes)?,
@@ -400,24 +425,9 @@ impl Config {
     /// bug of the writer, and nothing is written (exit 3).
     fn check_certificate_file(&self, bytes: &[u8], files: &config_files::Files) -> Result<(), Error> {
         let bug = Error::CertificateFile;
-        let scratch = tempfile_dir().map_err(|e| bug(format!("no scratch directory to check it in: {e}")))?;
-        let text = std::str::from_utf8(bytes).map_err(|e| bug(e.to_string()))?;
-        let mut value: serde_json::Value = serde_json::from_str(text).map_err(|e| bug(e.to_string()))?;
-        // the files as the checker will find them: under their names, in the scratch directory
-        for f in files.iter() {
-            std::fs::write(scratch.join(&f.name), &f.text).map_err(|e| bug(e.to_string()))?;
-        }
-        if let Some(list) = value["files"].as_array_mut() {
-            for (entry, f) in list.iter_mut().zip(files.iter()) {
-                entry["path"] = serde_json::Value::String(f.name.clone());
-            }
-        }
-        let result = designer_check::parse(&value.to_string())
-            .and_then(|cert| designer_check::check(&cert, &scratch))
-            .map(|_| ())
-            .map_err(|e| bug(e.to_string()));
-        let _ = std::fs::remove_dir_all(&scratch);
-        result
+        // removed when dropped, whatever the check says
+        let scratch = tempfile::tempdir().map_err(|e| bug(format!("no scratch directory to check it in: {e}")))?;
+        check_staged(bytes, files, scratch.path()).map_err(bug)
     }
 
     /// validate → design → the report, then the code of `lang` (with `lib.rs`

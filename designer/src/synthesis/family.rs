@@ -236,7 +236,8 @@ pub struct OwnCoordinate {
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Moving {
     /// The inputs (0-based) that were identically 0 in the cheapest member
-    /// and are damped in the chosen one.
+    /// and whose own coordinate is damped in the chosen one (the certified
+    /// law then says whether they move: `designer synthesize` prints it).
     pub revived: Vec<usize>,
     /// The inputs identically 0 in the chosen member (no admissible member
     /// damps them all).
@@ -276,7 +277,8 @@ impl Family {
     /// member, the cheapest member that damps the own coordinate of every
     /// input (its `R̃` or `R_0` diagonal entry summing to at least 1), or
     /// failing that of each dead input; when no admissible member does
-    /// either, the first choice stands and the inputs are reported as dead.
+    /// either (or the member found leaves as many inputs dead, or kills one
+    /// that moved), the first choice stands and the inputs are reported as dead.
     pub fn choose_moving(&self, own: &[Option<OwnCoordinate>]) -> (Choice, Moving) {
         let first = self.choose();
         let Choice::Member(c) = &first else { return (first, Moving::default()) };
@@ -296,8 +298,11 @@ impl Family {
         for sets in [all, only_dead] {
             if let Choice::Member(moving) = self.choose_with(&sets) {
                 let still = self.dead_inputs(&moving, own);
-                let revived = dead.iter().copied().filter(|i| !still.contains(i)).collect();
-                return (Choice::Member(moving), Moving { revived, dead: still });
+                // better only: fewer dead inputs, and none that moved before
+                if still.len() < dead.len() && still.iter().all(|i| dead.contains(i)) {
+                    let revived = dead.iter().copied().filter(|i| !still.contains(i)).collect();
+                    return (Choice::Member(moving), Moving { revived, dead: still });
+                }
             }
         }
         (first, Moving { revived: vec![], dead })

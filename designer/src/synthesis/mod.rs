@@ -321,18 +321,20 @@ fn complete(
 ) -> Option<String> {
     let Layout { states, n_ell, n_zero, degree } = *layout;
     let inputs = |v: &[usize]| v.iter().map(|i| format!("u{}", i + 1)).collect::<Vec<_>>().join(", ");
-    let moves = match (moving.revived.is_empty(), moving.dead.is_empty()) {
-        (true, true) => String::new(),
-        (false, _) => format!(
+    let mut moves = String::new();
+    if !moving.revived.is_empty() {
+        moves.push_str(&format!(
             "# The cheapest such member left {} identically 0; this one damps the coordinate each input drives\n\
-             # alone where a member can (its diagonal entry of R̃ or R_0 summing to at least 1), so every input moves.\n",
+             # alone where a member can (its diagonal entry of R̃ or R_0 summing to at least 1).\n",
             inputs(&moving.revived)
-        ),
-        (true, false) => format!(
-            "# {} is identically 0 in this member: no admissible member damps the coordinate it drives alone.\n",
+        ));
+    }
+    if !moving.dead.is_empty() {
+        moves.push_str(&format!(
+            "# {} is identically 0 in this member: no better admissible member damps the coordinate it drives alone.\n",
             inputs(&moving.dead)
-        ),
-    };
+        ));
+    }
     let m = |block, size| text::matrix(&family.unknowns, c, block, size, states);
     let lines = [
         format!(

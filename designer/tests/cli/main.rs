@@ -231,7 +231,7 @@ fn spec_files_exit_0_when_certified_1_when_wrong_and_2_when_malformed() {
     assert!(stderr(&o).contains("cannot be used with"));
 
     // Each expression within its limits (7381 terms), but V = ½Hs² alone is
-    // bounded by 7382² terms: refused before any algebra, one line naming the
+    // bounded by 7382² terms: refused before the law and the certificate, one line naming the
     // largest bound and the budget.
     let text = std::fs::read_to_string(specs.join("brockett.toml")).unwrap();
     let text = text.split("[claims]").next().unwrap();
