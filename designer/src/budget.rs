@@ -48,7 +48,9 @@ fn t(p: &Poly) -> u64 {
 
 /// `Σ_j T(m_ij)·T(v_j)` for each row `i` of `m` (the term bound of `m·v`).
 fn rows_times(m: &PolyMatrix, v: &[u64]) -> Vec<u64> {
-    (0..m.rows()).map(|i| v.iter().enumerate().fold(0u64, |s, (j, &vj)| s.saturating_add(t(m.get(i, j)).saturating_mul(vj)))).collect()
+    (0..m.rows())
+        .map(|i| v.iter().enumerate().fold(0u64, |s, (j, &vj)| s.saturating_add(t(m.get(i, j)).saturating_mul(vj))))
+        .collect()
 }
 
 /// `Σ_ij T(m_ij)·T(g_i)·T(g_j)` (the term bound of `gᵀ·m·g`).
@@ -79,14 +81,26 @@ pub fn estimate(plant: &Plant, design: &Design) -> Expansion {
     let sym = quadratic(&design.r_ell, &g).saturating_mul(2);
     let q = quadratic(&design.r_zero, &g0).saturating_add(hs.saturating_mul(sym));
     let v = hs.saturating_mul(hs).saturating_add(t(&design.h_zero));
-    let vdot_ell = plant.partition.ell.iter().zip(&g).fold(0u64, |s, (&i, &gi)| s.saturating_add(hs.saturating_mul(gi).saturating_mul(f[i])));
-    let vdot = plant.partition.zero.iter().zip(&g0).fold(vdot_ell, |s, (&i, &gi)| s.saturating_add(gi.saturating_mul(f[i])));
+    let vdot_ell = plant
+        .partition
+        .ell
+        .iter()
+        .zip(&g)
+        .fold(0u64, |s, (&i, &gi)| s.saturating_add(hs.saturating_mul(gi).saturating_mul(f[i])));
+    let vdot =
+        plant.partition.zero.iter().zip(&g0).fold(vdot_ell, |s, (&i, &gi)| s.saturating_add(gi.saturating_mul(f[i])));
     let field = f.iter().copied().max().unwrap_or(0);
-    [(field, "the closed loop (J − R)∇H"), (law, "the law Sᵀ(J − R)∇H"), (q, "Q"), (v, "V = ½Hs² + H_0"), (vdot, "V̇ = ∇V·(J − R)∇H")]
-        .into_iter()
-        .map(|(terms, what)| Expansion { terms, what })
-        .max_by_key(|e| e.terms)
-        .expect("five products")
+    [
+        (field, "the closed loop (J − R)∇H"),
+        (law, "the law Sᵀ(J − R)∇H"),
+        (q, "Q"),
+        (v, "V = ½Hs² + H_0"),
+        (vdot, "V̇ = ∇V·(J − R)∇H"),
+    ]
+    .into_iter()
+    .map(|(terms, what)| Expansion { terms, what })
+    .max_by_key(|e| e.terms)
+    .expect("five products")
 }
 
 /// [`estimate`] within `budget`, or the one-line refusal naming both.
@@ -120,7 +134,11 @@ mod tests {
                 let v = design.lyapunov().nterms() as u64;
                 assert!(e.terms >= q && e.terms >= v, "order {n}: bound {} below Q {q} or V {v}", e.terms);
                 // and it grows like the real sizes (V has O(n²) terms), not exponentially
-                assert!(e.terms <= 50 * (n as u64).pow(3), "order {n}: bound {} far above the O(n³) it should be", e.terms);
+                assert!(
+                    e.terms <= 50 * (n as u64).pow(3),
+                    "order {n}: bound {} far above the O(n³) it should be",
+                    e.terms
+                );
             }
         });
     }
@@ -143,7 +161,11 @@ mod tests {
             let e = estimate(&plant, &design);
             assert!(check(&plant, &design, e.terms).is_ok());
             let err = check(&plant, &design, e.terms - 1).expect_err("one below the bound");
-            assert!(err.message.contains(&e.terms.to_string()) && err.message.contains("--max-expansion"), "{}", err.message);
+            assert!(
+                err.message.contains(&e.terms.to_string()) && err.message.contains("--max-expansion"),
+                "{}",
+                err.message
+            );
         });
     }
 }

@@ -26,7 +26,8 @@ fn the_checker_accepts_the_certificates_of_chained_orders_and_every_shipped_spec
     let mut checked = 0;
     for n in [3, 4, 5, 6, 8, 12] {
         let dir = tempfile::tempdir().unwrap();
-        let report = check_file(&emit(designer::Config::new(n), dir.path())).unwrap_or_else(|e| panic!("order {n}: {e}"));
+        let report =
+            check_file(&emit(designer::Config::new(n), dir.path())).unwrap_or_else(|e| panic!("order {n}: {e}"));
         assert_eq!((report.statements, report.files), (16, 1), "order {n}: every statement carried, one file bound");
         checked += 1;
     }
@@ -46,7 +47,12 @@ fn the_checker_accepts_the_certificates_of_chained_orders_and_every_shipped_spec
         let report = check_file(&path).unwrap_or_else(|e| panic!("{}: {e}", spec.display()));
         let file: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
         let not_carried = file["input"]["not_carried"].as_array().unwrap().len();
-        assert_eq!(report.statements + not_carried, 16, "{}: each statement carried or named as not carried", spec.display());
+        assert_eq!(
+            report.statements + not_carried,
+            16,
+            "{}: each statement carried or named as not carried",
+            spec.display()
+        );
         checked += 1;
     }
     assert!(checked >= 20);
@@ -56,7 +62,8 @@ fn the_checker_accepts_the_certificates_of_chained_orders_and_every_shipped_spec
 fn a_robot_certificate_is_refused_up_front() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("c.json");
-    let e = designer::Config::robot(designer::RobotKind::Car).out_dir(dir.path()).certificate(&path).emit().unwrap_err();
+    let e =
+        designer::Config::robot(designer::RobotKind::Car).out_dir(dir.path()).certificate(&path).emit().unwrap_err();
     assert!(e.to_string().contains("--certificate") && e.to_string().contains("not yet for robots"), "{e}");
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0, "nothing written");
 }
@@ -89,50 +96,87 @@ fn one_change_of_each_kind_in_a_real_certificate_is_rejected() {
     let cases: Vec<(&str, Tamper, &str)> = vec![
         ("a coefficient of Q", |v| first_term(v, "Q")[0] = "7".into(), "identity.lyapunov_rate"),
         ("an exponent of Hs", |v| first_term(v, "Hs")[1][0] = 3.into(), "identity.shifted_energy"),
-        ("a term of J dropped", |v| {
-            let entries = v["objects"]["J"]["entries"].as_array_mut().unwrap();
-            let k = entries.iter().position(|e| !e["terms"].as_array().unwrap().is_empty()).unwrap();
-            entries[k]["terms"].as_array_mut().unwrap().pop();
-        }, "structure.j_blocks"),
-        ("R_ell doubled with the witnesses of C2", |v| {
-            // C2 still holds of the doubled R_ell; it is no longer the R of the closed loop
-            for e in v["objects"]["R_ell"]["entries"].as_array_mut().unwrap() {
-                for t in e["terms"].as_array_mut().unwrap() {
-                    t[0] = double(t[0].as_str().unwrap()).into();
+        (
+            "a term of J dropped",
+            |v| {
+                let entries = v["objects"]["J"]["entries"].as_array_mut().unwrap();
+                let k = entries.iter().position(|e| !e["terms"].as_array().unwrap().is_empty()).unwrap();
+                entries[k]["terms"].as_array_mut().unwrap().pop();
+            },
+            "structure.j_blocks",
+        ),
+        (
+            "R_ell doubled with the witnesses of C2",
+            |v| {
+                // C2 still holds of the doubled R_ell; it is no longer the R of the closed loop
+                for e in v["objects"]["R_ell"]["entries"].as_array_mut().unwrap() {
+                    for t in e["terms"].as_array_mut().unwrap() {
+                        t[0] = double(t[0].as_str().unwrap()).into();
+                    }
                 }
-            }
-            for l in statement(v, "C2.epd")["ldl"].as_array_mut().unwrap() {
-                for t in l["weight"]["sos"].as_array_mut().unwrap() {
-                    t["weight"] = double(t["weight"].as_str().unwrap()).into();
+                for l in statement(v, "C2.epd")["ldl"].as_array_mut().unwrap() {
+                    for t in l["weight"]["sos"].as_array_mut().unwrap() {
+                        t["weight"] = double(t["weight"].as_str().unwrap()).into();
+                    }
                 }
-            }
-        }, "structure.r_blocks"),
-        ("an entry of S", |v| v["objects"]["S"]["entries"][0] = serde_json::json!({"terms": [["2", [0, 0, 0, 0, 0, 0]]]}), "plant.annihilator"),
+            },
+            "structure.r_blocks",
+        ),
+        (
+            "an entry of S",
+            |v| v["objects"]["S"]["entries"][0] = serde_json::json!({"terms": [["2", [0, 0, 0, 0, 0, 0]]]}),
+            "plant.annihilator",
+        ),
         ("a component of u", |v| first_term(v, "u")[0] = "3".into(), "law.closed_loop"),
-        ("a witness weight of C2", |v| statement(v, "C2.epd")["ldl"][0]["weight"]["sos"][0]["weight"] = "5".into(), "C2.epd"),
-        ("a negative witness weight", |v| {
-            statement(v, "identity.dissipation_nonnegative")["sos"][0]["weight"] = "-1".into()
-        }, "identity.dissipation_nonnegative"),
-        ("a square of the SOS of Q", |v| {
-            statement(v, "identity.dissipation_nonnegative")["sos"][0]["square"]["terms"][0][0] = "2".into()
-        }, "identity.dissipation_nonnegative"),
-        ("a multiplier without its assumption", |v| {
-            v["assumptions"].as_array_mut().unwrap().retain(|a| a["variable"] != "gamma")
-        }, "C2.epd"),
-        ("an op of the program", |v| {
-            let lets = statement(v, "emit.program")["program"].as_array_mut().unwrap();
-            let k = lets.iter().position(|l| l["op"] == "mul").unwrap();
-            lets[k]["op"] = "add".into();
-        }, "emit.program"),
-        ("a literal of the program", |v| {
-            let lets = statement(v, "emit.program")["program"].as_array_mut().unwrap();
-            let (k, a) = lets
-                .iter()
-                .enumerate()
-                .find_map(|(k, l)| l["args"].as_array().unwrap().iter().position(|a| a.as_str().is_some_and(|s| s.starts_with(|c: char| c.is_ascii_digit()))).map(|a| (k, a)))
-                .expect("a literal");
-            lets[k]["args"][a] = "17/3".into();
-        }, "emit.program"),
+        (
+            "a witness weight of C2",
+            |v| statement(v, "C2.epd")["ldl"][0]["weight"]["sos"][0]["weight"] = "5".into(),
+            "C2.epd",
+        ),
+        (
+            "a negative witness weight",
+            |v| statement(v, "identity.dissipation_nonnegative")["sos"][0]["weight"] = "-1".into(),
+            "identity.dissipation_nonnegative",
+        ),
+        (
+            "a square of the SOS of Q",
+            |v| statement(v, "identity.dissipation_nonnegative")["sos"][0]["square"]["terms"][0][0] = "2".into(),
+            "identity.dissipation_nonnegative",
+        ),
+        (
+            "a multiplier without its assumption",
+            |v| v["assumptions"].as_array_mut().unwrap().retain(|a| a["variable"] != "gamma"),
+            "C2.epd",
+        ),
+        (
+            "an op of the program",
+            |v| {
+                let lets = statement(v, "emit.program")["program"].as_array_mut().unwrap();
+                let k = lets.iter().position(|l| l["op"] == "mul").unwrap();
+                lets[k]["op"] = "add".into();
+            },
+            "emit.program",
+        ),
+        (
+            "a literal of the program",
+            |v| {
+                let lets = statement(v, "emit.program")["program"].as_array_mut().unwrap();
+                let (k, a) = lets
+                    .iter()
+                    .enumerate()
+                    .find_map(|(k, l)| {
+                        l["args"]
+                            .as_array()
+                            .unwrap()
+                            .iter()
+                            .position(|a| a.as_str().is_some_and(|s| s.starts_with(|c: char| c.is_ascii_digit())))
+                            .map(|a| (k, a))
+                    })
+                    .expect("a literal");
+                lets[k]["args"][a] = "17/3".into();
+            },
+            "emit.program",
+        ),
     ];
     for (what, tamper, id) in cases {
         let mut v = good.clone();
@@ -159,7 +203,8 @@ fn one_change_of_each_kind_in_a_real_certificate_is_rejected() {
     // the bound file: a hash digit, then one byte of the emitted code
     let mut v = good.clone();
     let hash = v["files"][0]["sha256"].as_str().unwrap().to_string();
-    let flipped = if hash.starts_with('0') { format!("1{}", &hash[1..]) } else { format!("0{}", &hash[1..]) };
+    let (first, rest) = hash.split_at(1);
+    let flipped = format!("{}{rest}", if first == "0" { "1" } else { "0" });
     v["files"][0]["sha256"] = flipped.into();
     assert!(matches!(check(&parse(&v.to_string()).unwrap(), dir.path()), Err(Error::FileFails { .. })), "a hash digit");
     let code = dir.path().join("order4.rs");

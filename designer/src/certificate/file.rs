@@ -106,10 +106,13 @@ pub fn certificate_file(
     let epd_m = design.r_ell.add(&design.r_ell.transpose());
     let epd_witness = diagonal_witness(&epd_m, &plant.partition.ell, Some(&hs), ring);
     match &zero_witness {
-        Some(w) => statements.push(psd("structure.r_zero_psd", json!({ "ref": "R_zero" }), w, &plant.partition.zero, ring)),
+        Some(w) => {
+            statements.push(psd("structure.r_zero_psd", json!({ "ref": "R_zero" }), w, &plant.partition.zero, ring))
+        }
         None => not_carried.push("structure.r_zero_psd"),
     }
-    let epd_expr = json!({ "mul": [ { "add": [ { "ref": "R_ell" }, { "transpose": { "ref": "R_ell" } } ] }, { "ref": "Hs" } ] });
+    let epd_expr =
+        json!({ "mul": [ { "add": [ { "ref": "R_ell" }, { "transpose": { "ref": "R_ell" } } ] }, { "ref": "Hs" } ] });
     match &epd_witness {
         Some(w) => statements.push(psd("C2.epd", epd_expr, w, &plant.partition.ell, ring)),
         None => not_carried.push("C2.epd"),
@@ -123,7 +126,11 @@ pub fn certificate_file(
                 for (slot, squares) in terms {
                     for s in squares {
                         let weight = &s.weight * num_rational::BigRational::new(factor.0.into(), factor.1.into());
-                        sos.push(Square { weight, multiplier: s.multiplier.clone(), square: mul(&s.square, &grads[*slot]) });
+                        sos.push(Square {
+                            weight,
+                            multiplier: s.multiplier.clone(),
+                            square: mul(&s.square, &grads[*slot]),
+                        });
                     }
                 }
             }
@@ -211,7 +218,8 @@ fn scalar(p: &Poly, ring: &Ring) -> Value {
 }
 
 fn matrix(m: &PolyMatrix, ring: &Ring) -> Value {
-    let entries: Vec<Value> = (0..m.rows()).flat_map(|i| (0..m.cols()).map(move |j| (i, j))).map(|(i, j)| poly(m.get(i, j), ring)).collect();
+    let entries: Vec<Value> =
+        (0..m.rows()).flat_map(|i| (0..m.cols()).map(move |j| (i, j))).map(|(i, j)| poly(m.get(i, j), ring)).collect();
     json!({ "rows": m.rows(), "cols": m.cols(), "entries": entries })
 }
 
@@ -251,7 +259,12 @@ fn embed(plant: &Plant, ell: &PolyMatrix, zero: &PolyMatrix) -> PolyMatrix {
 /// `factor`: per nonzero diagonal slot, the terms `c·Π params·square²` of its
 /// entry, when the entry is `factor^(2k)`-free-of-sign: `h^(2k)·Σ c·params·x^(2b)`
 /// with every `c > 0` (`h` the factor, divided out as often as it divides).
-fn diagonal_witness(m: &PolyMatrix, part: &[usize], factor: Option<&Poly>, ring: &Ring) -> Option<Vec<(usize, Vec<Square>)>> {
+fn diagonal_witness(
+    m: &PolyMatrix,
+    part: &[usize],
+    factor: Option<&Poly>,
+    ring: &Ring,
+) -> Option<Vec<(usize, Vec<Square>)>> {
     let k = part.len();
     if (0..k).any(|a| (0..k).any(|b| a != b && !m.get(a, b).is_zero())) {
         return None;
@@ -325,9 +338,8 @@ fn psd(id: &str, expr: Value, witness: &[(usize, Vec<Square>)], part: &[usize], 
     let ldl: Vec<Value> = witness
         .iter()
         .map(|(a, squares)| {
-            let vector: Vec<Value> = (0..k)
-                .map(|b| poly(&if b == *a { ring.rational(1, 1) } else { ring.zero() }, ring))
-                .collect();
+            let vector: Vec<Value> =
+                (0..k).map(|b| poly(&if b == *a { ring.rational(1, 1) } else { ring.zero() }, ring)).collect();
             let weight = json!({ "entry": [expr.clone(), a, a] });
             json!({ "weight": { "expr": weight, "sos": sos_json(squares, ring) }, "vector": vector })
         })
@@ -364,7 +376,9 @@ fn program_statement(program: &Program) -> Option<Value> {
         }
         match program.graph.node(id) {
             Node::Var(v) => match program.vars[v].kind {
-                VarKind::Named => program.definition(v).map_or_else(|| program.vars[v].ident.clone(), |d| name_of(d.root)),
+                VarKind::Named => {
+                    program.definition(v).map_or_else(|| program.vars[v].ident.clone(), |d| name_of(d.root))
+                }
                 _ => program.vars[v].ident.clone(),
             },
             Node::Const(c) => program.graph.value(c).to_string(),

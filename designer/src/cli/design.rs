@@ -94,7 +94,9 @@ pub(super) fn run_config(
     }
     let what = match config.source() {
         config::Source::Chained(n) => format!("order {n}"),
-        config::Source::Spec(path) => path.file_name().map_or_else(|| path.display().to_string(), |f| f.to_string_lossy().into_owned()),
+        config::Source::Spec(path) => {
+            path.file_name().map_or_else(|| path.display().to_string(), |f| f.to_string_lossy().into_owned())
+        }
         config::Source::Robot(kind) => kind.module().to_string(),
     };
     let progress = crate::progress::running(&what);

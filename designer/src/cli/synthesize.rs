@@ -195,7 +195,11 @@ fn summary(s: &Synthesis) -> String {
             }
             Outcome::Infeasible { .. } => vec![],
         };
-        let moves = if zero.is_empty() && s.moving.dead.is_empty() { "every input moves" } else { "some inputs still do not move" };
+        let moves = if zero.is_empty() && s.moving.dead.is_empty() {
+            "every input moves"
+        } else {
+            "some inputs still do not move"
+        };
         out.push_str(&format!(
             "  {moves}: the cheapest member left {} identically 0; the chosen one damps the coordinate each drives alone\n",
             inputs(&s.moving.revived)

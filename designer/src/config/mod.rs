@@ -175,12 +175,24 @@ impl Config {
     /// Designs the chained form of order `order` (3 ≤ order ≤ 400), writing to
     /// the workspace's `generated/src` unless told otherwise.
     pub fn new(order: usize) -> Config {
-        Config { source: Source::Chained(order), out_dir: default_out_dir(), report: None, certificate: None, max_expansion: MAX_EXPANSION }
+        Config {
+            source: Source::Chained(order),
+            out_dir: default_out_dir(),
+            report: None,
+            certificate: None,
+            max_expansion: MAX_EXPANSION,
+        }
     }
 
     /// Designs the system described by the spec file at `path`.
     pub fn from_spec(path: impl Into<PathBuf>) -> Config {
-        Config { source: Source::Spec(path.into()), out_dir: default_out_dir(), report: None, certificate: None, max_expansion: MAX_EXPANSION }
+        Config {
+            source: Source::Spec(path.into()),
+            out_dir: default_out_dir(),
+            report: None,
+            certificate: None,
+            max_expansion: MAX_EXPANSION,
+        }
     }
 
     /// Designs the controller of a robot in its own coordinates: the
@@ -188,7 +200,13 @@ impl Config {
     /// `epd_carf.{h,c}`, written with the chained law's `epd_orderN` files
     /// they include).
     pub fn robot(kind: RobotKind) -> Config {
-        Config { source: Source::Robot(kind), out_dir: default_out_dir(), report: None, certificate: None, max_expansion: MAX_EXPANSION }
+        Config {
+            source: Source::Robot(kind),
+            out_dir: default_out_dir(),
+            report: None,
+            certificate: None,
+            max_expansion: MAX_EXPANSION,
+        }
     }
 
     /// The directory that receives the controller, `<module>.rs` (and
@@ -394,7 +412,12 @@ impl Config {
 
     /// The certificate file's bytes: the design rebuilt, its program, and
     /// each of `files` by its path relative to the certificate's directory.
-    fn certificate_file(&self, path: &Path, controller: &Controller, files: &config_files::Files) -> Result<Vec<u8>, Error> {
+    fn certificate_file(
+        &self,
+        path: &Path,
+        controller: &Controller,
+        files: &config_files::Files,
+    ) -> Result<Vec<u8>, Error> {
         use sha2::Digest;
         let base = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
         let hashes: Vec<(String, String)> = files

@@ -27,7 +27,8 @@ pub fn of_chained(n: usize, program: Option<Program>, files: Vec<(String, String
 /// The certificate file of the spec at `path` (read again: its text is the input).
 pub fn of_spec(path: &Path, program: Option<Program>, files: Vec<(String, String)>) -> Result<Value, crate::Error> {
     let spec = crate::spec::load(path)?;
-    let text = std::fs::read_to_string(path).map_err(|source| crate::Error::Read { path: path.to_path_buf(), source })?;
+    let text =
+        std::fs::read_to_string(path).map_err(|source| crate::Error::Read { path: path.to_path_buf(), source })?;
     symbolic_thread::try_run(move || -> Result<Value, crate::Error> {
         let (plant, design) = spec.build()?;
         let law = ControlLaw::derive(&plant, &design);

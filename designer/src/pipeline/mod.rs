@@ -11,11 +11,11 @@
 //! - [`robot`]: a robot's controller in its own coordinates, the same way;
 //! - [`claimed`]: the prover's results as plain data for the cross-check.
 
+pub mod certificate_file;
 mod checks;
 mod claimed;
 mod code;
 mod controller;
-pub mod certificate_file;
 mod design;
 mod formulas;
 mod robot;
@@ -23,7 +23,9 @@ mod summary;
 
 pub use checks::code_checks;
 pub use controller::{Controller, FunctionCost, RobotCode};
-pub use design::{chained, chained_inputs, chained_with_work, finish, from_spec, from_spec_within, work_of_chained, work_of_spec};
+pub use design::{
+    chained, chained_inputs, chained_with_work, finish, from_spec, from_spec_within, work_of_chained, work_of_spec,
+};
 pub use formulas::Formulas;
 pub use robot::robot;
 pub use summary::DesignSummary;

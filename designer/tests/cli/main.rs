@@ -245,7 +245,8 @@ fn spec_files_exit_0_when_certified_1_when_wrong_and_2_when_malformed() {
     assert_eq!(err.lines().count(), 1, "{err}");
     assert!(err.contains("terms before expansion, above the budget of 10000000"), "{err}");
     // a smaller budget refuses the shipped design, naming the flag
-    let o = designer(&["--spec", specs.join("brockett.toml").to_str().unwrap(), "--out-dir", out, "--max-expansion", "3"]);
+    let o =
+        designer(&["--spec", specs.join("brockett.toml").to_str().unwrap(), "--out-dir", out, "--max-expansion", "3"]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(stderr(&o).contains("(raise it with --max-expansion"), "{}", stderr(&o));
 }
