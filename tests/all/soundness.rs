@@ -108,6 +108,28 @@ fn the_minimum_condition_says_local_unless_h_is_quadratic() {
     assert!(c3.detail.contains("global") && c3.detail.contains("proper"), "{}", c3.detail);
 }
 
+/// C3 beyond quadratics: `∇²H(0)` singular, `H = (x1⁴ + x2²)/2 + x3²/2` a
+/// strict minimum proven by its even form; with a negative cross term or an
+/// odd power the even form does not apply and C3 fails as before.
+#[test]
+fn a_strict_minimum_with_a_singular_hessian_holds_and_says_so() {
+    let c3_of = |h: &str| {
+        let text = spec("chained-3.toml").replace("H_ell = \"(x1^2 + x2^2)/2\"", &format!("H_ell = \"{h}\""));
+        assert!(text.contains(h), "the spec was changed");
+        let c = design(&text).expect("designs");
+        c.checks.into_iter().find(|k| k.id == "C3.minimum").expect("C3")
+    };
+    let c3 = c3_of("(x1^4 + x2^2)/2");
+    assert_eq!(c3.verdict, Verdict::Holds, "{}", c3.detail);
+    assert!(c3.condition.contains("strict minimum") && !c3.condition.contains("≻ 0"), "{}", c3.condition);
+    assert!(c3.detail.contains("x1^4") && c3.detail.contains("x2^2") && c3.detail.contains("proper"), "{}", c3.detail);
+    for h in ["x1^4/2 - x1^2*x2^2 + x2^2/2", "x1^4/2 + x1^3*x2 + x2^2/2", "x1^2*x2^2 + x2^2/2"] {
+        let c3 = c3_of(h);
+        assert_eq!(c3.verdict, Verdict::Fails, "{h}: {}", c3.detail);
+        assert_eq!(c3.condition, "∇H(0) = 0 and ∇²H(0) ≻ 0", "{h}");
+    }
+}
+
 /// The design of the nonholonomic integrator with `H_0 = c·x3²/2` and
 /// `R_0 = x2²/c` for a big integer `c` (C1 holds for any `c > 0`).
 fn scaled_zero_energy(c: &str) -> String {

@@ -14,6 +14,36 @@ use crate::algebra::sign::constant_positive_definite;
 use crate::design::Design;
 use crate::plant::Plant;
 
+/// The condition C3 states when `∇²H(0)` is singular but an even form proves
+/// the minimum (issue: C3 beyond quadratics).
+pub const STRICT_MINIMUM: &str = "∇H(0) = 0 and 0 is the strict minimum of H (∇²H(0) singular)";
+
+/// When `H − H(0)` (its terms with a state coordinate) has only rational
+/// coefficients `> 0` and even powers of the state, and holds a pure power
+/// `x_i^(2k_i)` of every coordinate: the smallest such `k_i` per coordinate.
+/// Then `H(x) − H(0) ≥ Σ c_i·x_i^(2k_i)`, which is `> 0` for `x ≠ 0` and
+/// unbounded as `|x| → ∞`.
+fn even_positive_form(h: &crate::algebra::Poly, n: usize) -> Option<Vec<u16>> {
+    let mut pure: Vec<Option<u16>> = vec![None; n];
+    for t in h.into_iter() {
+        let (state, params) = t.exponents.split_at(n);
+        if state.iter().all(|&e| e == 0) {
+            continue; // H(0)
+        }
+        let positive_constant = params.iter().all(|&e| e == 0)
+            && crate::algebra::to_big(t.coefficient) > num_rational::BigRational::from_integer(0.into());
+        if !positive_constant || state.iter().any(|e| e % 2 != 0) {
+            return None;
+        }
+        let nonzero: Vec<usize> = (0..n).filter(|&i| state[i] > 0).collect();
+        if let [i] = nonzero[..] {
+            let k = state[i] / 2;
+            pure[i] = Some(pure[i].map_or(k, |old| old.min(k)));
+        }
+    }
+    pure.into_iter().collect()
+}
+
 /// `∇H(0) = 0` (every gradient entry vanishes at `x = 0`, for all parameters)
 /// and `∇²H(0) ≻ 0` (positive pivots in exact elimination): a strict local
 /// minimum at 0. When `∇²H` is constant, this is positive definiteness
@@ -45,10 +75,20 @@ pub fn minimum(plant: &Plant, design: &Design) -> Check {
     let hess0 = hess.map(at_origin);
     match constant_positive_definite(&hess0) {
         None => builder.not_proven("∇²H(0) depends on the parameters; its definiteness is not examined"),
-        Some(Err(k)) => builder.fails(
-            "∇²H(0) is not positive definite",
-            format!("pivot {} of the exact elimination of ∇²H(0) is ≤ 0", k + 1),
-        ),
+        Some(Err(k)) => match even_positive_form(&h, n) {
+            // ∇²H(0) singular, yet 0 a strict minimum: say exactly that (not "∇²H(0) ≻ 0")
+            Some(powers) => Check::new("C3.minimum", "C3, eq. (minconh)", STRICT_MINIMUM).holds(format!(
+                "∇²H(0) is singular (pivot {}), but H − H(0) is a sum of even monomials of the state with positive rational \
+                 coefficients and holds the pure power {} of every coordinate: H(x) − H(0) ≥ Σ c_i·x_i^(2k_i) > 0 for x ≠ 0, \
+                 so 0 is the strict global minimum and H is proper",
+                k + 1,
+                powers.iter().enumerate().map(|(i, k)| format!("{}^{}", plant.state_name(i), 2 * k)).collect::<Vec<_>>().join(", ")
+            )),
+            None => builder.fails(
+                "∇²H(0) is not positive definite",
+                format!("pivot {} of the exact elimination of ∇²H(0) is ≤ 0", k + 1),
+            ),
+        },
         Some(Ok(())) if constant => builder.holds(format!(
             "∇H(0) = 0; ∇²H is constant and its {n} pivots are positive: H is a positive definite quadratic form, so 0 is its strict global minimum and H is proper"
         )),

@@ -169,6 +169,9 @@ pub struct Claimed {
     pub dissipation: Option<Sparse>,
     /// The verdict of every check of the certificate, by id.
     pub verdicts: Vec<(&'static str, Verdict)>,
+    /// Whether C3 claims a strict minimum with `∇²H(0)` singular (its even
+    /// form) rather than `∇²H(0) ≻ 0`.
+    pub strict_minimum: bool,
 }
 
 /// How many points, and where the randomness comes from.
@@ -200,7 +203,7 @@ pub fn cross_check(inputs: &Inputs, claimed: &Claimed, program: Option<&Program>
             break;
         }
     }
-    run.origin(&random_point(&mut rng, inputs)[inputs.n..]);
+    run.origin(&random_point(&mut rng, inputs));
     let condition =
         "every identity that holds re-evaluated at random rational points, with independent exact arithmetic"
             .to_string();
@@ -644,16 +647,37 @@ impl Run<'_> {
         }
     }
 
-    /// C3 at the origin, for the given parameters: `∇H(0) = 0`, `∇²H(0) ≻ 0`.
-    fn origin(&mut self, params: &[Q]) {
+    /// C3 at the origin, for the parameters of `random` (a random point):
+    /// `∇H(0) = 0`, and `∇²H(0) ≻ 0` — or, for a claimed strict minimum with
+    /// a singular Hessian, `H(x) > H(0)` at the random state `x ≠ 0`.
+    fn origin(&mut self, random: &[Q]) {
         if !self.holds("C3.minimum") || self.failure.is_some() {
             return;
         }
         let i = self.inputs;
         let n = i.n;
+        let params = &random[n..];
         let mut point = vec![Q::zero(); n];
         point.extend_from_slice(params);
         point.push(Q::zero());
+        if self.claimed.strict_minimum {
+            let none = vec![false; point.len()];
+            let value = |p: &[Q]| {
+                let plain = JetAlgebra { point: p, differentiate: &none, second: false };
+                plain.jet(&i.h_ell).value + plain.jet(&i.h_zero).value
+            };
+            let at = |p: &[Q]| {
+                let wrt: Vec<bool> = (0..p.len()).map(|v| v < n).collect();
+                let jets = JetAlgebra { point: p, differentiate: &wrt, second: false };
+                let (a, b) = (jets.jet(&i.h_ell), jets.jet(&i.h_zero));
+                (0..n).all(|k| (a.d(k) + b.d(k)).is_zero())
+            };
+            let mut x = random.to_vec();
+            x.push(Q::zero());
+            let moved = random[..n].iter().any(|v| !v.is_zero());
+            let ok = at(&point) && (!moved || value(&x) > value(&point));
+            return self.expect("C3.minimum", ok, || "∇H(0) ≠ 0, or H(x) ≤ H(0) at the random point".into());
+        }
         let wrt: Vec<bool> = (0..point.len()).map(|v| v < n).collect();
         let jets = JetAlgebra { point: &point, differentiate: &wrt, second: true };
         let (a, b) = (jets.jet(&i.h_ell), jets.jet(&i.h_zero));

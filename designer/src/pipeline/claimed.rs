@@ -52,5 +52,8 @@ pub(super) fn claimed(
         pumping_damping: fraction(&law.pumping_damping),
         dissipation: derived.map(|d| sparse(&d.dissipation)),
         verdicts: checks.iter().map(|k| (k.id, k.verdict)).collect(),
+        strict_minimum: checks
+            .iter()
+            .any(|k| k.id == "C3.minimum" && k.condition == crate::certificate::minimum::STRICT_MINIMUM),
     }
 }

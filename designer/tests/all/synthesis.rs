@@ -166,3 +166,25 @@ fn every_input_of_the_heisenberg_system_moves() {
     assert_eq!(controller.formulas.u.len(), 3);
     assert!(controller.formulas.u.iter().all(|u| u != "0"), "every input moves: {:?}", controller.formulas.u);
 }
+
+/// C3 beyond quadratics: the Brockett integrator with `H_ℓ = (z1⁴ + z2²)/2`
+/// (∇²H(0) singular) synthesizes at degree 4, and its certificate holds with
+/// C3 as a strict minimum proven by the even form — the independent
+/// cross-check agreeing (it tests `H(x) > H(0)` at its random point).
+#[test]
+fn a_quartic_energy_synthesizes_and_certifies_with_a_strict_minimum() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(specs().join("synth").join("brockett.toml")).unwrap();
+    let quartic = text.replace("H_ell = \"(z1^2 + z2^2)/2\"", "H_ell = \"(z1^4 + z2^2)/2\"");
+    assert!(quartic.contains("z1^4"), "the spec was changed");
+    let s = synthesize(&write(dir.path(), "q.toml", &quartic), 4).expect("synthesize");
+    assert!(s.certified(), "the chosen member certifies");
+    let Outcome::Chosen { controller, .. } = &s.outcome else { panic!("chosen") };
+    let c3 = controller.checks.iter().find(|c| c.id == "C3.minimum").expect("C3");
+    assert_eq!(
+        (c3.verdict, c3.condition.as_str()),
+        (Verdict::Holds, "∇H(0) = 0 and 0 is the strict minimum of H (∇²H(0) singular)")
+    );
+    let cross = controller.checks.iter().find(|c| c.id == "crosscheck.independent").expect("cross-check");
+    assert_eq!(cross.verdict, Verdict::Holds, "{}", cross.detail);
+}
