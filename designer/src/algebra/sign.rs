@@ -129,11 +129,11 @@ fn prove_nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Result<S
 }
 
 /// A named factor `h^k` of a polynomial: the hint's name, the hint and `k`.
-type Factor<'a> = (&'a str, &'a Poly, u32);
+pub(crate) type Factor<'a> = (&'a str, &'a Poly, u32);
 
 /// Divides `rest` by each non-constant hint as often as it divides exactly:
 /// the factors found (in the hints' order) and what remains.
-fn factor_hints<'a>(mut rest: Poly, hints: &[(&'a str, &'a Poly)]) -> (Vec<Factor<'a>>, Poly) {
+pub(crate) fn factor_hints<'a>(mut rest: Poly, hints: &[(&'a str, &'a Poly)]) -> (Vec<Factor<'a>>, Poly) {
     let mut factors = Vec::new();
     for &(name, hint) in hints {
         if hint.is_constant() {

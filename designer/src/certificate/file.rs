@@ -284,14 +284,13 @@ fn diagonal_witness(
 }
 
 fn entry_witness(p: &Poly, hint: Option<&Poly>, ring: &Ring) -> Option<Vec<Square>> {
-    let mut rest = p.clone();
-    let mut k = 0u32;
-    if let Some(h) = hint.filter(|h| !h.is_constant()) {
-        while let Some(q) = rest.try_div(h) {
-            rest = q;
-            k += 1;
+    let (k, rest) = match hint {
+        Some(h) => {
+            let (factors, rest) = crate::algebra::sign::factor_hints(p.clone(), &[("Hs", h)]);
+            (factors.first().map_or(0, |f| f.2), rest)
         }
-    }
+        None => (0, p.clone()),
+    };
     if !k.is_multiple_of(2) {
         return None;
     }

@@ -186,7 +186,7 @@ fn summary(s: &Synthesis) -> String {
             .collect();
         out.push_str(&format!("  chosen ({} nonzero): {}\n", terms.len(), terms.join(", ")));
     }
-    let inputs = |v: &[usize]| v.iter().map(|i| format!("u{}", i + 1)).collect::<Vec<_>>().join(", ");
+    let inputs = synthesis::Moving::names;
     if !s.moving.revived.is_empty() {
         // what the certified law says, not the damping pattern
         let zero: Vec<usize> = match &s.outcome {

@@ -43,13 +43,12 @@ pub use designer_common::ORDERS;
 
 use files as config_files;
 
-/// Checks the certificate `bytes` with the emitted `files` written into
+/// Checks the certificate `value` with the emitted `files` written into
 /// `scratch` under their names (the file's paths, which name them relative to
 /// the certificate, are replaced by those names; `relative` checks its own
 /// paths).
-fn check_staged(bytes: &[u8], files: &config_files::Files, scratch: &Path) -> Result<(), String> {
-    let text = std::str::from_utf8(bytes).map_err(|e| e.to_string())?;
-    let mut value: serde_json::Value = serde_json::from_str(text).map_err(|e| e.to_string())?;
+fn check_staged(value: &serde_json::Value, files: &config_files::Files, scratch: &Path) -> Result<(), String> {
+    let mut value = value.clone();
     for f in files.iter() {
         std::fs::write(scratch.join(&f.name), &f.text).map_err(|e| e.to_string())?;
     }
@@ -172,27 +171,21 @@ pub fn default_out_dir() -> PathBuf {
 }
 
 impl Config {
+    /// `source` with the defaults: `generated/src`, no report, no certificate
+    /// file, the default budget.
+    fn of(source: Source) -> Config {
+        Config { source, out_dir: default_out_dir(), report: None, certificate: None, max_expansion: MAX_EXPANSION }
+    }
+
     /// Designs the chained form of order `order` (3 ≤ order ≤ 400), writing to
     /// the workspace's `generated/src` unless told otherwise.
     pub fn new(order: usize) -> Config {
-        Config {
-            source: Source::Chained(order),
-            out_dir: default_out_dir(),
-            report: None,
-            certificate: None,
-            max_expansion: MAX_EXPANSION,
-        }
+        Config::of(Source::Chained(order))
     }
 
     /// Designs the system described by the spec file at `path`.
     pub fn from_spec(path: impl Into<PathBuf>) -> Config {
-        Config {
-            source: Source::Spec(path.into()),
-            out_dir: default_out_dir(),
-            report: None,
-            certificate: None,
-            max_expansion: MAX_EXPANSION,
-        }
+        Config::of(Source::Spec(path.into()))
     }
 
     /// Designs the controller of a robot in its own coordinates: the
@@ -200,13 +193,7 @@ impl Config {
     /// `epd_carf.{h,c}`, written with the chained law's `epd_orderN` files
     /// they include).
     pub fn robot(kind: RobotKind) -> Config {
-        Config {
-            source: Source::Robot(kind),
-            out_dir: default_out_dir(),
-            report: None,
-            certificate: None,
-            max_expansion: MAX_EXPANSION,
-        }
+        Config::of(Source::Robot(kind))
     }
 
     /// The directory that receives the controller, `<module>.rs` (and
@@ -438,19 +425,18 @@ impl Config {
             Source::Spec(spec) => pipeline::certificate_file::of_spec(spec, program, hashes)?,
             Source::Robot(_) => unreachable!("refused by validate"),
         };
-        let bytes = serde_json::to_vec_pretty(&value).expect("JSON values serialise");
-        self.check_certificate_file(&bytes, files)?;
-        Ok(bytes)
+        self.check_certificate_file(&value, files)?;
+        Ok(serde_json::to_vec_pretty(&value).expect("JSON values serialise"))
     }
 
     /// The separate checker run on the certificate file about to be written,
     /// with the emitted files staged beside it: a file it would reject is a
     /// bug of the writer, and nothing is written (exit 3).
-    fn check_certificate_file(&self, bytes: &[u8], files: &config_files::Files) -> Result<(), Error> {
+    fn check_certificate_file(&self, value: &serde_json::Value, files: &config_files::Files) -> Result<(), Error> {
         let bug = Error::CertificateFile;
         // removed when dropped, whatever the check says
         let scratch = tempfile::tempdir().map_err(|e| bug(format!("no scratch directory to check it in: {e}")))?;
-        check_staged(bytes, files, scratch.path()).map_err(bug)
+        check_staged(value, files, scratch.path()).map_err(bug)
     }
 
     /// validate → design → the report, then the code of `lang` (with `lib.rs`

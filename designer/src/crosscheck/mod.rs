@@ -660,28 +660,22 @@ impl Run<'_> {
         let mut point = vec![Q::zero(); n];
         point.extend_from_slice(params);
         point.push(Q::zero());
-        if self.claimed.strict_minimum {
-            let none = vec![false; point.len()];
-            let value = |p: &[Q]| {
-                let plain = JetAlgebra { point: p, differentiate: &none, second: false };
-                plain.jet(&i.h_ell).value + plain.jet(&i.h_zero).value
-            };
-            let at = |p: &[Q]| {
-                let wrt: Vec<bool> = (0..p.len()).map(|v| v < n).collect();
-                let jets = JetAlgebra { point: p, differentiate: &wrt, second: false };
-                let (a, b) = (jets.jet(&i.h_ell), jets.jet(&i.h_zero));
-                (0..n).all(|k| (a.d(k) + b.d(k)).is_zero())
-            };
-            let mut x = random.to_vec();
-            x.push(Q::zero());
-            let moved = random[..n].iter().any(|v| !v.is_zero());
-            let ok = at(&point) && (!moved || value(&x) > value(&point));
-            return self.expect("C3.minimum", ok, || "∇H(0) ≠ 0, or H(x) ≤ H(0) at the random point".into());
-        }
         let wrt: Vec<bool> = (0..point.len()).map(|v| v < n).collect();
         let jets = JetAlgebra { point: &point, differentiate: &wrt, second: true };
         let (a, b) = (jets.jet(&i.h_ell), jets.jet(&i.h_zero));
         let gradient_zero = (0..n).all(|k| (a.d(k) + b.d(k)).is_zero());
+        if self.claimed.strict_minimum {
+            // H(x) > H(0) at the random state x (when it is not the origin)
+            let mut x = random.to_vec();
+            x.push(Q::zero());
+            let none = vec![false; x.len()];
+            let plain = JetAlgebra { point: &x, differentiate: &none, second: false };
+            let above = plain.jet(&i.h_ell).value + plain.jet(&i.h_zero).value > a.value.clone() + b.value.clone();
+            let moved = random[..n].iter().any(|v| !v.is_zero());
+            return self.expect("C3.minimum", gradient_zero && (!moved || above), || {
+                "∇H(0) ≠ 0, or H(x) ≤ H(0) at the random point".into()
+            });
+        }
         let hessian: Matrix = (0..n).map(|r| (0..n).map(|c| a.dd(r, c) + b.dd(r, c)).collect()).collect();
         self.expect("C3.minimum", gradient_zero && exact::positive_definite(&hessian), || {
             "∇H(0) ≠ 0 or ∇²H(0) is not positive definite".into()

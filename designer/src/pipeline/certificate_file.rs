@@ -24,15 +24,13 @@ pub fn of_chained(n: usize, program: Option<Program>, files: Vec<(String, String
     })?)
 }
 
-/// The certificate file of the spec at `path` (read again: its text is the input).
+/// The certificate file of the spec at `path` (read again, once: its text is the input).
 pub fn of_spec(path: &Path, program: Option<Program>, files: Vec<(String, String)>) -> Result<Value, crate::Error> {
     let spec = crate::spec::load(path)?;
-    let text =
-        std::fs::read_to_string(path).map_err(|source| crate::Error::Read { path: path.to_path_buf(), source })?;
     symbolic_thread::try_run(move || -> Result<Value, crate::Error> {
         let (plant, design) = spec.build()?;
         let law = ControlLaw::derive(&plant, &design);
-        let input = json!({ "kind": "spec", "name": spec.name(), "text": text });
+        let input = json!({ "kind": "spec", "name": spec.name(), "text": spec.source });
         Ok(certificate_file(input, &plant, &design, &law, program.as_ref(), &files))
     })?
 }

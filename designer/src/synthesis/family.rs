@@ -244,6 +244,13 @@ pub struct Moving {
     pub dead: Vec<usize>,
 }
 
+impl Moving {
+    /// The inputs `v` (0-based) by their names: `u1, u3`.
+    pub fn names(v: &[usize]) -> String {
+        v.iter().map(|i| format!("u{}", i + 1)).collect::<Vec<_>>().join(", ")
+    }
+}
+
 impl OwnCoordinate {
     fn j_block(self) -> super::ansatz::Block {
         match self.damping {

@@ -320,7 +320,7 @@ fn complete(
     moving: &Moving,
 ) -> Option<String> {
     let Layout { states, n_ell, n_zero, degree } = *layout;
-    let inputs = |v: &[usize]| v.iter().map(|i| format!("u{}", i + 1)).collect::<Vec<_>>().join(", ");
+    let inputs = Moving::names;
     let mut moves = String::new();
     if !moving.revived.is_empty() {
         moves.push_str(&format!(
