@@ -104,33 +104,35 @@ impl Lowering {
     /// Places `p` in the graph in its cheaper form: as derived, or reduced
     /// modulo `hs − Hs(x)` (exact multivariate division, lex order).
     pub(crate) fn place(&mut self, p: &Poly) -> usize {
-        let direct = self.lift(p);
         if self.high_power_of_hs_variable(p) {
             // The remainder of a high power of a coordinate of Hs has about
             // (degree/2)² terms (z1^1000: 125 751, seconds and gigabytes to
             // compute), and the expanded form wins anyway.
-            return self.place_exact(&direct);
+            return self.place_exact(&self.lift(p));
         }
-        let reduced = reduction::remainder(p, &self.shifted, &direct, &self.hs_relation, &self.ext, self.hs_var);
-        let chosen = if !reduced.contains(self.hs_var) {
-            direct
-        } else if self.prefer_named && reduced.nterms() < direct.nterms() {
-            reduced
-        } else if direct.nterms() > 4 * self.hs.nterms() && 2 * reduced.nterms() < direct.nterms() {
+        // `p` is lifted only when the derived form may be emitted: a
+        // remembered remainder (Q, V) then costs no copy of `p`'s `O(n²)`
+        // terms over the wider ring.
+        let reduced =
+            reduction::remainder(p, &self.shifted, || self.lift(p), &self.hs_relation, &self.ext, self.hs_var);
+        let direct_terms = p.nterms();
+        let reduced_wins = if !reduced.contains(self.hs_var) {
+            false
+        } else if self.prefer_named && reduced.nterms() < direct_terms {
+            true
+        } else if direct_terms > 4 * self.hs.nterms() && 2 * reduced.nterms() < direct_terms {
             // Far shorter once written in Hs (Q, V): skip costing the expansion.
-            reduced
-        } else if reduced.nterms() > 8 * direct.nterms() + 64 {
+            true
+        } else if reduced.nterms() > 8 * direct_terms + 64 {
             // Far longer once written in Hs (a high power of a coordinate of
             // Hs: z1^200 has 5151 terms in Hs and z2): skip costing it, which
             // took seconds, for a form that cannot win.
-            direct
-        } else if self.cost(&reduced).arithmetic() <= self.cost(&direct).arithmetic() {
-            // Ties go to the form in Hs: the paper's form, at no extra cost.
-            reduced
+            false
         } else {
-            direct
+            // Ties go to the form in Hs: the paper's form, at no extra cost.
+            self.cost(&reduced).arithmetic() <= self.cost(&self.lift(p)).arithmetic()
         };
-        self.place_exact(&chosen)
+        if reduced_wins { self.place_exact(&reduced) } else { self.place_exact(&self.lift(p)) }
     }
 
     /// Whether a term of `p` has a power above [`MAX_REDUCED_DEGREE`] of a
