@@ -58,6 +58,7 @@ mod formula;
 mod fuzzing;
 mod generated_lib;
 mod hybrid;
+mod lasalle;
 mod notation;
 mod paper;
 mod pipeline;
@@ -122,6 +123,10 @@ pub mod internal {
     /// `fuzzing`.
     pub mod fuzzing {
         pub use crate::fuzzing::*;
+    }
+    /// `lasalle`.
+    pub mod lasalle {
+        pub use crate::lasalle::*;
     }
     /// `notation`.
     pub mod notation {

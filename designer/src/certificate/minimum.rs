@@ -23,7 +23,7 @@ pub const STRICT_MINIMUM: &str = "∇H(0) = 0 and 0 is the strict minimum of H (
 /// `x_i^(2k_i)` of every coordinate: the smallest such `k_i` per coordinate.
 /// Then `H(x) − H(0) ≥ Σ c_i·x_i^(2k_i)`, which is `> 0` for `x ≠ 0` and
 /// unbounded as `|x| → ∞`.
-fn even_positive_form(h: &crate::algebra::Poly, n: usize) -> Option<Vec<u16>> {
+pub(crate) fn even_positive_form(h: &crate::algebra::Poly, n: usize) -> Option<Vec<u16>> {
     let mut pure: Vec<Option<u16>> = vec![None; n];
     for t in h.into_iter() {
         let (state, params) = t.exponents.split_at(n);

@@ -192,6 +192,7 @@ mod tests {
             costs: vec![],
             program: None,
             robot: None,
+            invariant_sets: None,
         }
     }
 

@@ -55,6 +55,9 @@ pub struct Controller {
     /// For a robot's controller ([`robot`]), what the robot adds; `None` for
     /// the chained form and spec designs.
     pub robot: Option<RobotCode>,
+    /// The LaSalle step ([`crate::lasalle`]): the largest invariant set in
+    /// `{Q = 0}`, when the certificate proves `V̇ = −Q ≤ 0`.
+    pub invariant_sets: Option<crate::lasalle::Rendered>,
 }
 
 /// What a robot's controller adds to a [`Controller`].

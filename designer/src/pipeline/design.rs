@@ -142,6 +142,7 @@ pub fn finish(
         costs: vec![],
         program: None,
         robot: None,
+        invariant_sets: None,
     };
     let Some(derived) = certificate.derived.as_ref() else {
         checks.push(cross_check(&checks, None));
@@ -157,6 +158,9 @@ pub fn finish(
     if compare_with_paper {
         controller.errata = paper::errata(plant, design, derived);
     }
+
+    crate::progress::stage("invariant sets");
+    controller.invariant_sets = invariant_sets(plant, design, derived, &checks);
 
     crate::progress::stage("code");
     let mut emitted = codegen::lower(&code::law(plant, design, derived, &u, &es, &epd));
@@ -174,4 +178,26 @@ pub fn finish(
     }
     controller.checks = checks;
     Ok(controller)
+}
+
+/// The LaSalle step on a certified `V̇ = −Q ≤ 0` (`None` when the
+/// certificate does not prove it).
+fn invariant_sets(
+    plant: &Plant,
+    design: &Design,
+    derived: &crate::certificate::Derived,
+    checks: &[Check],
+) -> Option<crate::lasalle::Rendered> {
+    let holds = |id: &str| checks.iter().any(|c| c.id == id && c.verdict == Verdict::Holds);
+    if !(holds("identity.lyapunov_rate") && holds("identity.q_nonnegative")) {
+        return None;
+    }
+    let inputs = crate::lasalle::Inputs {
+        plant,
+        design,
+        xdot: &derived.xdot,
+        dissipation: &derived.dissipation,
+        semidefinite: holds("structure.r_zero_psd") && holds("C2.epd"),
+    };
+    Some(crate::lasalle::largest_invariant_set(&inputs).render(plant, design))
 }

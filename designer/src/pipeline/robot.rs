@@ -55,6 +55,8 @@ fn design(kind: RobotKind, chained: &Controller, chained_c: Vec<CFile>) -> Resul
         costs,
         program: None,
         robot: Some(RobotCode { domain: robot.domain.clone(), c_files: vec![] }),
+        // In the chained coordinates z, where the law is designed.
+        invariant_sets: chained.invariant_sets.clone(),
     };
     if !controller.holds() {
         return Ok(controller);

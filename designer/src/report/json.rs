@@ -18,6 +18,7 @@
 //! | `derived` | object | `u`, `energy_shaping`, `pumping_damping`, `shifted_energy`, `shifted_energy_rate`, `zero_dynamics` (`[name, formula]` pairs), `dissipation`: strings in the paper's notation |
 //! | `paper` | array of `{location, printed, agrees, finding}` | the printed formulas against the derived ones |
 //! | `costs` | array of `{function, ops: {mul, add, neg, div}, hand}` | operations per call of each emitted function; `hand` is the same `{mul, add, neg, div}` for the law factored by hand (`control`, `energy_shaping`, `pumping_damping` of the chained form; see `codegen::hand`), else `null` |
+//! | `invariant_sets` | object or `null` | the LaSalle step (`docs/invariant-sets.md`): `statement`, `found`, `trajectories_bounded`, `sets` (each `{equations, kind, equilibria, paper}`, `kind` one of `target`, `undesired`, `unclassified`); `null` when the certificate does not prove `V̇ = −Q ≤ 0`; absent in reports written before it (read as `null`) |
 //!
 //! A condition object:
 //!
@@ -105,6 +106,10 @@ pub struct Report {
     pub paper: serde_json::Value,
     /// Operation counts.
     pub costs: serde_json::Value,
+    /// The LaSalle step: the largest invariant set in `{Q = 0}` (`null` when
+    /// the certificate does not prove `V̇ = −Q ≤ 0`).
+    #[serde(default)]
+    pub invariant_sets: serde_json::Value,
 }
 
 impl Report {
@@ -139,6 +144,7 @@ impl Report {
             derived: serde_json::to_value(&c.formulas).unwrap_or_default(),
             paper: serde_json::to_value(&c.errata).unwrap_or_default(),
             costs: serde_json::to_value(&c.costs).unwrap_or_default(),
+            invariant_sets: serde_json::to_value(&c.invariant_sets).unwrap_or_default(),
         }
     }
 

@@ -60,6 +60,9 @@ pub fn text(c: &Controller) -> String {
             let _ = writeln!(w, "  {k}{} = {v}", " ".repeat(pad));
         }
     }
+    if let Some(sets) = &c.invariant_sets {
+        invariant_sets(w, sets);
+    }
     if !c.errata.is_empty() {
         let _ = writeln!(w);
         let _ = writeln!(w, "Against the printed paper");
@@ -92,6 +95,30 @@ pub fn text(c: &Controller) -> String {
         let _ = writeln!(w, "Result: {} of {total} conditions do not hold: {}.", bad.len(), bad.join(", "));
     }
     out
+}
+
+/// The LaSalle step: the statement, then one line per set.
+fn invariant_sets(w: &mut String, r: &crate::lasalle::Rendered) {
+    use crate::lasalle::Kind;
+    let _ = writeln!(w);
+    let _ = writeln!(w, "Where trajectories end (the largest invariant set in {{Q = 0}})");
+    let _ = writeln!(w, "  {}.", r.statement);
+    for s in &r.sets {
+        let kind = match s.kind {
+            Kind::Target => "target",
+            Kind::Undesired => "undesired",
+            Kind::Unclassified => "unclassified",
+        };
+        let mut notes = Vec::new();
+        if s.equilibria {
+            notes.push("equilibria".to_string());
+        }
+        if let Some(p) = &s.paper {
+            notes.push(p.clone());
+        }
+        let notes = if notes.is_empty() { String::new() } else { format!("  ({})", notes.join("; ")) };
+        let _ = writeln!(w, "  {kind:<12}  {{{}}}{notes}", s.equations.join(", "));
+    }
 }
 
 /// The head of a design's report: what it is, its summary, the certificate's title.

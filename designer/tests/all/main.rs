@@ -13,6 +13,7 @@ mod emit;
 mod fixtures;
 mod formula_properties;
 mod fuzz_corpus;
+mod lasalle;
 mod robots;
 mod specs;
 mod synthesis;
