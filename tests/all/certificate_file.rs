@@ -28,7 +28,7 @@ fn the_checker_accepts_the_certificates_of_chained_orders_and_every_shipped_spec
         let dir = tempfile::tempdir().unwrap();
         let report =
             check_file(&emit(designer::Config::new(n), dir.path())).unwrap_or_else(|e| panic!("order {n}: {e}"));
-        assert_eq!((report.statements, report.files), (16, 1), "order {n}: every statement carried, one file bound");
+        assert_eq!((report.statements, report.files), (17, 1), "order {n}: every statement carried, one file bound");
         checked += 1;
     }
     let mut shipped: Vec<PathBuf> = Vec::new();
@@ -49,7 +49,7 @@ fn the_checker_accepts_the_certificates_of_chained_orders_and_every_shipped_spec
         let not_carried = file["input"]["not_carried"].as_array().unwrap().len();
         assert_eq!(
             report.statements + not_carried,
-            16,
+            17,
             "{}: each statement carried or named as not carried",
             spec.display()
         );
@@ -128,6 +128,16 @@ fn one_change_of_each_kind_in_a_real_certificate_is_rejected() {
             "plant.annihilator",
         ),
         ("a component of u", |v| first_term(v, "u")[0] = "3".into(), "law.closed_loop"),
+        (
+            "C3 claimed of V (its quadratic part reads β)",
+            |v| statement(v, "C3.minimum")["expr"] = serde_json::json!({ "ref": "V" }),
+            "C3.minimum",
+        ),
+        (
+            "C3 claimed of −H",
+            |v| statement(v, "C3.minimum")["expr"] = serde_json::json!({ "neg": { "ref": "H" } }),
+            "C3.minimum",
+        ),
         (
             "a witness weight of C2",
             |v| statement(v, "C2.epd")["ldl"][0]["weight"]["sos"][0]["weight"] = "5".into(),

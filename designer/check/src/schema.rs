@@ -206,6 +206,9 @@ pub enum Statement {
     Psd { id: String, expr: Expr, ldl: Vec<LdlTerm> },
     /// The sign `claim` on `expr` fails at `point` (variable ↦ rational).
     Counterexample { id: String, expr: Expr, point: BTreeMap<String, String>, claim: Claim },
+    /// The polynomial `expr` has a strict minimum at the origin of the
+    /// `state` variables (for every value of the other variables).
+    Minimum { id: String, expr: Expr, state: Vec<String> },
     /// The straight-line `program` computes, for each output name, the let
     /// (or variable, or literal) in `outputs`, which must equal `equals`.
     Program { id: String, program: Vec<Let>, outputs: BTreeMap<String, String>, equals: BTreeMap<String, Expr> },
@@ -222,6 +225,7 @@ impl Statement {
             | Statement::Positive { id, .. }
             | Statement::Psd { id, .. }
             | Statement::Counterexample { id, .. }
+            | Statement::Minimum { id, .. }
             | Statement::Program { id, .. } => id,
         }
     }

@@ -18,6 +18,14 @@
 //!   nonnegative as above; hence `xᵀEx = Σ wₖ·(vₖᵀx)² ≥ 0`.
 //! - `counterexample`: at a rational point respecting the assumptions (and
 //!   lying on every trig circle) the exact value of `E` violates the claim.
+//! - `minimum`: `E` is a polynomial with no term of degree 1 in the `state`
+//!   variables (so `∇E(0) = 0` for every value of the others), and either
+//!   its terms of degree 2 in the state are free of the others and form a
+//!   positive definite Hessian (positive pivots of exact elimination: a
+//!   strict local minimum), or every term of positive state degree is an
+//!   even monomial of the state with a positive rational coefficient and
+//!   every state variable has a pure power (`E − E(0) ≥ Σ cᵢ·xᵢ^(2kᵢ) > 0`:
+//!   the strict global minimum).
 //! - `program`: each output of a straight-line program, expanded
 //!   symbolically, equals its expression.
 
@@ -136,8 +144,89 @@ pub fn check(ctx: &Ctx, st: &Statement) -> Result<(), Failure> {
         Statement::Positive { expr, sos, .. } => positive(ctx, expr, sos),
         Statement::Psd { expr, ldl, .. } => psd(ctx, expr, ldl),
         Statement::Counterexample { expr, point, claim, .. } => counterexample(ctx, expr, point, *claim),
+        Statement::Minimum { expr, state, .. } => minimum(ctx, expr, state),
         Statement::Program { program: lets, outputs, equals, .. } => program(ctx, lets, outputs, equals),
     }
+}
+
+/// `minimum`: `∇E(0) = 0` and `∇²E(0) ≻ 0`, or `E − E(0)` an even form with
+/// positive coefficients and a pure power of every state variable.
+fn minimum(ctx: &Ctx, expr: &Expr, state: &[String]) -> Result<(), Failure> {
+    let e = ctx.env.scalar(expr)?;
+    let Some(den) = e.den.constant_value().filter(|d| !d.is_zero()) else {
+        return malformed("a minimum is claimed of a polynomial, not a rational function".to_string());
+    };
+    let idx = state.iter().map(|s| ctx.var_index(s)).collect::<Result<Vec<usize>, _>>()?;
+    if idx.iter().collect::<BTreeSet<_>>().len() != idx.len() || idx.is_empty() {
+        return malformed("the state of a minimum is empty or repeats a variable".to_string());
+    }
+    let k = idx.len();
+    let mut hessian = vec![vec![BigRational::zero(); k]; k];
+    let (mut even, mut pure) = (true, vec![false; k]);
+    let num = ctx.ring().reduce(e.num.clone())?;
+    for (m, c) in num.terms() {
+        let c = c / &den;
+        let degrees: Vec<u32> = idx.iter().map(|&i| m[i]).collect();
+        let degree: u32 = degrees.iter().sum();
+        let others = (0..m.len()).any(|v| m[v] > 0 && !idx.contains(&v));
+        match degree {
+            0 => continue,
+            1 => {
+                let term = Poly::from_terms(m.len(), [(c, m.clone())])?;
+                return fails(format!("∇E(0) ≠ 0: the term {} has degree 1 in the state", ctx.ring().show(&term)));
+            }
+            2 if !others => {
+                let vars: Vec<usize> = (0..k).filter(|&a| degrees[a] > 0).collect();
+                match vars[..] {
+                    [a] => hessian[a][a] += &c * BigRational::from_integer(2.into()),
+                    [a, b] => {
+                        hessian[a][b] += &c;
+                        hessian[b][a] += &c;
+                    }
+                    _ => unreachable!("degree 2 has one or two variables"),
+                }
+            }
+            _ => {}
+        }
+        if others || !c.is_positive() || degrees.iter().any(|d| d % 2 != 0) {
+            even = false;
+        } else if let [a] = (0..k).filter(|&a| degrees[a] > 0).collect::<Vec<_>>()[..] {
+            pure[a] = true;
+        }
+    }
+    let quadratic_is_constant = num.terms().all(|(m, _)| {
+        idx.iter().map(|&i| m[i]).sum::<u32>() != 2 || (0..m.len()).all(|v| m[v] == 0 || idx.contains(&v))
+    });
+    if quadratic_is_constant && positive_definite(hessian) {
+        return Ok(());
+    }
+    if even && pure.iter().all(|&p| p) {
+        return Ok(());
+    }
+    fails(
+        "neither ∇²E(0) ≻ 0 (with a Hessian free of the other variables) nor E − E(0) an even form with positive coefficients and a pure power of every state variable"
+            .to_string(),
+    )
+}
+
+/// Whether the symmetric rational matrix `a` is positive definite: every
+/// pivot of elimination without exchanges is `> 0` (Sylvester's criterion).
+fn positive_definite(mut a: Vec<Vec<BigRational>>) -> bool {
+    let k = a.len();
+    for i in 0..k {
+        let pivot = a[i][i].clone();
+        if !pivot.is_positive() {
+            return false;
+        }
+        for r in i + 1..k {
+            let factor = &a[r][i] / &pivot;
+            for c in i..k {
+                let delta = &factor * &a[i][c];
+                a[r][c] -= delta;
+            }
+        }
+    }
+    true
 }
 
 /// Fails unless every entry of `m` is zero; `what` names `m` in the reason.

@@ -18,14 +18,14 @@
 //! | `identity.shifted_energy`, `identity.lyapunov` | `Hs = H_ℓ − β`, `V = ½Hs² + H_0` |
 //! | `identity.lyapunov_rate` | `∇Vᵀ(J − R)∇H = −Q` |
 //! | `identity.dissipation_nonnegative` | `Q ≥ 0`, a sum of squares built from the two witnesses above, when both exist |
+//! | `C3.minimum` | `∇H(0) = 0` and `∇²H(0) ≻ 0`, or `H − H(0)` an even positive form with a pure power of every coordinate (decided by the checker from `H`), when `H`'s quadratic part reads no parameter |
 //! | `emit.program` | the straight-line program of the emitted `control` equals `u` |
 //!
 //! and the emitted files with their SHA-256. A condition whose witness this
 //! writer cannot build (a non-diagonal damping, a sign proven by the SOS
 //! prover; the program of a plant given in other coordinates, which computes
 //! `u(φ(z))`) is listed under `input.not_carried`, so a reader sees what the
-//! file does not prove. Not carried by any file yet: the minimum condition C3,
-//! the cross-check, and robots.
+//! file does not prove. Not carried by any file yet: the cross-check, and robots.
 
 use serde_json::{Value, json};
 
@@ -102,6 +102,14 @@ pub fn certificate_file(
                 "expr": { "mul": [ { "transpose": grad("V") }, field ] }, "equals": { "neg": { "ref": "Q" } } }),
     ];
     let mut not_carried = Vec::new();
+    // C3: the checker decides it from H alone (no witness), when H's terms of
+    // degree 2 in the state read no parameter or H is an even positive form.
+    let h = design.total_energy();
+    if quadratic_part_is_constant(&h, n) || super::minimum::even_positive_form(&h, n).is_some() {
+        statements.push(json!({ "id": "C3.minimum", "kind": "minimum", "expr": { "ref": "H" }, "state": states }));
+    } else {
+        not_carried.push("C3.minimum");
+    }
     let zero_witness = diagonal_witness(&design.r_zero, &plant.partition.zero, None, ring);
     let epd_m = design.r_ell.add(&design.r_ell.transpose());
     let epd_witness = diagonal_witness(&epd_m, &plant.partition.ell, Some(&hs), ring);
@@ -415,4 +423,13 @@ fn program_statement(program: &Program) -> Option<Value> {
         equals.insert(out, json!({ "entry": [ { "ref": "u" }, k, 0 ] }));
     }
     Some(json!({ "id": "emit.program", "kind": "program", "program": lets, "outputs": outputs, "equals": equals }))
+}
+
+/// Whether every term of `h` of degree 2 in the `n` state coordinates reads
+/// no parameter (then `∇²h(0)` is a rational matrix the checker can decide).
+fn quadratic_part_is_constant(h: &Poly, n: usize) -> bool {
+    h.into_iter().all(|t| {
+        let (state, params) = t.exponents.split_at(n);
+        state.iter().map(|&e| u32::from(e)).sum::<u32>() != 2 || params.iter().all(|&e| e == 0)
+    })
 }

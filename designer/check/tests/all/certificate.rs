@@ -442,3 +442,35 @@ fn every_coefficient_and_exponent_matters() {
         assert!(matches!(got, Err(Error::Fails { .. })), "changing {slot} gave {got:?}");
     }
 }
+
+#[test]
+fn a_minimum_needs_a_zero_gradient_and_a_definite_hessian_or_an_even_form() {
+    const VARS: [&str; 4] = ["x", "y", "g", "b"];
+    let claim = |e: &str| {
+        let objects = json!({ "E": { "rows": 1, "cols": 1, "entries": [common::poly_in(&VARS, e)] } });
+        let statements = json!([{ "id": "min", "kind": "minimum", "expr": { "ref": "E" }, "state": ["x", "y"] }]);
+        run(&small(&VARS, json!([]), objects, statements), Path::new("."))
+    };
+    let holds = |e: &str| assert!(claim(e).is_ok(), "{e}: {:?}", claim(e));
+    let fails = |e: &str, why: &str| {
+        let err = claim(e).unwrap_err();
+        assert!(
+            matches!(&err, Error::Fails { statement, reason } if statement == "min" && reason.contains(why)),
+            "{e}: {err}"
+        );
+    };
+    holds("x^2 + x*y + y^2");
+    holds("x^2 + y^2 + g*x^3 + b"); // higher terms and the constant may read parameters
+    holds("x^4 + y^2"); // singular Hessian, even positive form
+    holds("3*x^2*y^2 + x^6 + 1/2*y^4 + g");
+    fails("x^2 + 3*x*y + y^2", "neither");
+    fails("x^2 + y^2 + x", "degree 1");
+    fails("x^2 + y^2 + g*y", "degree 1");
+    fails("g*x^2 + y^2", "neither"); // the Hessian reads g, and g is no state coordinate
+    fails("x^4 + y^2 - x^2*y^2", "neither");
+    fails("x^4 + x^2*y^2", "neither"); // no pure power of y
+    fails("-x^2 - y^2", "neither");
+    let objects = json!({ "E": { "rows": 1, "cols": 1, "entries": [common::poly_in(&VARS, "x^2")] } });
+    let repeated = json!([{ "id": "min", "kind": "minimum", "expr": { "ref": "E" }, "state": ["x", "x"] }]);
+    assert!(matches!(run(&small(&VARS, json!([]), objects, repeated), Path::new(".")), Err(Error::Malformed(_))));
+}
