@@ -219,10 +219,11 @@ fn positive_definite(mut a: Vec<Vec<BigRational>>) -> bool {
             return false;
         }
         for r in i + 1..k {
-            let factor = &a[r][i] / &pivot;
-            for c in i..k {
-                let delta = &factor * &a[i][c];
-                a[r][c] -= delta;
+            let (above, below) = a.split_at_mut(r);
+            let (pivot_row, row) = (&above[i], &mut below[0]);
+            let factor = &row[i] / &pivot;
+            for (x, y) in row[i..].iter_mut().zip(&pivot_row[i..]) {
+                *x -= &factor * y;
             }
         }
     }

@@ -19,7 +19,10 @@
 //! projected back onto `p = mᵀGm` exactly and checked `⪰ 0` by an exact
 //! LDLᵀ; the proof printed is `p = Σ d_k·(q_k)²` (for a matrix, the same for
 //! `yᵀM(x)y`). It treats the parameters as real variables, so a proof holds
-//! for every parameter value, admissible or not.
+//! for every parameter value, admissible or not. When the claim needs the
+//! parameters' signs, the polynomial is grouped by monomials of the
+//! parameters (each `≥ 0` by the declared signs) and each group, a polynomial
+//! of the state, proven nonnegative alone (`by_parameter_monomials`).
 //!
 //! Anything else is *not proven* — never "holds". A claim is reported as
 //! *failing* only with a witness: an exact rational point where the quantity is
@@ -74,15 +77,84 @@ pub fn nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Sign {
                 designer_sos::Nonnegativity::Fails { witness, value } => {
                     match admissible_witness(ring, p, &witness, &value) {
                         Some(w) => Sign::Negative(w),
-                        None => Sign::Unknown(reason),
+                        // negative only for inadmissible parameters
+                        None => by_parameter_monomials(p, ring, hints).map_or(Sign::Unknown(reason), Sign::Nonnegative),
                     }
                 }
                 designer_sos::Nonnegativity::NotProven { reason: sos } => {
-                    Sign::Unknown(format!("{reason}; not a sum of squares found either ({sos})"))
+                    match by_parameter_monomials(p, ring, hints) {
+                        Some(proof) => Sign::Nonnegative(proof),
+                        None => Sign::Unknown(format!("{reason}; not a sum of squares found either ({sos})")),
+                    }
                 }
             },
         },
     }
+}
+
+/// `p = c·m·Π hᵢ^(2kᵢ)·Σ_μ μ(params)·p_μ(x)`: after its monomial (even in
+/// the state) and even powers of the hints, the rest grouped by monomials
+/// `μ` of the parameters — each `≥ 0`, every parameter being declared `> 0`
+/// or `≥ 0` — with every state polynomial `p_μ` a sum of nonnegative terms or
+/// a sum of squares. Then `p ≥ 0` for every state and admissible parameter
+/// (a Positivstellensatz certificate with the assumptions as multipliers:
+/// `γβ + βz3² + γ(z1 − z2)²`, which no Gram matrix over the parameters as
+/// real variables proves, since `γβ` is negative for `γ < 0 < β`).
+fn by_parameter_monomials(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Option<String> {
+    let n = ring.nstate();
+    let (monomial, rest) = split_monomial(p, ring);
+    if monomial[..n].iter().any(|e| e % 2 != 0) {
+        return None;
+    }
+    let (factors, rest) = factor_hints(rest, hints);
+    if factors.iter().any(|&(_, _, k)| !k.is_multiple_of(2)) {
+        return None;
+    }
+    let mut groups: Vec<(Vec<u16>, Poly)> = Vec::new();
+    for t in rest.into_iter() {
+        let mut state = t.exponents.to_vec();
+        let params = state.split_off(n);
+        state.extend(std::iter::repeat_n(0, params.len()));
+        let term = rest.zero().monomial(t.coefficient.clone(), state);
+        match groups.iter_mut().find(|(m, _)| *m == params) {
+            Some((_, q)) => *q = crate::algebra::add(q, &term),
+            None => groups.push((params, term)),
+        }
+    }
+    if groups.len() < 2 {
+        return None; // one group is what the SOS prover already tried
+    }
+    let mut parts = Vec::new();
+    for (params, q) in &groups {
+        let factor: Vec<String> = params
+            .iter()
+            .enumerate()
+            .filter(|(_, e)| **e > 0)
+            .map(|(k, &e)| power(ring.math_name(n + k), u32::from(e)))
+            .collect();
+        let factor = if factor.is_empty() { "1".to_string() } else { factor.join("·") };
+        let why = if definite_sign(q, ring) == Some(1) {
+            format!("{q}, nonnegative terms")
+        } else {
+            match designer_sos::prove_nonnegative(&to_sos(q, ring)) {
+                designer_sos::Nonnegativity::Proven(proof) => proof.render(&names(ring)),
+                _ => return None,
+            }
+        };
+        parts.push(format!("{factor} ≥ 0 times [{why}]"));
+    }
+    let mut head: Vec<String> = monomial
+        .iter()
+        .enumerate()
+        .filter(|(_, e)| **e > 0)
+        .map(|(v, &e)| format!("{} ≥ 0", power(ring.math_name(v), u32::from(e))))
+        .collect();
+    head.extend(factors.iter().map(|&(name, _, k)| format!("{} ≥ 0 (even power)", power(name, k))));
+    let head = if head.is_empty() { String::new() } else { format!("{}; ", head.join(", ")) };
+    Some(format!(
+        "{head}grouped by the parameters' monomials (each ≥ 0 by the declared signs), each group a nonnegative polynomial of the state: {}",
+        parts.join(" + ")
+    ))
 }
 
 /// `p` in the sum-of-squares prover's polynomials (same variables, exact coefficients).
@@ -505,6 +577,35 @@ mod tests {
 
     fn ring() -> Ring {
         Ring::chained(4)
+    }
+
+    #[test]
+    fn parameters_as_multipliers_prove_what_a_gram_matrix_cannot() {
+        crate::symbolic_thread::run(|| {
+            let r = Ring::chained(3);
+            let (z1, z2, z3) = (r.x(1), r.x(2), r.x(3));
+            let (g, b) = (r.param("gamma"), r.param("beta"));
+            let sq = |p: &Poly| mul(p, p);
+            let d = sub(&z1, &z2);
+            // the three cases
+            let a = add(&add(&mul(&g, &b), &mul(&b, &sq(&z3))), &mul(&g, &sq(&d)));
+            let c = add(&mul(&mul(&g, &b), &sq(&z1)), &mul(&mul(&g, &mul(&g, &g)), &sq(&sub(&z2, &z3))));
+            let hs = sub(&add(&sq(&z1), &sq(&z2)), &b);
+            let e = add(&mul(&sq(&hs), &sq(&d)), &mul(&b, &sq(&hs)));
+            for (name, p) in
+                [("γβ + βz3² + γ(z1 − z2)²", &a), ("γβz1² + γ³(z2 − z3)²", &c), ("Hs²(z1 − z2)² + βHs²", &e)]
+            {
+                let sign = nonnegative(p, &r, &[("Hs", &hs)]);
+                assert!(matches!(sign, Sign::Nonnegative(_)), "{name}: {sign:?}");
+            }
+            // and what is false stays unproven or refuted
+            let wrong = sub(&mul(&g, &sq(&d)), &mul(&b, &sq(&z1)));
+            assert!(!matches!(nonnegative(&wrong, &r, &[]), Sign::Nonnegative(_)));
+            let wrong = add(&mul(&g, &b), &neg(&mul(&b, &sq(&z3))));
+            assert!(matches!(nonnegative(&wrong, &r, &[]), Sign::Negative(_)));
+            let odd = add(&mul(&g, &z1), &mul(&b, &sq(&z2)));
+            assert!(!matches!(nonnegative(&odd, &r, &[]), Sign::Nonnegative(_)));
+        });
     }
 
     #[test]
