@@ -296,11 +296,33 @@ impl Emitted {
             .collect()
     }
 
-    /// Every node of the graph as a polynomial, the variables read as their
+    /// Every node the checks read (the outputs, a division's operands, the
+    /// definitions' roots) as a polynomial, the variables read as their
     /// meaning; `None` for a division and for what reads one (a division only
-    /// ends an output).
+    /// ends an output). Any other node's polynomial is dropped after its last
+    /// reader: at order 400 the intermediates of `Q` and `V` have `O(n²)`
+    /// terms, tens of megabytes each.
     fn expand(&self) -> Vec<Option<Poly>> {
         let g = &self.program.graph;
+        let mut keep = vec![false; g.len()];
+        for f in &self.program.functions {
+            for &o in &f.outputs {
+                keep[o] = true;
+                if let expr::Node::Div(n, d) = g.node(o) {
+                    keep[n] = true;
+                    keep[d] = true;
+                }
+            }
+        }
+        for d in &self.program.definitions {
+            keep[d.root] = true;
+        }
+        let mut last_reader = vec![0usize; g.len()];
+        for id in 0..g.len() {
+            for c in g.children(id) {
+                last_reader[c] = last_reader[c].max(id);
+            }
+        }
         let zero = Poly::new(&Q, None, self.vars.clone());
         let mut value: Vec<Option<Poly>> = Vec::with_capacity(g.len());
         for id in 0..g.len() {
@@ -323,6 +345,11 @@ impl Emitted {
                 expr::Node::Div(..) => None,
             };
             value.push(p);
+            for c in g.children(id) {
+                if last_reader[c] == id && !keep[c] {
+                    value[c] = None;
+                }
+            }
         }
         value
     }

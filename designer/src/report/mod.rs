@@ -61,7 +61,7 @@ pub fn text(c: &Controller) -> String {
         }
     }
     if let Some(sets) = &c.invariant_sets {
-        invariant_sets(w, sets);
+        invariant_sets(w, sets, c.robot.is_some());
     }
     if !c.errata.is_empty() {
         let _ = writeln!(w);
@@ -98,10 +98,11 @@ pub fn text(c: &Controller) -> String {
 }
 
 /// The LaSalle step: the statement, then one line per set.
-fn invariant_sets(w: &mut String, r: &crate::lasalle::Rendered) {
+fn invariant_sets(w: &mut String, r: &crate::lasalle::Rendered, robot: bool) {
     use crate::lasalle::Kind;
     let _ = writeln!(w);
-    let _ = writeln!(w, "Where trajectories end (the largest invariant set in {{Q = 0}})");
+    let coordinates = if robot { ", in the chained coordinates" } else { "" };
+    let _ = writeln!(w, "Where trajectories end (the largest invariant set in {{Q = 0}}{coordinates})");
     let _ = writeln!(w, "  {}.", r.statement);
     for s in &r.sets {
         let kind = match s.kind {
