@@ -102,7 +102,7 @@ pub fn nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Sign {
 /// real variables proves, since `γβ` is negative for `γ < 0 < β`).
 fn by_parameter_monomials(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Option<String> {
     let n = ring.nstate();
-    let (monomial, rest) = split_monomial(p, ring);
+    let (monomial, rest) = split_monomial(p);
     if monomial[..n].iter().any(|e| e % 2 != 0) {
         return None;
     }
@@ -195,7 +195,7 @@ fn prove_nonnegative(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Result<S
     if p.is_zero() {
         return Ok("identically zero".into());
     }
-    let (monomial, rest) = split_monomial(p, ring);
+    let (monomial, rest) = split_monomial(p);
     let (factors, rest) = factor_hints(rest, hints);
     argue(&monomial, &rest, &factors, ring)
 }
@@ -231,13 +231,13 @@ pub(crate) fn factor_hints<'a>(mut rest: Poly, hints: &[(&'a str, &'a Poly)]) ->
 /// decides the product itself, counterexamples included).
 fn prove_nonnegative_times(p: &Poly, h: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Option<String> {
     let [(_, hint)] = hints else { return None };
-    if *hint != h || h.is_constant() || split_monomial(h, ring).0.iter().any(|&e| e > 0) {
+    if *hint != h || h.is_constant() || split_monomial(h).0.iter().any(|&e| e > 0) {
         return None;
     }
     if p.is_zero() {
         return Some("identically zero".into());
     }
-    let (monomial, rest) = split_monomial(p, ring);
+    let (monomial, rest) = split_monomial(p);
     let (mut factors, rest) = factor_hints(rest, hints);
     match factors.first_mut() {
         Some(f) => f.2 += 1,
@@ -336,8 +336,8 @@ fn definite_sign(p: &Poly, ring: &Ring) -> Option<i8> {
 }
 
 /// Splits `p = x^e · r`, with `x^e` the largest monomial dividing every term.
-fn split_monomial(p: &Poly, ring: &Ring) -> (Vec<u16>, Poly) {
-    let mut min = vec![u16::MAX; ring.nvars()];
+pub(crate) fn split_monomial(p: &Poly) -> (Vec<u16>, Poly) {
+    let mut min = vec![u16::MAX; p.nvars()];
     for term in p.into_iter() {
         for (m, &e) in min.iter_mut().zip(term.exponents) {
             *m = (*m).min(e);

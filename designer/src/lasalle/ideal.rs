@@ -90,7 +90,7 @@ pub(crate) fn vanishing_factors(p: &Poly, ring: &Ring, known: &[&Poly]) -> Vec<P
             out.push(f);
         }
     };
-    let (monomial, mut rest) = split_monomial(p);
+    let (monomial, mut rest) = crate::algebra::sign::split_monomial(p);
     for (v, &e) in monomial.iter().enumerate() {
         let positive = v >= ring.nstate() && ring.assumption(v) == Some(Assumption::Positive);
         if e > 0 && !positive {
@@ -174,27 +174,6 @@ pub(crate) fn real_alternatives(f: &Poly, ring: &Ring) -> Vec<Vec<Poly>> {
         alternatives = minimal;
     }
     alternatives.into_iter().map(|a| a.into_iter().map(|v| ring.var(v)).collect()).collect()
-}
-
-/// `p = m·rest` with `m` the largest monomial dividing every term.
-fn split_monomial(p: &Poly) -> (Vec<u16>, Poly) {
-    let mut m: Option<Vec<u16>> = None;
-    for t in p.into_iter() {
-        m = Some(match m {
-            None => t.exponents.to_vec(),
-            Some(m) => m.iter().zip(t.exponents).map(|(a, b)| *a.min(b)).collect(),
-        });
-    }
-    let m = m.unwrap_or_else(|| vec![0; p.nvars()]);
-    if m.iter().all(|&e| e == 0) {
-        return (m, p.clone());
-    }
-    let mut rest = Poly::new(p.ring(), Some(p.nterms()), p.variables().clone());
-    for t in p.into_iter() {
-        let e: Vec<u16> = t.exponents.iter().zip(&m).map(|(a, b)| a - b).collect();
-        rest.append_monomial(t.coefficient.clone(), &e);
-    }
-    (m, rest)
 }
 
 /// A monomial in positive parameters alone (never zero).
