@@ -207,6 +207,9 @@ pub(crate) type Factor<'a> = (&'a str, &'a Poly, u32);
 /// the factors found (in the hints' order) and what remains.
 pub(crate) fn factor_hints<'a>(mut rest: Poly, hints: &[(&'a str, &'a Poly)]) -> (Vec<Factor<'a>>, Poly) {
     let mut factors = Vec::new();
+    if rest.is_zero() {
+        return (factors, rest); // every hint divides 0, forever
+    }
     for &(name, hint) in hints {
         if hint.is_constant() {
             continue;
@@ -337,6 +340,9 @@ fn definite_sign(p: &Poly, ring: &Ring) -> Option<i8> {
 
 /// Splits `p = x^e · r`, with `x^e` the largest monomial dividing every term.
 pub(crate) fn split_monomial(p: &Poly) -> (Vec<u16>, Poly) {
+    if p.is_zero() {
+        return (vec![0; p.nvars()], p.clone());
+    }
     let mut min = vec![u16::MAX; p.nvars()];
     for term in p.into_iter() {
         for (m, &e) in min.iter_mut().zip(term.exponents) {

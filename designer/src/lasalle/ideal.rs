@@ -82,8 +82,11 @@ impl Ideal {
 /// state coordinates, parameters not assumed positive, each `known` factor
 /// (`Hs`) as often as it divides, and Symbolica's factors of what remains
 /// when it is small. Nonzero constants and positive parameters are dropped
-/// (they never vanish); a constant `p` gives no factor.
+/// (they never vanish); a constant `p` gives no factor. `p` must not be
+/// zero (it vanishes everywhere, which no list of factors says): the callers
+/// drop zero generators, and a Lie derivative is only factored when nonzero.
 pub(crate) fn vanishing_factors(p: &Poly, ring: &Ring, known: &[&Poly]) -> Vec<Poly> {
+    assert!(!p.is_zero(), "vanishing_factors of the zero polynomial");
     let mut out: Vec<Poly> = Vec::new();
     let push = |f: Poly, out: &mut Vec<Poly>| {
         if !f.is_constant() && !out.iter().any(|g| same_up_to_scale(g, &f)) {

@@ -45,7 +45,8 @@ use crate::design::Design;
 use crate::plant::Plant;
 use ideal::{Ideal, vanishing_factors};
 
-/// At most this many rounds of Lie derivatives per component.
+/// The budget of Lie derivatives, shared by all components: this many per
+/// component of [`MAX_COMPONENTS`].
 const MAX_ROUNDS: usize = 12;
 
 /// At most this many components at any time.
@@ -137,6 +138,14 @@ pub fn largest_invariant_set(inputs: &Inputs<'_>) -> Invariance {
     } else {
         (vec![vec![dissipation.clone()]], ZeroSet::Dissipation)
     };
+    let generators: Vec<Vec<Poly>> =
+        generators.into_iter().filter(|product| product.iter().all(|p| !p.is_zero())).collect();
+    if generators.is_empty() {
+        // Q ≡ 0 (V̇ ≡ 0): every point is in {Q = 0}, which is invariant.
+        return Invariance::NotFound(
+            "Q is identically zero, so {Q = 0} is the whole state space and LaSalle's principle says nothing".into(),
+        );
+    }
     let known = [&hs];
     let mut open: Vec<Vec<Poly>> = vec![Vec::new()];
     for product in &generators {

@@ -137,3 +137,60 @@ fn seeded_simulations_of_order_4_end_on_the_computed_sets() {
     }
     assert!(ended[0] > 0 && ended[1] > 0, "the seeded starts reach both the target and an undesired set: {ended:?}");
 }
+
+#[test]
+fn a_dissipation_identically_zero_says_nothing_and_returns() {
+    // Q ≡ 0 on the path without the semidefinite premises: {Q = 0} is the
+    // whole space (it hung, dividing 0 by Hs forever).
+    let outcome = symbolic_thread::run(|| {
+        let plant = Plant::chained(4);
+        let design = Design::proposition4(&plant);
+        let law = ControlLaw::derive(&plant, &design);
+        let derived = Certificate::certify(&plant, &design, &law).derived.expect("polynomial law");
+        let zero = plant.ring.zero();
+        let inputs = lasalle::Inputs {
+            plant: &plant,
+            design: &design,
+            xdot: &derived.xdot,
+            dissipation: &zero,
+            semidefinite: false,
+        };
+        match lasalle::largest_invariant_set(&inputs) {
+            Invariance::NotFound(why) => why,
+            Invariance::Found { sets, .. } => panic!("found {} sets of Q ≡ 0", sets.len()),
+        }
+    });
+    assert!(outcome.contains("identically zero"), "{outcome}");
+}
+
+/// Without the semidefinite premises `Q` itself is the generator: the same
+/// undesired sets, and the target covered by coarser components (the factor
+/// `x3² + γ·Hs²` of the expanded `Q` is not split over the reals there).
+#[test]
+fn without_the_semidefinite_premises_q_itself_gives_a_coarser_cover() {
+    let with = |semidefinite: bool| {
+        symbolic_thread::run(move || {
+            let plant = Plant::chained(4);
+            let design = Design::proposition4(&plant);
+            let law = ControlLaw::derive(&plant, &design);
+            let derived = Certificate::certify(&plant, &design, &law).derived.expect("polynomial law");
+            let inputs = lasalle::Inputs {
+                plant: &plant,
+                design: &design,
+                xdot: &derived.xdot,
+                dissipation: &derived.dissipation,
+                semidefinite,
+            };
+            sets_of(&lasalle::largest_invariant_set(&inputs).render(&plant, &design))
+        })
+    };
+    let (precise, coarse) = (with(true), with(false));
+    for set in precise.iter().filter(|s| s.0 == Kind::Undesired) {
+        assert!(coarse.iter().any(|c| c.0 == Kind::Undesired && c.1 == set.1), "{set:?} in {coarse:?}");
+    }
+    // the target {x3 = 0, Hs = 0} lies in a component holding x3 = 0 and x3² + γHs² = 0
+    assert!(
+        coarse.iter().any(|c| c.1.iter().any(|e| e == "x3 = 0") && c.1.iter().any(|e| e.contains("x3² + γ·Hs²"))),
+        "{coarse:?}"
+    );
+}
