@@ -106,11 +106,10 @@ impl Design {
     /// The closed forms stated by Proposition 4 (S2, S3 with the sign
     /// corrected: `docs/paper.md#slip-1`) and its proof (`Ḣs`, `ẋ3`).
     fn proposition4_claims(ring: &Ring, n: usize, hs: &Poly) -> Claims {
-        let (x1, x2, x3) = (ring.x(1), ring.x(2), ring.x(3));
+        let (x2, x3) = (ring.x(2), ring.x(3));
         let gamma = ring.param("gamma");
         let x2sq = mul(&x2, &x2);
-        // x1 + x3 x4 + … + x(n−1) xn
-        let chain = (4..=n).fold(x1, |acc, k| add(&acc, &mul(&ring.x(k - 1), &ring.x(k))));
+        let chain = Self::proposition4_chain(ring, n);
         let energy_shaping = vec![neg(&mul(&x2, &x3)), mul(&x3, &chain)];
         let pumping_damping = vec![ring.zero(), neg(&mul(&mul(&gamma, hs), &x2))];
         let shifted_energy_rate = neg(&mul(&mul(&gamma, &x2sq), hs));
@@ -123,6 +122,12 @@ impl Design {
             zero_dynamics: Some(zero_dynamics),
             dissipation: Some(dissipation),
         }
+    }
+
+    /// `x1 + x3x4 + … + x(n−1)xn`, the factor of `u2` in Proposition 4 whose
+    /// zero set with `x2 = 0` is its undesired set S4.
+    pub fn proposition4_chain(ring: &Ring, n: usize) -> Poly {
+        (4..=n).fold(ring.x(1), |acc, k| add(&acc, &mul(&ring.x(k - 1), &ring.x(k))))
     }
 
     /// The shifted energy `Hs = H_ℓ − β_ℓ` (eq. (tilhl)).

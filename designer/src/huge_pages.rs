@@ -4,11 +4,11 @@
 //! variables: at order 400 each is about 65 MB, and the design step forms
 //! and drops dozens of them. The allocator maps such blocks fresh each time,
 //! so the process spent a third of its time in the kernel, faulting 4 KiB
-//! pages in (730 000 faults at order 400). Asking for transparent huge
-//! pages on blocks of 8 MiB and more (`madvise(MADV_HUGEPAGE)`, which the
-//! kernel honours in its default `madvise` mode and ignores when disabled)
-//! makes those faults 2 MiB each: 130 000 faults, and order 400 in about
-//! three quarters of the time. Nothing else changes: the blocks, their
+//! pages in (730 000 faults at order 400). Keeping freed memory for reuse
+//! ([`keep_freed_memory`]) and asking for transparent huge pages on blocks of
+//! 2 MiB and more (`madvise(MADV_HUGEPAGE)`, which the kernel honours in its
+//! default `madvise` mode and ignores when disabled) leave 233 000 faults
+//! and about half the system time. Nothing else changes: the blocks, their
 //! contents and every result are the system allocator's.
 
 use std::alloc::{GlobalAlloc, Layout, System};

@@ -162,12 +162,13 @@ fn minimum(ctx: &Ctx, expr: &Expr, state: &[String]) -> Result<(), Failure> {
     }
     let k = idx.len();
     let mut hessian = vec![vec![BigRational::zero(); k]; k];
-    let (mut even, mut pure) = (true, vec![false; k]);
+    let (mut even, mut pure, mut quadratic_is_constant) = (true, vec![false; k], true);
     let num = ctx.ring().reduce(e.num.clone())?;
     for (m, c) in num.terms() {
         let c = c / &den;
         let degrees: Vec<u32> = idx.iter().map(|&i| m[i]).collect();
         let degree: u32 = degrees.iter().sum();
+        let vars: Vec<usize> = (0..k).filter(|&a| degrees[a] > 0).collect();
         let others = (0..m.len()).any(|v| m[v] > 0 && !idx.contains(&v));
         match degree {
             0 => continue,
@@ -175,28 +176,23 @@ fn minimum(ctx: &Ctx, expr: &Expr, state: &[String]) -> Result<(), Failure> {
                 let term = Poly::from_terms(m.len(), [(c, m.clone())])?;
                 return fails(format!("∇E(0) ≠ 0: the term {} has degree 1 in the state", ctx.ring().show(&term)));
             }
-            2 if !others => {
-                let vars: Vec<usize> = (0..k).filter(|&a| degrees[a] > 0).collect();
-                match vars[..] {
-                    [a] => hessian[a][a] += &c * BigRational::from_integer(2.into()),
-                    [a, b] => {
-                        hessian[a][b] += &c;
-                        hessian[b][a] += &c;
-                    }
-                    _ => unreachable!("degree 2 has one or two variables"),
+            2 if others => quadratic_is_constant = false,
+            2 => match vars[..] {
+                [a] => hessian[a][a] += &c * BigRational::from_integer(2.into()),
+                [a, b] => {
+                    hessian[a][b] += &c;
+                    hessian[b][a] += &c;
                 }
-            }
+                _ => unreachable!("degree 2 has one or two variables"),
+            },
             _ => {}
         }
         if others || !c.is_positive() || degrees.iter().any(|d| d % 2 != 0) {
             even = false;
-        } else if let [a] = (0..k).filter(|&a| degrees[a] > 0).collect::<Vec<_>>()[..] {
+        } else if let [a] = vars[..] {
             pure[a] = true;
         }
     }
-    let quadratic_is_constant = num.terms().all(|(m, _)| {
-        idx.iter().map(|&i| m[i]).sum::<u32>() != 2 || (0..m.len()).all(|v| m[v] == 0 || idx.contains(&v))
-    });
     if quadratic_is_constant && positive_definite(hessian) {
         return Ok(());
     }

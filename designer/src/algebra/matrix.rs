@@ -227,6 +227,13 @@ pub fn gradient(f: &Poly, vars: &[usize]) -> Vec<Poly> {
     vars.iter().map(|&v| f.derivative(v)).collect()
 }
 
+/// The Lie derivative `L_f g = ∇gᵀ·f` of `g` along the vector field `f`
+/// over the first `f.len()` ring variables (the state): `ġ` along `ẋ = f(x)`.
+pub fn lie_derivative(g: &Poly, f: &[Poly]) -> Poly {
+    let state: Vec<usize> = (0..f.len()).collect();
+    dot(&gradient(g, &state), f)
+}
+
 /// The Hessian `∇²f` with respect to the ring variables `vars`.
 pub fn hessian(f: &Poly, vars: &[usize]) -> PolyMatrix {
     let grad = gradient(f, vars);

@@ -26,8 +26,7 @@ pub struct Derived {
 impl Derived {
     /// Differentiates `Hs`, `x_0` and `V` along `ẋ = S(x)u(x)`, given as `xdot`.
     pub fn compute(plant: &Plant, design: &Design, xdot: Vec<Poly>) -> Derived {
-        let state: Vec<usize> = (0..plant.n()).collect();
-        let rate = |f: &Poly| dot(&crate::algebra::matrix::gradient(f, &state), &xdot);
+        let rate = |f: &Poly| crate::algebra::matrix::lie_derivative(f, &xdot);
         let shifted_energy_rate = rate(&design.shifted_energy());
         let zero_dynamics = plant.partition.zero.iter().map(|&i| xdot[i].clone()).collect();
         // V = ½Hs² + H_0, so V̇ = Hs·Ḣs + Ḣ_0 (chain rule; avoids differentiating

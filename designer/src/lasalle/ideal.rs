@@ -89,8 +89,8 @@ pub(crate) fn vanishing_factors(p: &Poly, ring: &Ring, known: &[&Poly]) -> Vec<P
     assert!(!p.is_zero(), "vanishing_factors of the zero polynomial");
     let mut out: Vec<Poly> = Vec::new();
     let push = |f: Poly, out: &mut Vec<Poly>| {
-        if !f.is_constant() && !out.iter().any(|g| same_up_to_scale(g, &f)) {
-            out.push(f);
+        if !f.is_constant() {
+            push_distinct(out, f);
         }
     };
     let (monomial, mut rest) = crate::algebra::sign::split_monomial(p);
@@ -188,6 +188,13 @@ fn only_positive_parameters(f: &Poly, ring: &Ring) -> bool {
                 .enumerate()
                 .all(|(v, &e)| e == 0 || (v >= ring.nstate() && ring.assumption(v) == Some(Assumption::Positive)))
         })
+}
+
+/// Pushes `f` unless `list` holds it already, up to a constant factor.
+pub(crate) fn push_distinct(list: &mut Vec<Poly>, f: Poly) {
+    if !list.iter().any(|g| same_up_to_scale(g, &f)) {
+        list.push(f);
+    }
 }
 
 /// `a = c·b` for a rational `c ≠ 0`.

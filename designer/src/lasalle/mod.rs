@@ -39,7 +39,7 @@
 
 pub mod ideal;
 
-use crate::algebra::matrix::{dot, gradient};
+use crate::algebra::matrix::lie_derivative;
 use crate::algebra::{Poly, Ring, add, mul};
 use crate::design::Design;
 use crate::plant::Plant;
@@ -151,9 +151,7 @@ pub fn largest_invariant_set(inputs: &Inputs<'_>) -> Invariance {
     for product in &generators {
         let mut factors: Vec<Poly> = Vec::new();
         for f in product.iter().flat_map(|p| vanishing_factors(p, ring, &known)) {
-            if !factors.iter().any(|g| ideal::same_up_to_scale(g, &f)) {
-                factors.push(f);
-            }
+            ideal::push_distinct(&mut factors, f);
         }
         open = split(open, &factors, ring);
         if open.len() > MAX_COMPONENTS {
@@ -173,7 +171,7 @@ pub fn largest_invariant_set(inputs: &Inputs<'_>) -> Invariance {
             continue; // empty, or inside a set already closed
         }
         let new: Option<Poly> =
-            basis.basis.iter().map(|b| basis.reduce(&lie_derivative(b, xdot, plant.n()))).find(|r| !r.is_zero());
+            basis.basis.iter().map(|b| basis.reduce(&lie_derivative(b, xdot))).find(|r| !r.is_zero());
         match new {
             None => {
                 done.retain(|(_, d)| !d.contains_ideal(&basis));
@@ -321,9 +319,7 @@ fn split(open: Vec<Vec<Poly>>, factors: &[Poly], ring: &Ring) -> Vec<Vec<Poly>> 
         for alternative in &alternatives {
             let mut e = equations.clone();
             for f in alternative {
-                if !e.iter().any(|g| ideal::same_up_to_scale(g, f)) {
-                    e.push(f.clone());
-                }
+                ideal::push_distinct(&mut e, f.clone());
             }
             out.push(e);
         }
@@ -346,12 +342,6 @@ fn without_supersets(sets: Vec<Vec<Poly>>) -> Vec<Vec<Poly>> {
     out
 }
 
-/// `L_f g = ∇gᵀ·f`, over the state coordinates.
-fn lie_derivative(g: &Poly, xdot: &[Poly], n: usize) -> Poly {
-    let state: Vec<usize> = (0..n).collect();
-    dot(&gradient(g, &state), xdot)
-}
-
 /// The paper's name for a set of the chained form's design, when it has one.
 fn paper_name(plant: &Plant, design: &Design, basis: &Ideal, kind: Kind) -> Option<&'static str> {
     let chained = design.source == "Proposition 2" || design.source == "Proposition 4";
@@ -368,8 +358,7 @@ fn paper_name(plant: &Plant, design: &Design, basis: &Ideal, kind: Kind) -> Opti
         let h = mul(&add(&mul(&x1, &x1), &mul(&x2, &x2)), &mul(&x3, &x3));
         return basis.contains(&h).then_some("inside Proposition 2's inadmissible initial set h = (x1² + x2²)·x3² = 0");
     }
-    let chain = (4..=n).fold(ring.x(1), |acc, k| add(&acc, &mul(&ring.x(k - 1), &ring.x(k))));
-    let s4 = Ideal::new(&[ring.x(2), chain]);
+    let s4 = Ideal::new(&[ring.x(2), Design::proposition4_chain(ring, n)]);
     (basis.contains_ideal(&s4) && s4.contains_ideal(basis))
         .then_some("Proposition 4's undesired set {x2 = 0, x1 + x3x4 + … + x(n−1)xn = 0}")
 }
