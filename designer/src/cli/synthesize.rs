@@ -30,6 +30,9 @@ pub struct SynthesizeArgs {
     /// Refuse an ansatz of more unknowns than this, before building it (order 8 at degree 6 has 64383: about 25 s).
     #[arg(long, value_name = "N", default_value_t = synthesis::MAX_UNKNOWNS)]
     max_unknowns: u64,
+    /// The damping ansatz: `diagonal`, `gram` (R̃, R_0 Gram forms with diagonally dominant Gram matrices), or `auto` (diagonal, then gram when no diagonal member exists).
+    #[arg(long, value_name = "KIND", default_value = "auto", value_parser = ["auto", "diagonal", "gram"])]
+    damping: String,
     /// Also write the whole family (basis, dimension, which members are admissible) as JSON.
     #[arg(long, value_name = "FILE.json")]
     family: Option<PathBuf>,
@@ -115,7 +118,12 @@ pub(super) fn run(args: SynthesizeArgs, out: &mut dyn std::io::Write) -> Result<
     }
     output::distinct(&targets)?;
     let progress = crate::progress::running(&format!("synthesize {}", args.spec.display()));
-    let s = synthesis::synthesize_within(&args.spec, args.degree, args.max_unknowns)?;
+    let search = match args.damping.as_str() {
+        "diagonal" => synthesis::DampingSearch::Diagonal,
+        "gram" => synthesis::DampingSearch::Gram,
+        _ => synthesis::DampingSearch::Auto,
+    };
+    let s = synthesis::synthesize_with(&args.spec, args.degree, args.max_unknowns, search)?;
     drop(progress);
     say!("{}", summary(&s));
     let mut batch = Batch::new();
@@ -124,7 +132,13 @@ pub(super) fn run(args: SynthesizeArgs, out: &mut dyn std::io::Write) -> Result<
     }
     let code = match &s.outcome {
         Outcome::Infeasible { reason, .. } => {
-            eprintln!("error: no admissible J, R at degree {}: {reason}; try --degree {}", s.degree, s.degree + 1);
+            eprintln!("error: no admissible J, R at degree {}: {reason}", s.degree);
+            if s.degree < *synthesis::DEGREES.end() {
+                eprintln!(
+                    "note: the ansatz of --degree {} contains this one and more; whether it has a member is not known until it is searched",
+                    s.degree + 1
+                );
+            }
             ExitCode::from(1)
         }
         Outcome::Chosen { spec, controller, .. } => {
@@ -162,10 +176,13 @@ pub(super) fn run(args: SynthesizeArgs, out: &mut dyn std::io::Write) -> Result<
 fn summary(s: &Synthesis) -> String {
     let f = &s.family;
     let count = |b: Block| f.unknowns.iter().filter(|u| u.block == b).count();
-    let mut out = format!(
-        "synthesis of {} at degree {}\n  ansatz: {} unknowns (J_ℓ {}, J_0 {}, R̃ {}, R_0 {})\n  C1: {} equations of rank {}: a family of dimension {}\n",
-        s.name,
-        s.degree,
+    let mut out = format!("synthesis of {} at degree {}\n", s.name, s.degree);
+    if let Some(why) = &s.diagonal {
+        out.push_str(&format!("  diagonal damping: no member ({why})\n"));
+    }
+    let gram = if s.damping == synthesis::Damping::Gram { ", Gram forms" } else { "" };
+    out.push_str(&format!(
+        "  ansatz: {} unknowns (J_ℓ {}, J_0 {}, R̃ {}, R_0 {}{gram})\n  C1: {} equations of rank {}: a family of dimension {}\n",
         f.unknowns.len(),
         count(Block::JEll),
         count(Block::JZero),
@@ -174,7 +191,7 @@ fn summary(s: &Synthesis) -> String {
         f.equations.len(),
         f.echelon.rank(),
         f.dimension()
-    );
+    ));
     let admissible = f.basis.iter().filter(|v| f.basis_vector_admissible(v)).count();
     out.push_str(&format!("  admissible basis vectors (R̃, R_0 ≠ 0, damping ≥ 0): {admissible} of {}\n", f.dimension()));
     if let Outcome::Chosen { member, .. } = &s.outcome {
@@ -232,7 +249,7 @@ fn family_json(s: &Synthesis) -> Value {
         .iter()
         .map(|v| {
             let d = f.dense(v);
-            let damping_nonnegative = f.unknowns.iter().zip(&d).all(|(u, c)| !u.block.is_damping() || !c.is_negative());
+            let damping_nonnegative = f.unknowns.iter().zip(&d).all(|(u, c)| !u.is_square() || !c.is_negative());
             json!({ "coefficients": named(&d), "damping_nonnegative": damping_nonnegative, "admissible": f.basis_vector_admissible(v) })
         })
         .collect();

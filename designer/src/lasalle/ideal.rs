@@ -140,6 +140,11 @@ const MAX_ALTERNATIVES: usize = 32;
 /// `[[z1, z2]]`, `x1² + x1²x2²` gives `[[x1]]`.
 pub(crate) fn real_alternatives(f: &Poly, ring: &Ring) -> Vec<Vec<Poly>> {
     let n = ring.nstate();
+    if let Some(vars) =
+        positive_definite_quadratic_form(f, n).or_else(|| positive_definite_quadratic_form(&crate::algebra::neg(f), n))
+    {
+        return vec![vars.into_iter().map(|v| ring.var(v)).collect()];
+    }
     let mut choices: Vec<Vec<usize>> = Vec::new();
     for t in f.into_iter() {
         let (state, params) = t.exponents.split_at(n);
@@ -179,6 +184,24 @@ pub(crate) fn real_alternatives(f: &Poly, ring: &Ring) -> Vec<Vec<Poly>> {
     alternatives.into_iter().map(|a| a.into_iter().map(|v| ring.var(v)).collect()).collect()
 }
 
+/// The coordinates of `f` when it is a quadratic form of the state alone
+/// (every term of degree 2, no parameter) whose Hessian over those
+/// coordinates is positive definite (positive pivots): `f = 0` then means
+/// each of them is 0 over the reals (`z1² + z1·z2 + z2²` gives `[z1, z2]`),
+/// and `f` is proper in them.
+pub(crate) fn positive_definite_quadratic_form(f: &Poly, n: usize) -> Option<Vec<usize>> {
+    let quadratic = f.into_iter().all(|t| {
+        let (state, params) = t.exponents.split_at(n);
+        params.iter().all(|&e| e == 0) && state.iter().map(|&e| u32::from(e)).sum::<u32>() == 2
+    });
+    if !quadratic || f.is_zero() {
+        return None;
+    }
+    let vars: Vec<usize> = (0..n).filter(|&v| f.into_iter().any(|t| t.exponents[v] > 0)).collect();
+    let h = crate::algebra::matrix::hessian(f, &vars);
+    (crate::algebra::sign::constant_positive_definite(&h) == Some(Ok(()))).then_some(vars)
+}
+
 /// A monomial in positive parameters alone (never zero).
 fn only_positive_parameters(f: &Poly, ring: &Ring) -> bool {
     f.nterms() == 1
@@ -209,7 +232,7 @@ pub(crate) fn same_up_to_scale(a: &Poly, b: &Poly) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::algebra::{add, mul, sub};
+    use crate::algebra::{add, mul, neg, sub};
 
     #[test]
     fn membership_is_decided_by_the_basis() {
@@ -257,6 +280,12 @@ mod tests {
                 real_alternatives(&with_gamma, &ring),
                 vec![vec![x1.clone(), x2.clone()], vec![x1.clone(), x3.clone()]]
             );
+            // a positive definite quadratic form (and its negative), not an indefinite one
+            let crossed = add(&add(&sq(&x1), &mul(&x1, &x2)), &sq(&x2));
+            assert_eq!(real_alternatives(&crossed, &ring), vec![vec![x1.clone(), x2.clone()]]);
+            assert_eq!(real_alternatives(&neg(&crossed), &ring), vec![vec![x1.clone(), x2.clone()]]);
+            let indefinite = add(&add(&sq(&x1), &mul(&mul(&x1, &x2), &ring.constant(3.into()))), &sq(&x2));
+            assert_eq!(real_alternatives(&indefinite, &ring), vec![vec![indefinite.clone()]]);
             let not_even = add(&sq(&x1), &x2);
             assert_eq!(real_alternatives(&not_even, &ring), vec![vec![not_even.clone()]]);
             let with_constant = add(&sq(&x1), &ring.param("beta"));

@@ -206,7 +206,11 @@ pub fn largest_invariant_set(inputs: &Inputs<'_>) -> Invariance {
         })
         .collect();
     sets.sort_by_key(|s| (s.kind != Kind::Target, s.equations.len()));
-    let bounded = crate::certificate::minimum::even_positive_form(&design.total_energy(), plant.n()).is_some();
+    // H proper (an even positive form, or a positive definite quadratic form
+    // in every coordinate) makes V = Hs²/2 + H_0 radially unbounded
+    let h = design.total_energy();
+    let bounded = crate::certificate::minimum::even_positive_form(&h, plant.n()).is_some()
+        || ideal::positive_definite_quadratic_form(&h, plant.n()).is_some_and(|vars| vars.len() == plant.n());
     Invariance::Found { sets, zero_set, bounded }
 }
 
@@ -408,10 +412,15 @@ impl Invariance {
                     }
                     ZeroSet::Dissipation => "{Q = 0}",
                 };
-                let who = if *bounded {
-                    "and V is radially unbounded (H is a sum of even terms with positive coefficients and a pure power of every coordinate), so every trajectory"
-                } else {
-                    "so every bounded trajectory"
+                let even = crate::certificate::minimum::even_positive_form(&design.total_energy(), plant.n()).is_some();
+                let who = match (*bounded, even) {
+                    (true, true) => {
+                        "and V is radially unbounded (H is a sum of even terms with positive coefficients and a pure power of every coordinate), so every trajectory"
+                    }
+                    (true, false) => {
+                        "and V is radially unbounded (H is a positive definite quadratic form), so every trajectory"
+                    }
+                    (false, _) => "so every bounded trajectory",
                 };
                 let statement = format!(
                     "V̇ = −Q ≤ 0 {who} converges to the largest invariant set in {how}: the union of the {} sets below, exactly (the ideal of each, over ℚ[x, parameters], holds the Lie derivatives of its Gröbner basis along the closed loop)",

@@ -7,6 +7,14 @@
 //!   over the squares of the monomials of degree `≤ ⌊D/2⌋`, with `r_α ≥ 0` —
 //!   so both are `⪰ 0` by construction, and the sign certificates prove it.
 //!
+//! With [`Damping::Gram`] (full damping) `R̃` and `R_0` are instead Gram
+//! forms `R(x) = (I ⊗ m(x))ᵀ·G·(I ⊗ m(x))`, `m(x)` the monomials of degree
+//! `≤ ⌊D/2⌋`: entry `[i][j]` of `R` is `Σ_{a,b} G[(i,a),(j,b)]·x^{a+b}`. The
+//! diagonal of `G` is the diagonal ansatz above; its entries off the diagonal
+//! are new unknowns of either sign, and `G` diagonally dominant with a
+//! nonnegative diagonal (`G_pp ≥ Σ_{q≠p} |G_pq|`, linear, so the exact simplex
+//! keeps deciding) makes `G ⪰ 0`, hence `R ⪰ 0` (Gershgorin).
+//!
 //! C1, `A_ℓᵀ(J_ℓ − R_ℓ)∇H_ℓ + A_0ᵀ(J_0 − R_0)∇H_0 = 0`, is linear in the
 //! unknown coefficients: each unknown contributes a known polynomial vector,
 //! and every monomial (in the state and the parameters) of every component
@@ -45,8 +53,19 @@ impl Block {
     }
 }
 
+/// The shape of the damping ansatz.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Damping {
+    /// `R̃`, `R_0` diagonal, each entry a nonnegative combination of squares.
+    Diagonal,
+    /// `R̃`, `R_0` Gram forms with a diagonally dominant Gram matrix.
+    Gram,
+}
+
 /// One unknown coefficient: of the monomial `x^monomial` in entry
-/// `[row][col]` of `block` (`row < col` for `J`, `row == col` for `R`).
+/// `[row][col]` of `block` (`row < col` for `J`, `row == col` for the
+/// diagonal of `R`; `row ≤ col` for an entry of a Gram matrix off its
+/// diagonal, whose `pair` then names it).
 #[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
 pub struct Unknown {
     /// The matrix.
@@ -58,6 +77,30 @@ pub struct Unknown {
     /// The exponents of the monomial over the state coordinates (for `R`, an
     /// even monomial `x^{2α}`).
     pub monomial: Vec<u32>,
+    /// For an entry `G[(row, a), (col, b)]` of a Gram matrix off its
+    /// diagonal: `(a, b)`, with `monomial = a + b`. It adds `x^{a+b}` to
+    /// `R[row][col]` and to `R[col][row]` (twice to `R[row][row]` when
+    /// `row == col`), and has either sign.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub pair: Option<(Vec<u32>, Vec<u32>)>,
+}
+
+impl Unknown {
+    /// Whether the unknown must be `≥ 0`: a coefficient of a square (the
+    /// diagonal of `R`, or of its Gram matrix).
+    pub fn is_square(&self) -> bool {
+        self.block.is_damping() && self.pair.is_none()
+    }
+
+    /// Whether it is an entry of a Gram matrix off its diagonal.
+    pub fn is_cross(&self) -> bool {
+        self.pair.is_some()
+    }
+
+    /// The degree of its monomial.
+    pub fn degree(&self) -> u32 {
+        self.monomial.iter().sum()
+    }
 }
 
 /// The exponent vectors over `n` variables of total degree `d`, the highest
@@ -88,6 +131,23 @@ pub fn count(n: usize, n_ell: usize, n_zero: usize, degree: u32) -> u64 {
     skew.chain(diagonal).fold(0u64, u64::saturating_add)
 }
 
+/// The number of unknowns of the ansatz with `damping`: [`count`], and for
+/// [`Damping::Gram`] the entries of the Gram matrices above their diagonal.
+pub fn count_with(n: usize, n_ell: usize, n_zero: usize, degree: u32, damping: Damping) -> u64 {
+    let base = count(n, n_ell, n_zero, degree);
+    if damping == Damping::Diagonal {
+        return base;
+    }
+    // m(x): the monomials of degree ≤ ⌊D/2⌋, C(n + ⌊D/2⌋, ⌊D/2⌋) of them
+    let half = u64::from(degree / 2);
+    let basis = (1..=half).fold(1u64, |acc, k| acc.saturating_mul(n as u64 + k) / k);
+    let pairs = |s: usize| {
+        let p = basis.saturating_mul(s as u64);
+        p.saturating_mul(p.saturating_sub(1)) / 2
+    };
+    base.saturating_add(pairs(n_ell)).saturating_add(pairs(n_zero))
+}
+
 /// The unknowns of the ansatz of degree `degree`, in the order of preference
 /// (lower degree first, then by entry and monomial): the reduced row echelon
 /// form makes the leftmost independent unknowns its pivots.
@@ -102,6 +162,7 @@ pub fn unknowns(n: usize, n_ell: usize, n_zero: usize, degree: u32) -> Vec<Unkno
                         row,
                         col,
                         monomial: monomial.clone(),
+                        pair: None,
                     }));
                 }
             }
@@ -115,7 +176,35 @@ pub fn unknowns(n: usize, n_ell: usize, n_zero: usize, degree: u32) -> Vec<Unkno
                     row: i,
                     col: i,
                     monomial: alpha.iter().map(|e| 2 * e).collect(),
+                    pair: None,
                 }));
+            }
+        }
+    }
+    out
+}
+
+/// The unknowns of the ansatz with `damping`: [`unknowns`], then for
+/// [`Damping::Gram`] the entries `G[(i,a),(j,b)]`, `(i,a) < (j,b)`, of each
+/// damping block's Gram matrix over the basis `(i, a)`: `i` a row of the
+/// block, `a` a monomial of degree `≤ ⌊D/2⌋` (lower degree first).
+pub fn unknowns_with(n: usize, n_ell: usize, n_zero: usize, degree: u32, damping: Damping) -> Vec<Unknown> {
+    let mut out = unknowns(n, n_ell, n_zero, degree);
+    if damping == Damping::Diagonal {
+        return out;
+    }
+    let half: Vec<Vec<u32>> = (0..=degree / 2).flat_map(|d| monomials(n, d)).collect();
+    for (block, size) in [(Block::RTilde, n_ell), (Block::RZero, n_zero)] {
+        let basis: Vec<(usize, &Vec<u32>)> = (0..size).flat_map(|i| half.iter().map(move |a| (i, a))).collect();
+        for (p, &(i, a)) in basis.iter().enumerate() {
+            for &(j, b) in &basis[p + 1..] {
+                out.push(Unknown {
+                    block,
+                    row: i,
+                    col: j,
+                    monomial: a.iter().zip(b).map(|(x, y)| x + y).collect(),
+                    pair: Some((a.clone(), b.clone())),
+                });
             }
         }
     }
@@ -148,12 +237,19 @@ fn contribution(plant: &Plant, design: &Design, u: &Unknown) -> Vec<Poly> {
                 let b = mul(&mul(at.get(c, u.col), &m), &grad[u.row]);
                 crate::algebra::sub(&a, &b)
             }
-            // −R∇H with R[i][i] = m (times γ·Hs for R_ℓ).
-            Block::RTilde => {
-                let gain = mul(&plant.ring.param(GAIN), &design.shifted_energy());
-                neg(&mul(&mul(&mul(at.get(c, u.row), &m), &grad[u.row]), &gain))
+            // −R∇H with R[i][i] = m, or R[i][j] = R[j][i] = m for a Gram
+            // entry off the diagonal (times γ·Hs for R_ℓ).
+            Block::RTilde | Block::RZero => {
+                // (R∇H)_row += m·g_col and, off the diagonal, (R∇H)_col += m·g_row
+                let mut r = mul(&mul(at.get(c, u.row), &m), &grad[u.col]);
+                if u.is_cross() {
+                    r = crate::algebra::add(&r, &mul(&mul(at.get(c, u.col), &m), &grad[u.row]));
+                }
+                if u.block == Block::RTilde {
+                    r = mul(&r, &mul(&plant.ring.param(GAIN), &design.shifted_energy()));
+                }
+                neg(&r)
             }
-            Block::RZero => neg(&mul(&mul(at.get(c, u.row), &m), &grad[u.row])),
         })
         .collect()
 }
@@ -177,8 +273,13 @@ pub fn equations(plant: &Plant, design: &Design, unknowns: &[Unknown]) -> Vec<Sp
 /// some term lies outside the ansatz.
 pub fn coordinates(plant: &Plant, design: &Design, unknowns: &[Unknown]) -> Option<Vec<BigRational>> {
     let n = plant.ring.nstate();
-    let index: std::collections::HashMap<(Block, usize, usize, Vec<u32>), usize> =
-        unknowns.iter().enumerate().map(|(k, u)| ((u.block, u.row, u.col, u.monomial.clone()), k)).collect();
+    // the diagonal ansatz's coordinates (a Gram entry off the diagonal is not used)
+    let index: std::collections::HashMap<(Block, usize, usize, Vec<u32>), usize> = unknowns
+        .iter()
+        .enumerate()
+        .filter(|(_, u)| !u.is_cross())
+        .map(|(k, u)| ((u.block, u.row, u.col, u.monomial.clone()), k))
+        .collect();
     let mut c = vec![num_traits::Zero::zero(); unknowns.len()];
     let mut place = |block: Block, row: usize, col: usize, p: &Poly| -> Option<()> {
         for t in p {
@@ -260,6 +361,15 @@ mod tests {
                 assert_eq!(count(n, n_ell, n_zero, degree), unknowns(n, n_ell, n_zero, degree).len() as u64);
             }
         }
+        for (n, n_ell, n_zero, degree) in [(3, 2, 1, 2), (4, 3, 1, 2), (3, 2, 1, 4), (5, 2, 3, 3)] {
+            let listed = unknowns_with(n, n_ell, n_zero, degree, Damping::Gram);
+            assert_eq!(count_with(n, n_ell, n_zero, degree, Damping::Gram), listed.len() as u64);
+            let unique: std::collections::BTreeSet<_> = listed.iter().collect();
+            assert_eq!(unique.len(), listed.len(), "no Gram entry twice");
+            assert!(listed.iter().filter(|u| u.is_cross()).all(|u| u.row <= u.col && u.block.is_damping()));
+        }
+        // the Brockett integrator at degree 2: m = (1, z1, z2, z3), R̃ over 8 basis elements, R_0 over 4
+        assert_eq!(count_with(3, 2, 1, 2, Damping::Gram) - count(3, 2, 1, 2), 28 + 6);
         assert_eq!(count(8, 7, 1, 6), 64_383, "order 8 at degree 6, as the report says");
         // order 400 at degree 6: about 2.8e20 unknowns, counted without overflow and refused
         assert!(count(400, 399, 1, 6) > 100_000_000_000_000_000, "{}", count(400, 399, 1, 6));

@@ -76,15 +76,11 @@ impl Family {
         c.len() == self.unknowns.len() && apply(&self.equations, c).iter().all(Zero::is_zero)
     }
 
-    /// Whether `c` is admissible: in the family, damping coefficients `≥ 0`,
-    /// both damping blocks nonzero.
+    /// Whether `c` is admissible: in the family, the coefficients of squares
+    /// `≥ 0`, both damping blocks nonzero, and each Gram matrix (with
+    /// [`super::ansatz::Damping::Gram`]) diagonally dominant.
     pub fn admissible(&self, c: &[BigRational]) -> bool {
-        let damping = |block| self.unknowns.iter().zip(c).filter(move |(u, _)| u.block == block).map(|(_, v)| v);
-        let nonzero = |block| damping(block).any(|v| !v.is_zero());
-        self.contains(c)
-            && self.unknowns.iter().zip(c).all(|(u, v)| !u.block.is_damping() || !v.is_negative())
-            && nonzero(super::ansatz::Block::RTilde)
-            && nonzero(super::ansatz::Block::RZero)
+        c.len() == self.unknowns.len() && self.contains(c) && self.damping_admissible(c.iter().enumerate())
     }
 
     /// Whether the basis vector `v` is admissible: [`Family::admissible`]
@@ -92,10 +88,33 @@ impl Family {
     /// kernel vector of the exact, verified RREF) and cost `nnz(M)` big
     /// rational products per vector (order 8 at degree 3: 4 s for the count).
     pub fn basis_vector_admissible(&self, v: &SparseRow) -> bool {
-        let block = |k: &usize| self.unknowns[*k].block;
-        v.iter().all(|(k, c)| !block(k).is_damping() || !c.is_negative())
-            && v.iter().any(|(k, c)| block(k) == super::ansatz::Block::RTilde && !c.is_zero())
-            && v.iter().any(|(k, c)| block(k) == super::ansatz::Block::RZero && !c.is_zero())
+        self.damping_admissible(v.iter().map(|(k, c)| (*k, c)))
+    }
+
+    /// The damping conditions of [`Family::admissible`] on the nonzero
+    /// coefficients `c` (by column).
+    fn damping_admissible<'a>(&self, c: impl Iterator<Item = (usize, &'a BigRational)>) -> bool {
+        use super::ansatz::Block;
+        let mut nonzero = [false; 2];
+        // per Gram basis element (block, row, a): its diagonal entry minus Σ |entries off it|
+        let mut margin: std::collections::HashMap<(Block, usize, Vec<u32>), BigRational> = Default::default();
+        for (k, v) in c.filter(|(_, v)| !v.is_zero()) {
+            let u = &self.unknowns[k];
+            if !u.block.is_damping() {
+                continue;
+            }
+            nonzero[usize::from(u.block == Block::RZero)] = true;
+            match &u.pair {
+                None if v.is_negative() => return false,
+                None => *margin.entry(gram_element(u)).or_insert_with(BigRational::zero) += v,
+                Some((a, b)) => {
+                    for key in [(u.block, u.row, a.clone()), (u.block, u.col, b.clone())] {
+                        *margin.entry(key).or_insert_with(BigRational::zero) -= v.abs();
+                    }
+                }
+            }
+        }
+        nonzero == [true, true] && margin.values().all(|m| !m.is_negative())
     }
 
     /// The damping unknowns (their columns) and the echelon rows whose pivot
@@ -143,8 +162,13 @@ impl Family {
     /// by total degree, then column. The alternatives `--compare` simulates.
     pub fn pure_members(&self) -> Vec<Vec<BigRational>> {
         let (damping, e) = self.damping_system();
-        let of =
-            |block| damping.iter().enumerate().filter(move |(_, k)| self.unknowns[**k].block == block).map(|(i, _)| i);
+        let of = |block| {
+            damping
+                .iter()
+                .enumerate()
+                .filter(move |(_, k)| self.unknowns[**k].block == block && self.unknowns[**k].is_square())
+                .map(|(i, _)| i)
+        };
         let degree = |i: usize| self.unknowns[damping[i]].monomial.iter().sum::<u32>();
         let mut pairs: Vec<(usize, usize)> = of(super::ansatz::Block::RTilde)
             .flat_map(|i| of(super::ansatz::Block::RZero).map(move |j| (i, j)))
@@ -170,45 +194,12 @@ impl Family {
     /// least 1. The sets of [`Family::choose_moving`] are the damping of
     /// one input's own coordinate.
     pub fn choose_with(&self, extra: &[Vec<usize>]) -> Choice {
-        use super::ansatz::Block;
         let (damping, rows) = self.damping_system();
-        // Columns: the damping coefficients, then one slack per normalisation
-        // Σ_{k∈set} r_k − s = 1 (that is, the sum ≥ 1): R̃, R_0, then `extra`.
-        let sets: Vec<Vec<bool>> = [Block::RTilde, Block::RZero]
-            .into_iter()
-            .map(|block| damping.iter().map(|&k| self.unknowns[k].block == block).collect())
-            .chain(extra.iter().map(|set| damping.iter().map(|k| set.contains(k)).collect()))
-            .collect();
-        let slacks = sets.len();
-        let width = damping.len() + slacks;
-        let mut e: Vec<Vec<BigRational>> = rows
-            .into_iter()
-            .map(|mut r| {
-                r.extend((0..slacks).map(|_| BigRational::zero()));
-                r
-            })
-            .collect();
-        let mut b = vec![BigRational::zero(); e.len()];
-        for (slack, set) in sets.iter().enumerate() {
-            let mut row: Vec<BigRational> = set.iter().map(|&on| indicator(on)).collect();
-            row.extend((0..slacks).map(|j| if j == slack { -BigRational::one() } else { BigRational::zero() }));
-            debug_assert_eq!(row.len(), width);
-            e.push(row);
-            b.push(BigRational::one());
-        }
-        let mut w: Vec<BigRational> = damping
-            .iter()
-            .map(|&k| BigRational::from_integer((1 + self.unknowns[k].monomial.iter().sum::<u32>()).into()))
-            .collect();
-        w.extend((0..slacks).map(|_| BigRational::zero()));
-        match simplex::minimize(&e, &b, &w) {
-            Lp::Optimal(z) => Choice::Member(self.with_damping(&damping, &z[..damping.len()])),
-            Lp::Infeasible(y) if simplex::farkas_holds(&e, &b, &y) => Choice::Infeasible {
-                reason: format!(
-                    "no member of the family has R̃ ⪰ 0 and R_0 ⪰ 0 (nonnegative coefficients of squares) with both nonzero: \
-                     a Farkas certificate over the {} damping equations and the {slacks} normalisations (each sum ≥ 1), re-checked exactly",
-                    e.len() - slacks
-                ),
+        let lp = DampingLp::new(self, &damping, rows, extra);
+        match simplex::minimize(&lp.e, &lp.b, &lp.w) {
+            Lp::Optimal(z) => Choice::Member(self.with_damping(&damping, &lp.damping_of(&z))),
+            Lp::Infeasible(y) if simplex::farkas_holds(&lp.e, &lp.b, &y) => Choice::Infeasible {
+                reason: lp.infeasible(),
                 farkas: y,
             },
             Lp::Infeasible(_) => Choice::Infeasible {
@@ -217,6 +208,145 @@ impl Family {
             },
             // w ≥ 0 and z ≥ 0: bounded below; kept for completeness.
             Lp::Unbounded => Choice::Infeasible { reason: "the linear program is unbounded (a bug: please report it)".into(), farkas: vec![] },
+        }
+    }
+}
+
+/// The Gram basis element `(block, row, a)` whose diagonal entry the square
+/// `u` is (`u.monomial = 2a`).
+fn gram_element(u: &Unknown) -> (super::ansatz::Block, usize, Vec<u32>) {
+    (u.block, u.row, u.monomial.iter().map(|e| e / 2).collect())
+}
+
+/// The linear program of [`Family::choose_with`], `min wᵀz`, `E z = b`,
+/// `z ≥ 0`. Columns: each coefficient of a square; each Gram entry off the
+/// diagonal as `g⁺ − g⁻`; a slack per Gram basis element `p` of the
+/// dominance row `G_pp − Σ_{q≠p}(g⁺_pq + g⁻_pq) − s_p = 0` (so
+/// `G_pp ≥ Σ |G_pq|`); a slack per normalisation `Σ_{k∈set} r_k − s = 1`
+/// (R̃, R_0, then the extra sets). Rows: the damping rows of the echelon
+/// form, the dominance rows, the normalisations.
+struct DampingLp {
+    e: Vec<Vec<BigRational>>,
+    b: Vec<BigRational>,
+    w: Vec<BigRational>,
+    /// For each damping unknown (local index): its column, and its `g⁻` column.
+    columns: Vec<(usize, Option<usize>)>,
+    /// The number of damping rows, dominance rows and normalisations.
+    counts: (usize, usize, usize),
+}
+
+impl DampingLp {
+    fn new(family: &Family, damping: &[usize], rows: Vec<Vec<BigRational>>, extra: &[Vec<usize>]) -> DampingLp {
+        use super::ansatz::Block;
+        let unknown = |i: usize| &family.unknowns[damping[i]];
+        let mut columns = Vec::with_capacity(damping.len());
+        let mut width = 0;
+        for i in 0..damping.len() {
+            let minus = unknown(i).is_cross().then_some(width + 1);
+            columns.push((width, minus));
+            width += 1 + usize::from(minus.is_some());
+        }
+        // the Gram basis elements with an entry off the diagonal: a dominance row each
+        let mut elements: Vec<(Block, usize, Vec<u32>)> = Vec::new();
+        for i in 0..damping.len() {
+            if let Some((a, b)) = &unknown(i).pair {
+                for key in
+                    [(unknown(i).block, unknown(i).row, a.clone()), (unknown(i).block, unknown(i).col, b.clone())]
+                {
+                    if !elements.contains(&key) {
+                        elements.push(key);
+                    }
+                }
+            }
+        }
+        let sets: Vec<Vec<bool>> = [Block::RTilde, Block::RZero]
+            .into_iter()
+            .map(|block| {
+                damping.iter().map(|&k| family.unknowns[k].block == block && family.unknowns[k].is_square()).collect()
+            })
+            .chain(extra.iter().map(|set| damping.iter().map(|k| set.contains(k)).collect()))
+            .collect();
+        let slack0 = width;
+        width += elements.len() + sets.len();
+        let zero_row = || vec![BigRational::zero(); width];
+        let mut e = Vec::new();
+        for r in &rows {
+            let mut row = zero_row();
+            for (i, v) in r.iter().enumerate().filter(|(_, v)| !v.is_zero()) {
+                row[columns[i].0] = v.clone();
+                if let Some(m) = columns[i].1 {
+                    row[m] = -v.clone();
+                }
+            }
+            e.push(row);
+        }
+        for (p, key) in elements.iter().enumerate() {
+            let mut row = zero_row();
+            for i in 0..damping.len() {
+                let u = unknown(i);
+                match &u.pair {
+                    None if u.block.is_damping() && gram_element(u) == *key => row[columns[i].0] = BigRational::one(),
+                    Some((a, b)) => {
+                        let hits = usize::from((u.block, u.row, a.clone()) == *key)
+                            + usize::from((u.block, u.col, b.clone()) == *key);
+                        if hits > 0 {
+                            let h = -BigRational::from_integer(hits.into());
+                            row[columns[i].0] = h.clone();
+                            row[columns[i].1.expect("g⁻ column")] = h;
+                        }
+                    }
+                    None => {}
+                }
+            }
+            row[slack0 + p] = -BigRational::one();
+            e.push(row);
+        }
+        let mut b = vec![BigRational::zero(); e.len()];
+        for (j, set) in sets.iter().enumerate() {
+            let mut row = zero_row();
+            for (i, &on) in set.iter().enumerate() {
+                row[columns[i].0] = indicator(on);
+            }
+            row[slack0 + elements.len() + j] = -BigRational::one();
+            e.push(row);
+            b.push(BigRational::one());
+        }
+        // cost: Σ (1 + deg m) over the damping columns (both halves of a Gram entry)
+        let mut w = vec![BigRational::zero(); width];
+        for (i, &(plus, minus)) in columns.iter().enumerate() {
+            let cost = BigRational::from_integer((1 + unknown(i).degree()).into());
+            if let Some(m) = minus {
+                w[m] = cost.clone();
+            }
+            w[plus] = cost;
+        }
+        DampingLp { e, b, w, columns, counts: (rows.len(), elements.len(), sets.len()) }
+    }
+
+    /// The damping coefficients (local index) of the program's solution `z`.
+    fn damping_of(&self, z: &[BigRational]) -> Vec<BigRational> {
+        self.columns
+            .iter()
+            .map(|&(plus, minus)| match minus {
+                None => z[plus].clone(),
+                Some(m) => &z[plus] - &z[m],
+            })
+            .collect()
+    }
+
+    fn infeasible(&self) -> String {
+        let (rows, dominance, sets) = self.counts;
+        if dominance == 0 {
+            format!(
+                "no member of the family has R̃ ⪰ 0 and R_0 ⪰ 0 (nonnegative coefficients of squares) with both nonzero: \
+                 a Farkas certificate over the {rows} damping equations and the {sets} normalisations (each sum ≥ 1), re-checked exactly"
+            )
+        } else {
+            format!(
+                "no member of the family has R̃ and R_0 Gram forms with diagonally dominant Gram matrices, both nonzero: \
+                 a Farkas certificate over the {rows} damping equations, the {dominance} dominance rows and the {sets} normalisations, \
+                 re-checked exactly (Gram matrices ⪰ 0 that are not diagonally dominant are not searched)"
+            )
         }
     }
 }
@@ -262,8 +392,7 @@ impl OwnCoordinate {
     /// Whether unknown `u` can move this coordinate: its damping, or a `J`
     /// entry in its row or column.
     fn touched_by(self, u: &Unknown) -> bool {
-        (u.block == self.damping && u.row == self.slot)
-            || (u.block == self.j_block() && (u.row == self.slot || u.col == self.slot))
+        (u.block == self.damping || u.block == self.j_block()) && (u.row == self.slot || u.col == self.slot)
     }
 }
 
@@ -295,7 +424,10 @@ impl Family {
         }
         let damping_of = |o: OwnCoordinate| -> Vec<usize> {
             (0..self.unknowns.len())
-                .filter(|&k| self.unknowns[k].block == o.damping && self.unknowns[k].row == o.slot)
+                .filter(|&k| {
+                    let u = &self.unknowns[k];
+                    u.block == o.damping && u.row == o.slot && u.is_square()
+                })
                 .collect()
         };
         // Every input's own coordinate damped (full damping of the actuated

@@ -16,9 +16,10 @@
 //!    independent cross-check) proves.
 //!
 //! What is searched: the ansatz above, for the `H`, partition and `A(x)` the
-//! spec gives. What is not: other energies, non-diagonal damping, other
-//! partitions; the LaSalle argument (the largest invariant set in `Q = 0`)
-//! is not proven — check it by simulation.
+//! spec gives — with diagonal damping first and, when no diagonal member
+//! exists, full damping ([`Damping::Gram`]: Gram forms with diagonally
+//! dominant Gram matrices). What is not: other energies, Gram matrices that
+//! are `⪰ 0` without being diagonally dominant, other partitions.
 
 mod ansatz;
 pub mod compare;
@@ -32,7 +33,7 @@ use std::path::{Path, PathBuf};
 
 use num_rational::BigRational;
 
-pub use ansatz::{Block, GAIN, Unknown};
+pub use ansatz::{Block, Damping, GAIN, Unknown};
 pub use family::{Choice, Family, Moving, OwnCoordinate};
 pub use linear::{Echelon, SparseRow};
 
@@ -60,6 +61,11 @@ pub struct Synthesis {
     pub outcome: Outcome,
     /// Inputs the cheapest member left identically 0, and what the choice did about them.
     pub moving: Moving,
+    /// The damping of the ansatz the family is of.
+    pub damping: Damping,
+    /// Why the diagonal ansatz had no member, when [`DampingSearch::Auto`]
+    /// went on to Gram damping (or did not, and why).
+    pub diagonal: Option<String>,
     /// The input spec, as read.
     input: Input,
 }
@@ -94,13 +100,11 @@ impl Input {
         &self,
         family: &Family,
         c: &[BigRational],
-        states: &[String],
-        degree: u32,
+        layout: &Layout<'_>,
         moving: &Moving,
     ) -> Result<String, Error> {
         let name = self.path.file_name().map_or_else(String::new, |f| f.to_string_lossy().into_owned());
-        let layout = Layout { states, n_ell: self.n_ell, n_zero: self.n_zero, degree };
-        complete(&name, &self.source, family, c, &layout, moving)
+        complete(&name, &self.source, family, c, layout, moving)
             .ok_or_else(|| Error::Synthesis(format!("{}: no [design] table header", self.path.display())))
     }
 }
@@ -140,7 +144,14 @@ impl Synthesis {
     /// The complete spec text of member `c` of the family, and the input's
     /// path (which names it in errors).
     pub(crate) fn spec_text(&self, c: &[BigRational]) -> Result<(String, &Path), Error> {
-        Ok((self.input.complete(&self.family, c, &self.states, self.degree, &Moving::default())?, &self.input.path))
+        let layout = Layout {
+            states: &self.states,
+            n_ell: self.input.n_ell,
+            n_zero: self.input.n_zero,
+            degree: self.degree,
+            damping: self.damping,
+        };
+        Ok((self.input.complete(&self.family, c, &layout, &Moving::default())?, &self.input.path))
     }
 
     /// A readable name of unknown `k` (`J_ℓ[x1,x2]·x3²`).
@@ -152,19 +163,20 @@ impl Synthesis {
             Block::RTilde => "R̃",
             Block::RZero => "R_0",
         };
-        let monomial: Vec<String> = u
-            .monomial
-            .iter()
-            .enumerate()
-            .filter(|(_, e)| **e > 0)
-            .map(|(v, &e)| if e == 1 { self.states[v].clone() } else { format!("{}^{e}", self.states[v]) })
-            .collect();
-        format!(
-            "{block}[{},{}]·{}",
-            u.row + 1,
-            u.col + 1,
-            if monomial.is_empty() { "1".into() } else { monomial.join("·") }
-        )
+        let monomial = |m: &[u32]| -> String {
+            let factors: Vec<String> = m
+                .iter()
+                .enumerate()
+                .filter(|(_, e)| **e > 0)
+                .map(|(v, &e)| if e == 1 { self.states[v].clone() } else { format!("{}^{e}", self.states[v]) })
+                .collect();
+            if factors.is_empty() { "1".into() } else { factors.join("·") }
+        };
+        match &u.pair {
+            // the Gram entry G[(i, a), (j, b)]
+            Some((a, b)) => format!("G_{block}[({},{}),({},{})]", u.row + 1, monomial(a), u.col + 1, monomial(b)),
+            None => format!("{block}[{},{}]·{}", u.row + 1, u.col + 1, monomial(&u.monomial)),
+        }
     }
 }
 
@@ -178,17 +190,43 @@ pub fn law_is_zero(controller: &Controller) -> bool {
 /// build; the elimination grows about quadratically beyond.
 pub const MAX_UNKNOWNS: u64 = 100_000;
 
+/// The budget of Gram entries off the diagonal (Gram damping is refused, or
+/// not tried, above it): the exact simplex works on a dense tableau of big
+/// rationals, two columns per entry. Release build, 2-core machine: the
+/// Brockett integrator at degree 2 has 34 entries (0.06 s), at degree 4 235
+/// (9.5 s); the three-input Heisenberg system 115 (1.4 s); chained order 5
+/// 291 (10.7 s); order 6 616 (110 s, refused).
+pub const MAX_GRAM_ENTRIES: u64 = 300;
+
+/// Which damping ansatz to search.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum DampingSearch {
+    /// Diagonal damping; when no diagonal member exists (a Farkas proof),
+    /// Gram damping, if its entries fit [`MAX_GRAM_ENTRIES`].
+    #[default]
+    Auto,
+    /// Diagonal damping only.
+    Diagonal,
+    /// Gram damping only.
+    Gram,
+}
+
 /// [`synthesize_within`] the default budget [`MAX_UNKNOWNS`].
 pub fn synthesize(path: &Path, degree: u32) -> Result<Synthesis, Error> {
     synthesize_within(path, degree, MAX_UNKNOWNS)
 }
 
-/// Reads the spec at `path` (J and R left out), finds the family of degree
-/// `degree`, chooses a member and certifies it. Bad input is an error; an
-/// empty family or a member whose certificate fails is a result. An ansatz of
-/// more than `max_unknowns` unknowns (counted before anything is built,
-/// [`ansatz::count`]) is refused up front.
+/// [`synthesize_with`] [`DampingSearch::Auto`].
 pub fn synthesize_within(path: &Path, degree: u32, max_unknowns: u64) -> Result<Synthesis, Error> {
+    synthesize_with(path, degree, max_unknowns, DampingSearch::Auto)
+}
+
+/// Reads the spec at `path` (J and R left out), finds the family of degree
+/// `degree` with the damping `search` says, chooses a member and certifies
+/// it. Bad input is an error; an empty family or a member whose certificate
+/// fails is a result. An ansatz of more than `max_unknowns` unknowns
+/// (counted before anything is built, [`ansatz::count_with`]) is refused up front.
+pub fn synthesize_with(path: &Path, degree: u32, max_unknowns: u64, search: DampingSearch) -> Result<Synthesis, Error> {
     if !DEGREES.contains(&degree) {
         return Err(Error::Synthesis(format!(
             "--degree {degree} is outside {}..={} (the degree of the polynomial entries of J)",
@@ -207,35 +245,78 @@ pub fn synthesize_within(path: &Path, degree: u32, max_unknowns: u64) -> Result<
     let name = spec.name().to_string();
     let states: Vec<String> = spec.file.state.get_ref().iter().map(|s| s.get_ref().clone()).collect();
     let n = states.len();
-    let count = ansatz::count(n, n_ell, n_zero, degree);
+    let first = if search == DampingSearch::Gram { Damping::Gram } else { Damping::Diagonal };
+    let count = ansatz::count_with(n, n_ell, n_zero, degree, first);
     if count > max_unknowns {
         return Err(Error::Synthesis(format!(
             "--degree {degree} gives an ansatz of {count} unknowns for {n} states, above the budget of {max_unknowns} \
              (raise it with --max-unknowns, or lower --degree)"
         )));
     }
-    crate::progress::stage("ansatz");
-    let (unknowns, equations, own) = crate::symbolic_thread::try_run(move || -> Result<_, Error> {
-        let (plant, design) = spec.build()?;
-        let unknowns = ansatz::unknowns(n, n_ell, n_zero, degree);
-        let equations = ansatz::equations(&plant, &design, &unknowns);
-        Ok((unknowns, equations, own_coordinates(&plant)))
-    })??;
-    crate::progress::stage("elimination");
-    let family = Family::new(unknowns, equations);
-    crate::progress::stage("members");
-    let (choice, moving) = family.choose_moving(&own);
+    let gram_entries =
+        ansatz::count_with(n, n_ell, n_zero, degree, Damping::Gram) - ansatz::count(n, n_ell, n_zero, degree);
+    if first == Damping::Gram && gram_entries > MAX_GRAM_ENTRIES {
+        return Err(Error::Synthesis(format!(
+            "--damping gram at degree {degree} has {gram_entries} Gram entries off the diagonal for {n} states, \
+             above the budget of {MAX_GRAM_ENTRIES} (lower --degree)"
+        )));
+    }
+    let mut found = search_family(spec, n, (n_ell, n_zero), degree, first)?;
+    let mut diagonal = None;
+    if let (DampingSearch::Auto, (Choice::Infeasible { reason, .. }, _)) = (search, &found.1) {
+        let total = ansatz::count_with(n, n_ell, n_zero, degree, Damping::Gram);
+        if gram_entries > MAX_GRAM_ENTRIES || total > max_unknowns {
+            diagonal = Some(format!(
+                "{reason}; full (Gram) damping not searched: {gram_entries} entries off the diagonal ({total} unknowns), \
+                 above the budget of {MAX_GRAM_ENTRIES} entries and {max_unknowns} unknowns"
+            ));
+        } else {
+            diagonal = Some(reason.clone());
+            found = search_family(Input::read(path)?.1, n, (n_ell, n_zero), degree, Damping::Gram)?;
+        }
+    }
+    let (family, (choice, moving), damping) = found;
     let outcome = match choice {
-        Choice::Infeasible { reason, farkas } => Outcome::Infeasible { reason, farkas },
+        Choice::Infeasible { reason, farkas } => {
+            let reason = match (&diagonal, damping) {
+                (Some(d), Damping::Gram) => format!("diagonal damping: {d}; full damping: {reason}"),
+                (Some(d), Damping::Diagonal) => d.clone(),
+                (None, _) => reason,
+            };
+            Outcome::Infeasible { reason, farkas }
+        }
         Choice::Member(member) => {
-            let spec_text = input.complete(&family, &member, &states, degree, &moving)?;
+            let layout = Layout { states: &states, n_ell, n_zero, degree, damping };
+            let spec_text = input.complete(&family, &member, &layout, &moving)?;
             let spec = crate::spec::parse(path, spec_text.clone())?;
             crate::progress::stage("certificate of the member");
             let controller = crate::pipeline::from_spec(spec)?;
             Outcome::Chosen { member, spec: spec_text, controller: Box::new(controller) }
         }
     };
-    Ok(Synthesis { name, degree, states, family, outcome, moving, input })
+    Ok(Synthesis { name, degree, states, family, outcome, moving, damping, diagonal, input })
+}
+
+/// The family of the ansatz with `damping` and its choice.
+fn search_family(
+    spec: crate::spec::Spec,
+    n: usize,
+    (n_ell, n_zero): (usize, usize),
+    degree: u32,
+    damping: Damping,
+) -> Result<(Family, (Choice, Moving), Damping), Error> {
+    crate::progress::stage("ansatz");
+    let (unknowns, equations, own) = crate::symbolic_thread::try_run(move || -> Result<_, Error> {
+        let (plant, design) = spec.build()?;
+        let unknowns = ansatz::unknowns_with(n, n_ell, n_zero, degree, damping);
+        let equations = ansatz::equations(&plant, &design, &unknowns);
+        Ok((unknowns, equations, own_coordinates(&plant)))
+    })??;
+    crate::progress::stage("elimination");
+    let family = Family::new(unknowns, equations);
+    crate::progress::stage("members");
+    let choice = family.choose_moving(&own);
+    Ok((family, choice, damping))
 }
 
 /// For each input, the coordinate it drives alone (its row of `S` is the
@@ -308,6 +389,7 @@ struct Layout<'a> {
     n_ell: usize,
     n_zero: usize,
     degree: u32,
+    damping: Damping,
 }
 
 /// The complete spec: `source` with the member's `J`, `R` in `[design]`.
@@ -319,7 +401,7 @@ fn complete(
     layout: &Layout<'_>,
     moving: &Moving,
 ) -> Option<String> {
-    let Layout { states, n_ell, n_zero, degree } = *layout;
+    let Layout { states, n_ell, n_zero, degree, damping } = *layout;
     let inputs = Moving::names;
     let mut moves = String::new();
     if !moving.revived.is_empty() {
@@ -341,12 +423,18 @@ fn complete(
             "# J and R found by `designer synthesize --degree {degree}` (from {input}): the ansatz has {} unknowns, C1 gives {} equations of rank {},\n\
              # so the family of solutions has dimension {}. The member below minimises Σ(1 + deg m)·r_m over the\n\
              # damping coefficients r_m ≥ 0 (those of R̃ and those of R_0 each summing to at least 1), with every\n\
-             # free J coordinate 0. The certificate of `designer --spec` decides it.\n{moves}",
+             # free J coordinate 0. The certificate of `designer --spec` decides it.\n{gram}{moves}",
             family.unknowns.len(),
             family.equations.len(),
             family.echelon.rank(),
             family.dimension(),
             input = input,
+            gram = if damping == Damping::Gram {
+                "# Full damping: no diagonal member exists, so R̃ and R_0 are Gram forms m(x)ᵀ·G·m(x) whose Gram\n\
+                 # matrices G are diagonally dominant with a nonnegative diagonal (|G_pq| counted in r_m both ways).\n"
+            } else {
+                ""
+            },
         ),
         text::toml_matrix("J_ell", &m(Block::JEll, n_ell)),
         text::toml_matrix("R_ell", &text::with_gain(m(Block::RTilde, n_ell), GAIN)),

@@ -41,20 +41,32 @@ pub fn matrix(
     size: usize,
     names: &[String],
 ) -> Vec<Vec<String>> {
-    let mut entries = vec![vec![Vec::<(&[u32], &BigRational)>::new(); size]; size];
+    // each entry's terms in the order of the unknowns, equal monomials merged
+    let mut entries = vec![vec![Vec::<(&[u32], BigRational)>::new(); size]; size];
     for (u, v) in unknowns.iter().zip(c) {
-        if u.block == block && !v.is_zero() {
-            entries[u.row][u.col].push((&u.monomial, v));
+        if u.block != block || v.is_zero() {
+            continue;
+        }
+        let m = u.monomial.as_slice();
+        match (&u.pair, u.row == u.col) {
+            (None, _) => add_term(&mut entries[u.row][u.col], m, v.clone()),
+            // a Gram entry off the diagonal: x^{a+b} in [i][j] and [j][i], twice in [i][i]
+            (Some(_), true) => add_term(&mut entries[u.row][u.row], m, v * BigRational::from_integer(2.into())),
+            (Some(_), false) => {
+                add_term(&mut entries[u.row][u.col], m, v.clone());
+                add_term(&mut entries[u.col][u.row], m, v.clone());
+            }
         }
     }
     let mut out = vec![vec!["0".to_string(); size]; size];
     for i in 0..size {
         for j in 0..size {
-            if !entries[i][j].is_empty() {
-                out[i][j] = polynomial(&entries[i][j], names);
+            let terms: Vec<(&[u32], &BigRational)> =
+                entries[i][j].iter().filter(|(_, v)| !v.is_zero()).map(|(m, v)| (*m, v)).collect();
+            if !terms.is_empty() {
+                out[i][j] = polynomial(&terms, names);
                 if matches!(block, Block::JEll | Block::JZero) {
-                    let negated: Vec<(&[u32], BigRational)> =
-                        entries[i][j].iter().map(|(m, v)| (*m, -(*v).clone())).collect();
+                    let negated: Vec<(&[u32], BigRational)> = terms.iter().map(|(m, v)| (*m, -(*v).clone())).collect();
                     let refs: Vec<(&[u32], &BigRational)> = negated.iter().map(|(m, v)| (*m, v)).collect();
                     out[j][i] = polynomial(&refs, names);
                 }
@@ -62,6 +74,14 @@ pub fn matrix(
         }
     }
     out
+}
+
+/// Adds `v·x^m` to the terms of one entry (a monomial met before is merged).
+fn add_term<'a>(entry: &mut Vec<(&'a [u32], BigRational)>, m: &'a [u32], v: BigRational) {
+    match entry.iter_mut().find(|(e, _)| *e == m) {
+        Some((_, c)) => *c += v,
+        None => entry.push((m, v)),
+    }
 }
 
 /// `R_ℓ = γ·Hs·R̃` entry by entry.
@@ -73,6 +93,9 @@ pub fn with_gain(r_tilde: Vec<Vec<String>>, gain: &str) -> Vec<Vec<String>> {
                 .map(|e| match e.as_str() {
                     "0" => e,
                     "1" => format!("{gain}*Hs"),
+                    // one rational constant (a Gram entry): no second pair of parentheses
+                    _ if e.starts_with('(') && !e.contains(' ') => format!("{gain}*Hs*{e}"),
+                    _ if e.starts_with("-(") && !e.contains(' ') => format!("-{gain}*Hs*{}", &e[1..]),
                     _ => format!("{gain}*Hs*({e})"),
                 })
                 .collect()

@@ -60,8 +60,9 @@ fn orders_4_to_8_have_propositions_4_undesired_set() {
 fn shipped_and_synthesized_specs_have_their_sets() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("specs");
     // (spec, the undesired sets' equations)
-    let cases: [(&str, &[&[&str]]); 4] = [
+    let cases: [(&str, &[&[&str]]); 5] = [
         ("brockett.toml", &[&["z1 = 0", "z2 = 0"]]),
+        ("synth/found/brockett-crossed.toml", &[&["z1 = 0", "z2 = 0"]]),
         ("scaled-integrator.toml", &[&["z2 = 0", "z3 = 0"], &["z2 = 0", "z1 = 0"]]),
         ("synth/found/heisenberg.toml", &[&["z1 = 0", "z2 = 0", "Hs = 0"], &["z1 = 0", "z2 = 0", "z3 = 0"]]),
         ("synth/found/swapped-3.toml", &[&["z1 = 0", "z3 = 0"], &["z1 = 0", "z2 = 0"]]),

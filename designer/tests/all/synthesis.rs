@@ -6,7 +6,9 @@
 
 use std::path::{Path, PathBuf};
 
-use designer::internal::synthesis::{self, Block, Choice, Family, Outcome, OwnCoordinate, synthesize};
+use designer::internal::synthesis::{
+    self, Block, Choice, Damping, DampingSearch, Family, Outcome, OwnCoordinate, synthesize, synthesize_with,
+};
 use designer::{Error, Verdict};
 
 fn specs() -> PathBuf {
@@ -187,4 +189,68 @@ fn a_quartic_energy_synthesizes_and_certifies_with_a_strict_minimum() {
     );
     let cross = controller.checks.iter().find(|c| c.id == "crosscheck.independent").expect("cross-check");
     assert_eq!(cross.verdict, Verdict::Holds, "{}", cross.detail);
+}
+
+/// Full damping: the Brockett integrator with the crossed energy
+/// `H_ℓ = (z1² + z1z2 + z2²)/2` has no member with diagonal damping (a Farkas
+/// certificate that re-checks); the search goes on to Gram forms and finds a
+/// member whose `R̃` is not diagonal and whose `R_0` is not a sum of squares
+/// of monomials, and its certificate holds (with the cross-check).
+#[test]
+fn full_damping_finds_the_crossed_energy_member_diagonal_damping_cannot() {
+    let input = specs().join("synth").join("brockett-crossed.toml");
+    let diagonal = synthesize_with(&input, 2, synthesis::MAX_UNKNOWNS, DampingSearch::Diagonal).expect("synthesize");
+    let Outcome::Infeasible { reason, farkas } = &diagonal.outcome else { panic!("a diagonal member was found") };
+    assert!(reason.contains("Farkas") && !farkas.is_empty(), "{reason}");
+
+    let s = synthesize(&input, 2).expect("synthesize");
+    assert_eq!(s.damping, Damping::Gram);
+    assert!(s.diagonal.as_deref().is_some_and(|d| d.contains("Farkas")), "{:?}", s.diagonal);
+    assert!(s.certified(), "the Gram member certifies");
+    let Outcome::Chosen { member, controller, .. } = &s.outcome else { panic!("chosen") };
+    assert!(s.family.admissible(member), "diagonally dominant Gram matrices");
+    let off_diagonal =
+        |block| s.family.unknowns.iter().zip(member).any(|(u, v)| u.block == block && u.is_cross() && *v != zero());
+    assert!(
+        off_diagonal(Block::RTilde) && off_diagonal(Block::RZero),
+        "both Gram matrices have entries off the diagonal"
+    );
+    let r_ell = &controller.summary.r_ell;
+    assert!(r_ell.contains("R_ℓ[z1,z2] = ") && r_ell.contains("R_ℓ[z2,z1] = "), "R_ℓ is not diagonal: {r_ell}");
+    for id in ["structure.r_zero_psd", "C2.epd", "C1.matching", "crosscheck.independent"] {
+        let check = controller.checks.iter().find(|c| c.id == id).expect(id);
+        assert_eq!(check.verdict, Verdict::Holds, "{id}: {}", check.detail);
+    }
+    // The same sets as the plain Brockett integrator: the target and {z1 = z2 = 0}.
+    let sets = controller.invariant_sets.as_ref().expect("the LaSalle step");
+    assert_eq!(sets.sets.len(), 2, "{sets:?}");
+    assert!(sets.trajectories_bounded, "H is a positive definite quadratic form");
+
+    // A Gram entry pushed past dominance is no longer admissible.
+    let k = s.family.unknowns.iter().zip(member).position(|(u, v)| u.is_cross() && *v != zero()).unwrap();
+    let mut beyond = member.clone();
+    beyond[k] = &beyond[k] * num_rational::BigRational::from_integer(3.into());
+    assert!(!s.family.admissible(&beyond), "not diagonally dominant");
+}
+
+/// Gram damping on a system that has a diagonal member still chooses a
+/// certified one (the diagonal ansatz is part of the Gram ansatz), and a
+/// Gram ansatz above the budget is refused up front.
+#[test]
+fn gram_damping_contains_the_diagonal_members_and_is_bounded() {
+    let input = specs().join("synth").join("chained-3.toml");
+    let s = synthesize_with(&input, 2, synthesis::MAX_UNKNOWNS, DampingSearch::Gram).expect("synthesize");
+    assert_eq!(s.damping, Damping::Gram);
+    assert!(s.certified());
+    let paper = member(&s.family, &input, &specs().join("chained-3.toml"));
+    assert!(s.family.admissible(&paper), "Proposition 2 is a member of the Gram family");
+    let big = specs().join("synth").join("chained-8.toml");
+    match synthesize_with(&big, 2, synthesis::MAX_UNKNOWNS, DampingSearch::Gram) {
+        Err(Error::Synthesis(m)) => assert!(m.contains("Gram entries") && m.contains("budget"), "{m}"),
+        other => panic!("expected a refusal, got {:?}", other.map(|s| s.certified())),
+    }
+}
+
+fn zero() -> num_rational::BigRational {
+    num_rational::BigRational::from_integer(0.into())
 }
