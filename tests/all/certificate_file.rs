@@ -86,13 +86,27 @@ fn statement<'a>(v: &'a mut Value, id: &str) -> &'a mut Value {
     all.iter_mut().find(|s| s["id"] == id).unwrap_or_else(|| panic!("statement {id}"))
 }
 
+/// A tamper: what it changes, the change, the statement that must fail.
+type Tamper = fn(&mut Value);
+
+/// Each case applied to `good` alone is rejected, naming its statement.
+fn rejected(good: &Value, dir: &Path, cases: Vec<(&str, Tamper, &str)>) {
+    for (what, tamper, id) in cases {
+        let mut v = good.clone();
+        tamper(&mut v);
+        match check(&parse(&v.to_string()).unwrap_or_else(|e| panic!("{what}: {e}")), dir) {
+            Err(Error::Fails { statement, .. }) => assert_eq!(statement, id, "{what}"),
+            other => panic!("{what}: expected statement {id} to fail, got {other:?}"),
+        }
+    }
+}
+
 #[test]
 fn one_change_of_each_kind_in_a_real_certificate_is_rejected() {
     let dir = tempfile::tempdir().unwrap();
     let path = emit(designer::Config::new(4), dir.path());
     let good: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
     assert!(check(&parse(&good.to_string()).unwrap(), dir.path()).is_ok());
-    type Tamper = fn(&mut Value);
     let cases: Vec<(&str, Tamper, &str)> = vec![
         ("a coefficient of Q", |v| first_term(v, "Q")[0] = "7".into(), "identity.lyapunov_rate"),
         ("an exponent of Hs", |v| first_term(v, "Hs")[1][0] = 3.into(), "identity.shifted_energy"),
@@ -188,14 +202,7 @@ fn one_change_of_each_kind_in_a_real_certificate_is_rejected() {
             "emit.program",
         ),
     ];
-    for (what, tamper, id) in cases {
-        let mut v = good.clone();
-        tamper(&mut v);
-        match check(&parse(&v.to_string()).unwrap_or_else(|e| panic!("{what}: {e}")), dir.path()) {
-            Err(Error::Fails { statement, .. }) => assert_eq!(statement, id, "{what}"),
-            other => panic!("{what}: expected statement {id} to fail, got {other:?}"),
-        }
-    }
+    rejected(&good, dir.path(), cases);
     // without the tie of R_ell to R, the doubled R_ell would pass: the tie is what catches it
     let mut v = good.clone();
     for e in v["objects"]["R_ell"]["entries"].as_array_mut().unwrap() {
@@ -223,4 +230,44 @@ fn one_change_of_each_kind_in_a_real_certificate_is_rejected() {
     bytes[k] = b'+';
     std::fs::write(&code, bytes).unwrap();
     assert!(matches!(check_file(&path), Err(Error::FileFails { .. })), "one byte of the emitted file");
+}
+
+/// Full damping carried: the crossed-energy Brockett member's `R̃` is not
+/// diagonal and its `R_0 = (z1² + z1z2 + z2²)/2` is no sum of monomial
+/// squares, and still every statement is carried — C2 by the exact LDLᵀ of
+/// its constant Gram matrix, `R_0 ⪰ 0` by the prover's squares — and a
+/// change of an LDLᵀ vector, of a weight's scale or of a square is rejected.
+#[test]
+fn gram_damping_is_carried_and_its_witnesses_are_checked() {
+    let dir = tempfile::tempdir().unwrap();
+    let spec = specs().join("synth").join("found").join("brockett-crossed.toml");
+    let path = emit(designer::Config::from_spec(&spec), dir.path());
+    let good: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    let report = check(&parse(&good.to_string()).unwrap(), dir.path()).expect("accepted");
+    assert_eq!(report.statements, 17, "every statement carried");
+    let c2 = good["statements"].as_array().unwrap().iter().find(|s| s["id"] == "C2.epd").unwrap();
+    assert_eq!(c2["ldl"].as_array().unwrap().len(), 2, "two LDLᵀ terms of a 2×2 Gram matrix");
+    let cases: Vec<(&str, Tamper, &str)> = vec![
+        (
+            "the off-diagonal entry of an LDLᵀ vector",
+            |v| {
+                statement(v, "C2.epd")["ldl"][0]["vector"][1] =
+                    serde_json::json!({"terms": [["-1/3", [0, 0, 0, 0, 0]]]})
+            },
+            "C2.epd",
+        ),
+        (
+            "the scale of an LDLᵀ weight",
+            |v| statement(v, "C2.epd")["ldl"][1]["weight"]["expr"]["mul"][0]["const"] = "1".into(),
+            "C2.epd",
+        ),
+        (
+            "a square of R_0's sum of squares",
+            |v| {
+                statement(v, "structure.r_zero_psd")["ldl"][0]["weight"]["sos"][0]["square"]["terms"][0][0] = "3".into()
+            },
+            "structure.r_zero_psd",
+        ),
+    ];
+    rejected(&good, dir.path(), cases);
 }

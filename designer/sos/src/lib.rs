@@ -34,11 +34,14 @@
 //! * [`Nonnegativity::Fails`] / [`Psd::Fails`]: an exact rational point (and
 //!   vector) where the value is negative, computed in exact arithmetic.
 //! * [`Nonnegativity::NotProven`] / [`Psd::NotProven`]: neither. Nonnegative
-//!   polynomials that are not sums of squares land here, and so do sums of
-//!   squares whose Gram matrices are all singular (for example a square of a
-//!   polynomial with real zeros, when the Gram matrix is not unique): the
-//!   rounding step needs an interior point. It also covers polynomials
-//!   beyond the size limits ([`Options`]).
+//!   polynomials that are not sums of squares land here, and so may sums of
+//!   squares whose Gram matrices are all singular: the rounding step needs an
+//!   interior point. When the real zeros of `p` span a rational kernel
+//!   (zeros along lines and rationally parametrised curves), [`face`]
+//!   restricts the search to the face they cut out and proves those; at
+//!   isolated irrational zeros the face is irrational and the answer stays
+//!   `NotProven`. It also covers polynomials beyond the size limits
+//!   ([`Options`]).
 //!
 //! There is no fourth verdict "holds numerically".
 //!
@@ -70,6 +73,7 @@
 
 pub mod basis;
 pub mod exact;
+pub mod face;
 pub mod poly;
 pub mod proof;
 pub mod propose;

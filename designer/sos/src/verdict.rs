@@ -18,7 +18,8 @@ pub enum Nonnegativity {
     /// No certificate was found and no counterexample either. This is *not*
     /// a "no": `p` may be nonnegative without being a sum of squares (the
     /// Motzkin polynomial), or too large for the limits, or a sum of squares
-    /// whose every Gram matrix is singular (where rounding cannot succeed).
+    /// whose every Gram matrix is singular and whose real zeros do not give
+    /// a rational face ([`crate::face`]).
     NotProven {
         /// Why, in words.
         reason: String,
@@ -206,6 +207,11 @@ fn exact_check(p: &Poly, s: &GramStructure, g: Matrix) -> Option<SosProof> {
 /// certificates, never create a false one: whatever is found is checked
 /// exactly against `p`.
 fn sos_search(p: &Poly, s: &GramStructure, o: &Options) -> Option<SosProof> {
+    interior_search(p, s, o).or_else(|| crate::face::gram_on_face(p, s).and_then(|g| exact_check(p, s, g)))
+}
+
+/// [`sos_search`] inside the cone: rounding needs a Gram matrix with a margin.
+fn interior_search(p: &Poly, s: &GramStructure, o: &Options) -> Option<SosProof> {
     let mut current = s.clone();
     for _ in 0..3 {
         let last = match sos_attempt(p, &current, o) {

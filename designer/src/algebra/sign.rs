@@ -158,7 +158,7 @@ fn by_parameter_monomials(p: &Poly, ring: &Ring, hints: &[(&str, &Poly)]) -> Opt
 }
 
 /// `p` in the sum-of-squares prover's polynomials (same variables, exact coefficients).
-fn to_sos(p: &Poly, ring: &Ring) -> designer_sos::Poly {
+pub(crate) fn to_sos(p: &Poly, ring: &Ring) -> designer_sos::Poly {
     designer_sos::Poly::from_terms(
         ring.nvars(),
         p.into_iter()
@@ -604,6 +604,11 @@ mod tests {
                 let sign = nonnegative(p, &r, &[("Hs", &hs)]);
                 assert!(matches!(sign, Sign::Nonnegative(_)), "{name}: {sign:?}");
             }
+            // the sum of squares with curves of real zeros (every Gram matrix singular): facial reduction
+            let curve = sub(&sub(&z1, &z2), &sq(&z3));
+            let singular = mul(&add(&sq(&z1), &sq(&z2)), &add(&sq(&curve), &sq(&z2)));
+            let sign = nonnegative(&singular, &r, &[]);
+            assert!(matches!(sign, Sign::Nonnegative(ref why) if why.contains("sum of squares")), "{sign:?}");
             // and what is false stays unproven or refuted
             let wrong = sub(&mul(&g, &sq(&d)), &mul(&b, &sq(&z1)));
             assert!(!matches!(nonnegative(&wrong, &r, &[]), Sign::Nonnegative(_)));

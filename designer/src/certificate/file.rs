@@ -29,7 +29,7 @@
 
 use serde_json::{Value, json};
 
-use crate::algebra::{Assumption, Poly, PolyMatrix, Ring, mul};
+use crate::algebra::{Assumption, Poly, PolyMatrix, Ring, add, mul};
 use crate::control_law::ControlLaw;
 use crate::design::Design;
 use crate::notation::expr::{Node, VarKind};
@@ -110,35 +110,32 @@ pub fn certificate_file(
     } else {
         not_carried.push("C3.minimum");
     }
-    let zero_witness = diagonal_witness(&design.r_zero, &plant.partition.zero, None, ring);
+    let zero_expr = json!({ "ref": "R_zero" });
+    let zero_witness = psd_witness(&design.r_zero, None, &zero_expr, ring);
     let epd_m = design.r_ell.add(&design.r_ell.transpose());
-    let epd_witness = diagonal_witness(&epd_m, &plant.partition.ell, Some(&hs), ring);
-    match &zero_witness {
-        Some(w) => {
-            statements.push(psd("structure.r_zero_psd", json!({ "ref": "R_zero" }), w, &plant.partition.zero, ring))
-        }
-        None => not_carried.push("structure.r_zero_psd"),
-    }
     let epd_expr =
         json!({ "mul": [ { "add": [ { "ref": "R_ell" }, { "transpose": { "ref": "R_ell" } } ] }, { "ref": "Hs" } ] });
+    let epd_witness = psd_witness(&epd_m, Some(&hs), &epd_expr, ring);
+    match &zero_witness {
+        Some(w) => statements.push(psd("structure.r_zero_psd", zero_expr, w, ring)),
+        None => not_carried.push("structure.r_zero_psd"),
+    }
     match &epd_witness {
-        Some(w) => statements.push(psd("C2.epd", epd_expr, w, &plant.partition.ell, ring)),
+        Some(w) => statements.push(psd("C2.epd", epd_expr, w, ring)),
         None => not_carried.push("C2.epd"),
     }
     match (&zero_witness, &epd_witness) {
         (Some(z), Some(e)) => {
-            // Q = Σ_0 g0ᵢ²·R0ᵢᵢ + ½·Σ_ℓ gᵢ²·((R_ℓ + R_ℓᵀ)·Hs)ᵢᵢ: each witness term times gᵢ.
+            // Q = ∇H_0ᵀR_0∇H_0 + ½·∇H_ℓᵀ((R_ℓ + R_ℓᵀ)·Hs)∇H_ℓ with each matrix
+            // Σ_k w_k·v_k·v_kᵀ: each square of w_k times v_kᵀ∇H.
             let (g0, g) = (design.grad_zero(plant), design.grad_ell(plant));
             let mut sos = Vec::new();
             for (terms, grads, factor) in [(z, &g0, (1, 1)), (e, &g, (1, 2))] {
-                for (slot, squares) in terms {
-                    for s in squares {
+                for term in terms {
+                    let along = term.vector.iter().zip(grads).fold(ring.zero(), |acc, (v, gi)| add(&acc, &mul(v, gi)));
+                    for s in &term.squares {
                         let weight = &s.weight * num_rational::BigRational::new(factor.0.into(), factor.1.into());
-                        sos.push(Square {
-                            weight,
-                            multiplier: s.multiplier.clone(),
-                            square: mul(&s.square, &grads[*slot]),
-                        });
+                        sos.push(Square { weight, multiplier: s.multiplier.clone(), square: mul(&s.square, &along) });
                     }
                 }
             }
@@ -263,17 +260,31 @@ fn embed(plant: &Plant, ell: &PolyMatrix, zero: &PolyMatrix) -> PolyMatrix {
     PolyMatrix::from_rows(rows, n)
 }
 
-/// For a diagonal `m` (indexed by the slots of `part`), optionally times
-/// `factor`: per nonzero diagonal slot, the terms `c·Π params·square²` of its
-/// entry, when the entry is `factor^(2k)`-free-of-sign: `h^(2k)·Σ c·params·x^(2b)`
-/// with every `c > 0` (`h` the factor, divided out as often as it divides).
-fn diagonal_witness(
-    m: &PolyMatrix,
-    part: &[usize],
-    factor: Option<&Poly>,
-    ring: &Ring,
-) -> Option<Vec<(usize, Vec<Square>)>> {
-    let k = part.len();
+/// One term `w·v·vᵀ` of a `psd` witness: the weight as an expression of
+/// the file (an entry of the matrix, scaled), the vector, and the squares
+/// that prove `w ≥ 0`.
+struct LdlWitness {
+    weight: Value,
+    vector: Vec<Poly>,
+    squares: Vec<Square>,
+}
+
+/// `m` (times `factor`) as `Σ w_k·v_k·v_kᵀ` with each `w_k ≥ 0` witnessed,
+/// `expr` naming `m·factor` in the file: diagonal `m` entry by entry
+/// ([`diagonal_witness`]), or `m = e·C` for one polynomial `e` and a
+/// constant symmetric `C` (a Gram damping such as `[[1, −½], [−½, 1]]`), by
+/// the exact LDLᵀ of `C`.
+fn psd_witness(m: &PolyMatrix, factor: Option<&Poly>, expr: &Value, ring: &Ring) -> Option<Vec<LdlWitness>> {
+    diagonal_witness(m, factor, expr, ring).or_else(|| scaled_constant_witness(m, factor, expr, ring))
+}
+
+/// For a diagonal `m`, optionally times `factor`: per nonzero diagonal
+/// entry `w = (m·factor)_aa`, `v = e_a`, and the terms `c·Π params·square²`
+/// of `w` when it is `factor^(2k)`-times-nonnegative-terms (`h^(2k)·Σ c·params·x^(2b)`,
+/// every `c > 0`), or, without a factor, a sum of squares found by the
+/// prover.
+fn diagonal_witness(m: &PolyMatrix, factor: Option<&Poly>, expr: &Value, ring: &Ring) -> Option<Vec<LdlWitness>> {
+    let k = m.rows();
     if (0..k).any(|a| (0..k).any(|b| a != b && !m.get(a, b).is_zero())) {
         return None;
     }
@@ -286,9 +297,79 @@ fn diagonal_witness(
         if entry.is_zero() {
             continue;
         }
-        out.push((a, entry_witness(&entry, factor, ring)?));
+        let squares =
+            entry_witness(&entry, factor, ring).or_else(|| factor.is_none().then(|| sos_witness(&entry, ring))?)?;
+        let vector = (0..k).map(|b| if b == a { ring.rational(1, 1) } else { ring.zero() }).collect();
+        out.push(LdlWitness { weight: json!({ "entry": [expr.clone(), a, a] }), vector, squares });
     }
     Some(out)
+}
+
+/// `m = e·C` with `e` its first nonzero diagonal entry `m_rr` and `C`
+/// constant: `C = L·diag(d)·Lᵀ` exactly, so `m·factor = Σ_k (d_k·(m·factor)_rr)·l_k·l_kᵀ`.
+fn scaled_constant_witness(
+    m: &PolyMatrix,
+    factor: Option<&Poly>,
+    expr: &Value,
+    ring: &Ring,
+) -> Option<Vec<LdlWitness>> {
+    use num_rational::BigRational;
+    let k = m.rows();
+    let r = (0..k).find(|&a| !m.get(a, a).is_zero())?;
+    let e = m.get(r, r);
+    let c: Vec<Vec<BigRational>> = (0..k)
+        .map(|i| (0..k).map(|j| constant_ratio(m.get(i, j), e)).collect::<Option<Vec<_>>>())
+        .collect::<Option<_>>()?;
+    let designer_sos::LdlOutcome::Psd { l, d } = designer_sos::ldl(&c) else { return None };
+    let base = match factor {
+        Some(h) => mul(e, h),
+        None => e.clone(),
+    };
+    let mut out = Vec::new();
+    for (col, dk) in d.iter().enumerate() {
+        if num_traits::Zero::is_zero(dk) {
+            continue;
+        }
+        let weight_poly = mul(&base, &ring.constant(crate::algebra::from_big(dk)));
+        let squares = entry_witness(&weight_poly, factor, ring)?;
+        let vector = (0..k).map(|i| ring.constant(crate::algebra::from_big(&l[i][col]))).collect();
+        let weight = json!({ "mul": [ { "const": dk.to_string() }, { "entry": [expr.clone(), r, r] } ] });
+        out.push(LdlWitness { weight, vector, squares });
+    }
+    Some(out)
+}
+
+/// `c` with `a = c·b` for a rational `c` (`b ≠ 0`), when there is one.
+fn constant_ratio(a: &Poly, b: &Poly) -> Option<num_rational::BigRational> {
+    if a.is_zero() {
+        return Some(num_traits::Zero::zero());
+    }
+    let lead = |p: &Poly| p.into_iter().last().map(|t| (t.exponents.to_vec(), crate::algebra::to_big(t.coefficient)));
+    let ((ea, ca), (eb, cb)) = (lead(a)?, lead(b)?);
+    if ea != eb || a.nterms() != b.nterms() {
+        return None;
+    }
+    let ratio = ca / cb;
+    let scaled = mul(b, &b.constant(crate::algebra::from_big(&ratio)));
+    (scaled == *a).then_some(ratio)
+}
+
+/// The squares of the sum-of-squares prover's proof that `p ≥ 0` (for
+/// every real value of the parameters too), when it finds one.
+fn sos_witness(p: &Poly, ring: &Ring) -> Option<Vec<Square>> {
+    let designer_sos::Nonnegativity::Proven(proof) =
+        designer_sos::prove_nonnegative(&crate::algebra::sign::to_sos(p, ring))
+    else {
+        return None;
+    };
+    let squares = proof.squares().into_iter().map(|(weight, q)| {
+        let square = q.terms().iter().fold(ring.zero(), |acc, (exps, c)| {
+            let e: Vec<u16> = exps.iter().map(|&x| u16::try_from(x).unwrap_or(u16::MAX)).collect();
+            add(&acc, &ring.rational(1, 1).monomial(crate::algebra::from_big(c), e))
+        });
+        Square { weight, multiplier: Vec::new(), square }
+    });
+    Some(squares.collect())
 }
 
 fn entry_witness(p: &Poly, hint: Option<&Poly>, ring: &Ring) -> Option<Vec<Square>> {
@@ -338,17 +419,13 @@ fn sos_json(squares: &[Square], ring: &Ring) -> Vec<Value> {
         .collect()
 }
 
-/// A `psd` statement for a diagonal matrix: `Σ_a W_a·e_a e_aᵀ`, each weight
-/// the entry itself with its witness.
-fn psd(id: &str, expr: Value, witness: &[(usize, Vec<Square>)], part: &[usize], ring: &Ring) -> Value {
-    let k = part.len();
+/// A `psd` statement: `expr = Σ_k w_k·v_k·v_kᵀ`, each weight with its witness.
+fn psd(id: &str, expr: Value, witness: &[LdlWitness], ring: &Ring) -> Value {
     let ldl: Vec<Value> = witness
         .iter()
-        .map(|(a, squares)| {
-            let vector: Vec<Value> =
-                (0..k).map(|b| poly(&if b == *a { ring.rational(1, 1) } else { ring.zero() }, ring)).collect();
-            let weight = json!({ "entry": [expr.clone(), a, a] });
-            json!({ "weight": { "expr": weight, "sos": sos_json(squares, ring) }, "vector": vector })
+        .map(|t| {
+            let vector: Vec<Value> = t.vector.iter().map(|v| poly(v, ring)).collect();
+            json!({ "weight": { "expr": t.weight, "sos": sos_json(&t.squares, ring) }, "vector": vector })
         })
         .collect();
     json!({ "id": id, "kind": "psd", "expr": expr, "ldl": ldl })

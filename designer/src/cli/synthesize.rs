@@ -202,6 +202,9 @@ fn summary(s: &Synthesis) -> String {
             .map(|(k, v)| format!("{} = {v}", s.unknown_name(k)))
             .collect();
         out.push_str(&format!("  chosen ({} nonzero): {}\n", terms.len(), terms.join(", ")));
+        if !s.why.is_empty() {
+            out.push_str(&format!("  why: {}\n", s.why));
+        }
     }
     let inputs = synthesis::Moving::names;
     if !s.moving.revived.is_empty() {
@@ -270,6 +273,7 @@ fn family_json(s: &Synthesis) -> Value {
         "equations": f.equations.len(),
         "rank": f.echelon.rank(),
         "dimension": f.dimension(),
+        "why": s.why,
         "basis": basis,
         "outcome": outcome,
     })

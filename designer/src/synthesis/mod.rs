@@ -11,7 +11,10 @@
 //!    coefficients `≥ 0`), and one chosen deterministically by an exact
 //!    linear program ([`simplex`]); or, when there is none, a Farkas
 //!    certificate re-checked exactly.
-//! 4. [`text`]: the chosen `J`, `R` written into the spec, which the ordinary
+//! 4. [`preference`]: the cheapest member compared with a few pure
+//!    alternatives by their invariant sets (the LaSalle step); fewer sets
+//!    besides the target wins.
+//! 5. [`text`]: the chosen `J`, `R` written into the spec, which the ordinary
 //!    certificate then decides — synthesis proposes, the certificate (and its
 //!    independent cross-check) proves.
 //!
@@ -26,6 +29,7 @@ pub mod compare;
 mod family;
 mod linear;
 mod modular;
+mod preference;
 mod simplex;
 mod text;
 
@@ -66,6 +70,9 @@ pub struct Synthesis {
     /// Why the diagonal ansatz had no member, when [`DampingSearch::Auto`]
     /// went on to Gram damping (or did not, and why).
     pub diagonal: Option<String>,
+    /// Why the chosen member is the one it is (the `preference` module); empty when
+    /// there is no certified member.
+    pub why: String,
     /// The input spec, as read.
     input: Input,
 }
@@ -182,7 +189,7 @@ impl Synthesis {
 
 /// Whether every `u` of the controller's law is 0 (the trivial closed loop).
 pub fn law_is_zero(controller: &Controller) -> bool {
-    !controller.formulas.u.is_empty() && controller.formulas.u.iter().all(|u| u == "0")
+    preference::law_is_zero(controller)
 }
 
 /// The default budget of the ansatz's unknowns ([`synthesize_within`]): order
@@ -225,7 +232,7 @@ pub fn synthesize_within(path: &Path, degree: u32, max_unknowns: u64) -> Result<
 /// `degree` with the damping `search` says, chooses a member and certifies
 /// it. Bad input is an error; an empty family or a member whose certificate
 /// fails is a result. An ansatz of more than `max_unknowns` unknowns
-/// (counted before anything is built, [`ansatz::count_with`]) is refused up front.
+/// (counted before anything is built, `ansatz::count_with`) is refused up front.
 pub fn synthesize_with(path: &Path, degree: u32, max_unknowns: u64, search: DampingSearch) -> Result<Synthesis, Error> {
     if !DEGREES.contains(&degree) {
         return Err(Error::Synthesis(format!(
@@ -294,7 +301,24 @@ pub fn synthesize_with(path: &Path, degree: u32, max_unknowns: u64, search: Damp
             Outcome::Chosen { member, spec: spec_text, controller: Box::new(controller) }
         }
     };
-    Ok(Synthesis { name, degree, states, family, outcome, moving, damping, diagonal, input })
+    let mut s =
+        Synthesis { name, degree, states, family, outcome, moving, damping, diagonal, why: String::new(), input };
+    if s.certified()
+        && let Outcome::Chosen { member, controller, .. } = &s.outcome
+    {
+        crate::progress::stage("invariant sets of the alternatives");
+        let certify = |c: &[BigRational]| -> Result<(String, Controller), Error> {
+            let (text, path) = s.spec_text(c)?;
+            let controller = crate::pipeline::from_spec(crate::spec::parse(path, text.clone())?)?;
+            Ok((text, controller))
+        };
+        let (preferred, why) = preference::fewer_undesired_sets(&s.family, member, controller, certify)?;
+        s.why = why;
+        if let Some(p) = preferred {
+            s.outcome = Outcome::Chosen { member: p.member, spec: p.spec, controller: Box::new(p.controller) };
+        }
+    }
+    Ok(s)
 }
 
 /// The family of the ansatz with `damping` and its choice.

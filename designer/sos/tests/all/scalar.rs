@@ -172,3 +172,29 @@ fn the_rendering_reads_as_a_sum_of_squares() {
     assert_eq!(sum, p);
     assert_eq!(proof.render(&["x"]), "(-x + 1)^2");
 }
+
+/// Sums of squares whose every Gram matrix is singular (real zeros along
+/// curves): proven by facial reduction on the zeros; the same with a little
+/// taken off is refuted, not proven. A sum of squares whose zeros are
+/// isolated irrational points (an irrational face) is not refuted — this
+/// method does not reach it, and it must not be called negative.
+#[test]
+fn sums_of_squares_with_curves_of_real_zeros_are_proven_on_their_face() {
+    let (z1, z2, z3) = (var(3, 0), var(3, 1), var(3, 2));
+    let names = ["z1", "z2", "z3"];
+    // (z1² + z2²)·((z1 − z2 − z3²)² + z2²): zero on z1 = z2 = 0 and on z2 = 0, z1 = z3²
+    let d = &(&z1 - &z2) - &(&z3 * &z3);
+    let p = &(&sq(&z1) + &sq(&z2)) * &(&sq(&d) + &sq(&z2));
+    proven(&p, &names);
+    let z1_cubed = &(&z1 * &z1) * &z1;
+    fails(&(&p - &sq(&z1_cubed).scale(&frac(1, 1000))));
+    // (z1 − z2²)²·(1 + z3²): zero on the parabola z1 = z2² for every z3
+    let q = &sq(&(&z1 - &(&z2 * &z2))) * &(&int(3, 1) + &sq(&z3));
+    proven(&q, &names);
+    // (1 − z1 + z2z3)² + (z1 − 2z2)² + (z3² − z1z2 + 3)²: two isolated irrational zeros
+    let a = &(&int(3, 1) - &z1) + &(&z2 * &z3);
+    let b = &z1 - &(&int(3, 2) * &z2);
+    let c = &(&(&z3 * &z3) - &(&z1 * &z2)) + &int(3, 3);
+    let irrational = &(&sq(&a) + &sq(&b)) + &sq(&c);
+    assert!(!prove_nonnegative(&irrational).is_fails(), "a sum of squares is never refuted");
+}
