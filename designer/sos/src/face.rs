@@ -24,6 +24,13 @@
 //!    least squares back onto the `t`-space), rounded to rationals — any
 //!    rational `t` keeps `p = mᵀGm` exact.
 //!
+//! When the zeros give no rational kernel (isolated irrational zeros), the
+//! kernel is taken from a Gram matrix of low rank instead
+//! ([`crate::propose::Proposer::low_rank`], ranks `1, 2, …` up to a side of
+//! [`LOW_RANK_SIDE`]): a sum of squares of `r` polynomials with rational
+//! coefficients has a rational Gram matrix of rank `r`, whose kernel is
+//! rational even when the zeros are not.
+//!
 //! The result is only a proposal: the caller factorises `G` exactly and
 //! [`crate::SosProof::verify`] re-expands it against `p`. A wrong zero, a
 //! wrong rounding or a wrong kernel costs a proof, never a false one.
@@ -55,6 +62,11 @@ pub fn gram_on_face(p: &Poly, s: &GramStructure) -> Option<Matrix> {
     if side == 0 || side > MAX_SIDE || p.nvars() > MAX_VARS {
         return None;
     }
+    zeros_face(p, s).or_else(|| low_rank_face(p, s))
+}
+
+/// The face cut out by the kernel vectors `m(x*)` of the real zeros.
+fn zeros_face(p: &Poly, s: &GramStructure) -> Option<Matrix> {
     let zeros = real_zeros(p);
     // m(x*) is a kernel vector when p(x*) is negligible against ‖m(x*)‖²
     // (mᵀGm = p): near a zero where m itself vanishes its direction is noise
@@ -69,15 +81,60 @@ pub fn gram_on_face(p: &Poly, s: &GramStructure) -> Option<Matrix> {
     if vectors.is_empty() {
         return None;
     }
-    let kernel = rational_span(&vectors, side)?;
+    on_kernel(p, s, &vectors)
+}
+
+/// The face of the kernel spanned by `vectors`, read back as rationals, and
+/// a Gram matrix inside it.
+fn on_kernel(p: &Poly, s: &GramStructure, vectors: &[Vec<f64>]) -> Option<Matrix> {
+    let side = s.basis.len();
+    let kernel = rational_span(vectors, side)?;
     if kernel.is_empty() || kernel.len() >= side {
         return None;
     }
     let w = complement(&kernel, side);
-    let system = FaceSystem::new(p, s, &w);
-    let system = system?;
+    let system = FaceSystem::new(p, s, &w)?;
     let sm = system.interior()?;
     Some(congruence(&w, &sm))
+}
+
+/// Low-rank attempts are made up to this Gram side (each rank costs up to
+/// 2000 eigendecompositions).
+pub const LOW_RANK_SIDE: usize = 16;
+
+/// Rounds of [`crate::propose::Proposer::low_rank`] per rank.
+const LOW_RANK_ROUNDS: usize = 2000;
+
+/// The face of a Gram matrix of low rank: for each rank `r` from 1 up,
+/// alternating projections onto the affine space and onto the PSD matrices
+/// of rank `≤ r`; when they converge (the other eigenvalues vanish to
+/// `1e-10` of the largest), the eigenvectors of the vanishing eigenvalues
+/// are the kernel, read back as rationals. It reaches sums of squares whose
+/// zeros are isolated irrational points but whose decomposition is rational
+/// (`(1 − z1 + z2z3)² + (z1 − 2z2)² + (z3² − z1z2 + 3)²`: rank 3).
+fn low_rank_face(p: &Poly, s: &GramStructure) -> Option<Matrix> {
+    let side = s.basis.len();
+    if side > LOW_RANK_SIDE {
+        return None;
+    }
+    for rank in 1..side {
+        let mut proposer = crate::propose::Proposer::new(s, p);
+        let _ = proposer.run(0.0, 300);
+        let Some(eig) = proposer.low_rank(rank, LOW_RANK_ROUNDS) else { continue };
+        let mut order: Vec<usize> = (0..side).collect();
+        order.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a]));
+        let top = eig.eigenvalues[order[0]];
+        let vanishing = order[rank..].iter().all(|&i| eig.eigenvalues[i].abs() <= 1e-10 * top);
+        if !(top > 0.0 && vanishing) {
+            continue;
+        }
+        let kernel: Vec<Vec<f64>> =
+            order[rank..].iter().map(|&i| eig.eigenvectors.column(i).iter().copied().collect()).collect();
+        if let Some(g) = on_kernel(p, s, &kernel) {
+            return Some(g);
+        }
+    }
+    None
 }
 
 /// `m(x)` in floats.

@@ -37,10 +37,10 @@
 //!   polynomials that are not sums of squares land here, and so may sums of
 //!   squares whose Gram matrices are all singular: the rounding step needs an
 //!   interior point. When the real zeros of `p` span a rational kernel
-//!   (zeros along lines and rationally parametrised curves), [`face`]
-//!   restricts the search to the face they cut out and proves those; at
-//!   isolated irrational zeros the face is irrational and the answer stays
-//!   `NotProven`. It also covers polynomials beyond the size limits
+//!   (zeros along lines and rationally parametrised curves), or a Gram
+//!   matrix of low rank has one, [`face`] restricts the search to that face
+//!   and proves those; a sum of squares all of whose faces are irrational
+//!   stays `NotProven`. It also covers polynomials beyond the size limits
 //!   ([`Options`]).
 //!
 //! There is no fourth verdict "holds numerically".

@@ -139,6 +139,40 @@ impl<'a> Proposer<'a> {
         }
         Stage { gram: self.g.clone(), scale_exp: self.scale_exp, min_eigenvalue: min, reached, iterations }
     }
+
+    /// Alternates the affine projection with the nearest PSD matrix of rank
+    /// `≤ rank` (the top `rank` eigenvalues kept, clipped at 0, the rest
+    /// dropped) for `iters` rounds from the current iterate, and returns the
+    /// eigendecomposition of the last affine iterate: near a Gram matrix of
+    /// that rank its smallest `n − rank` eigenvalues vanish, and their
+    /// eigenvectors are the kernel every such matrix has. A non-convex
+    /// heuristic (it proposes a face; [`crate::face`] decides it exactly).
+    pub fn low_rank(&mut self, rank: usize, iters: usize) -> Option<SymmetricEigen<f64, nalgebra::Dyn>> {
+        let n = self.g.nrows();
+        for it in 0..iters {
+            let eig = SymmetricEigen::try_new(self.g.clone(), f64::EPSILON, EIGEN_SWEEPS)?;
+            let mut order: Vec<usize> = (0..n).collect();
+            order.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a]));
+            let top = eig.eigenvalues[order[0]].abs().max(f64::MIN_POSITIVE);
+            let tail = order[rank.min(n)..].iter().map(|&i| eig.eigenvalues[i].abs()).fold(0.0, f64::max);
+            // converged, or (after a first stretch) not heading for this rank
+            if tail <= 1e-13 * top || (it == iters / 4 && tail > 1e-4 * top) {
+                return Some(eig);
+            }
+            let mut kept = nalgebra::DVector::zeros(n);
+            for &i in order.iter().take(rank) {
+                kept[i] = eig.eigenvalues[i].max(0.0);
+            }
+            let v = &eig.eigenvectors;
+            let g = v * DMatrix::from_diagonal(&kept) * v.transpose();
+            self.g = (&g + g.transpose()) * 0.5;
+            self.project_affine();
+            if self.g.iter().any(|v| !v.is_finite()) {
+                return None;
+            }
+        }
+        SymmetricEigen::try_new(self.g.clone(), f64::EPSILON, EIGEN_SWEEPS)
+    }
 }
 
 #[cfg(test)]

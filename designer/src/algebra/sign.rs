@@ -609,6 +609,14 @@ mod tests {
             let singular = mul(&add(&sq(&z1), &sq(&z2)), &add(&sq(&curve), &sq(&z2)));
             let sign = nonnegative(&singular, &r, &[]);
             assert!(matches!(sign, Sign::Nonnegative(ref why) if why.contains("sum of squares")), "{sign:?}");
+            // … and the one with two isolated irrational zeros (a rational decomposition of rank 3)
+            let one = r.rational(1, 1);
+            let a = add(&sub(&one, &z1), &mul(&z2, &z3));
+            let b2 = sub(&z1, &mul(&r.rational(2, 1), &z2));
+            let c3 = add(&sub(&sq(&z3), &mul(&z1, &z2)), &r.rational(3, 1));
+            let isolated = add(&add(&sq(&a), &sq(&b2)), &sq(&c3));
+            let sign = nonnegative(&isolated, &r, &[]);
+            assert!(matches!(sign, Sign::Nonnegative(ref why) if why.contains("sum of squares")), "{sign:?}");
             // and what is false stays unproven or refuted
             let wrong = sub(&mul(&g, &sq(&d)), &mul(&b, &sq(&z1)));
             assert!(!matches!(nonnegative(&wrong, &r, &[]), Sign::Nonnegative(_)));

@@ -105,7 +105,9 @@ pub fn certificate_file(
     // C3: the checker decides it from H alone (no witness), when H's terms of
     // degree 2 in the state read no parameter or H is an even positive form.
     let h = design.total_energy();
-    if quadratic_part_is_constant(&h, n) || super::minimum::even_positive_form(&h, n).is_some() {
+    // (not for a strict minimum proven by a sum of squares: the checker has no witness for it)
+    let hessian_decides = quadratic_part_is_constant(&h, n) && super::minimum::positive_definite_at_origin(&h, n);
+    if hessian_decides || super::minimum::even_positive_form(&h, n).is_some() {
         statements.push(json!({ "id": "C3.minimum", "kind": "minimum", "expr": { "ref": "H" }, "state": states }));
     } else {
         not_carried.push("C3.minimum");

@@ -24,24 +24,80 @@ pub const STRICT_MINIMUM: &str = "∇H(0) = 0 and 0 is the strict minimum of H (
 /// Then `H(x) − H(0) ≥ Σ c_i·x_i^(2k_i)`, which is `> 0` for `x ≠ 0` and
 /// unbounded as `|x| → ∞`.
 pub(crate) fn even_positive_form(h: &crate::algebra::Poly, n: usize) -> Option<Vec<u16>> {
+    let even_positive = h.into_iter().all(|t| {
+        let (state, params) = t.exponents.split_at(n);
+        state.iter().all(|&e| e == 0) // H(0)
+            || (params.iter().all(|&e| e == 0)
+                && crate::algebra::to_big(t.coefficient) > num_rational::BigRational::from_integer(0.into())
+                && state.iter().all(|e| e % 2 == 0))
+    });
+    if even_positive { pure_even_powers(h, n) } else { None }
+}
+
+/// `p` at `x = 0`: its terms in which no state coordinate occurs.
+fn at_origin(p: &crate::algebra::Poly, n: usize) -> crate::algebra::Poly {
+    let mut out = p.zero();
+    for t in p.into_iter().filter(|t| t.exponents[..n].iter().all(|&e| e == 0)) {
+        out.append_monomial(t.coefficient.clone(), t.exponents);
+    }
+    out
+}
+
+/// Whether `∇²H(0)` is a constant positive definite matrix (positive pivots).
+pub(crate) fn positive_definite_at_origin(h: &crate::algebra::Poly, n: usize) -> bool {
+    let state: Vec<usize> = (0..n).collect();
+    constant_positive_definite(&hessian(h, &state).map(|p| at_origin(p, n))) == Some(Ok(()))
+}
+
+/// For each coordinate, the smallest `k` with `x_i^(2k)` a term of `H`
+/// with a positive rational coefficient (`None` if a coordinate has none).
+fn pure_even_powers(h: &crate::algebra::Poly, n: usize) -> Option<Vec<u16>> {
     let mut pure: Vec<Option<u16>> = vec![None; n];
     for t in h.into_iter() {
         let (state, params) = t.exponents.split_at(n);
-        if state.iter().all(|&e| e == 0) {
-            continue; // H(0)
-        }
-        let positive_constant = params.iter().all(|&e| e == 0)
-            && crate::algebra::to_big(t.coefficient) > num_rational::BigRational::from_integer(0.into());
-        if !positive_constant || state.iter().any(|e| e % 2 != 0) {
-            return None;
-        }
         let nonzero: Vec<usize> = (0..n).filter(|&i| state[i] > 0).collect();
-        if let [i] = nonzero[..] {
+        let positive = params.iter().all(|&e| e == 0)
+            && crate::algebra::to_big(t.coefficient) > num_rational::BigRational::from_integer(0.into());
+        if let [i] = nonzero[..]
+            && positive
+            && state[i] % 2 == 0
+        {
             let k = state[i] / 2;
             pure[i] = Some(pure[i].map_or(k, |old| old.min(k)));
         }
     }
     pure.into_iter().collect()
+}
+
+/// A strict global minimum with a singular Hessian, by a sum of squares:
+/// `H − H(0) − ε·Σ_i x_i^(2k_i)` (the lowest pure even power of each
+/// coordinate in `H`) proven `≥ 0` for every real value of the state and
+/// the parameters, for `ε = 1/2, 1/8, 1/64`. Then `H(x) − H(0) ≥ ε·Σ x_i^(2k_i)`,
+/// which is `> 0` for `x ≠ 0` and unbounded as `|x| → ∞`. The `ε` and the
+/// squares, when found.
+fn sos_strict_minimum(h: &crate::algebra::Poly, plant: &Plant) -> Option<(Vec<u16>, String, String)> {
+    let n = plant.n();
+    let powers = pure_even_powers(h, n)?;
+    let ring = &plant.ring;
+    let mut floor = ring.zero();
+    for (i, &k) in powers.iter().enumerate() {
+        let mut term = ring.rational(1, 1);
+        for _ in 0..2 * k {
+            term = crate::algebra::mul(&term, &ring.var(i));
+        }
+        floor = crate::algebra::add(&floor, &term);
+    }
+    let mut rest = ring.zero(); // H − H(0)
+    for t in h.into_iter().filter(|t| t.exponents[..n].iter().any(|&e| e > 0)) {
+        rest.append_monomial(t.coefficient.clone(), t.exponents);
+    }
+    for (num, den) in [(1, 2), (1, 8), (1, 64)] {
+        let p = crate::algebra::sub(&rest, &crate::algebra::mul(&floor, &ring.rational(num, den)));
+        if let crate::algebra::sign::Sign::Nonnegative(proof) = crate::algebra::sign::nonnegative(&p, ring, &[]) {
+            return Some((powers, format!("{num}/{den}"), proof));
+        }
+    }
+    None
 }
 
 /// `∇H(0) = 0` (every gradient entry vanishes at `x = 0`, for all parameters)
@@ -54,13 +110,7 @@ pub fn minimum(plant: &Plant, design: &Design) -> Check {
     let n = plant.n();
     let state: Vec<usize> = (0..n).collect();
     // p(0, γ, β): the terms in which no state coordinate occurs.
-    let at_origin = |p: &crate::algebra::Poly| {
-        let mut out = p.zero();
-        for t in p.into_iter().filter(|t| t.exponents[..n].iter().all(|&e| e == 0)) {
-            out.append_monomial(t.coefficient.clone(), t.exponents);
-        }
-        out
-    };
+    let at_origin = |p: &crate::algebra::Poly| at_origin(p, n);
     for (i, g) in gradient(&h, &state).iter().enumerate() {
         let g0 = at_origin(g);
         if !g0.is_zero() {
@@ -84,10 +134,18 @@ pub fn minimum(plant: &Plant, design: &Design) -> Check {
                 k + 1,
                 powers.iter().enumerate().map(|(i, k)| format!("{}^{}", plant.state_name(i), 2 * k)).collect::<Vec<_>>().join(", ")
             )),
-            None => builder.fails(
-                "∇²H(0) is not positive definite",
-                format!("pivot {} of the exact elimination of ∇²H(0) is ≤ 0", k + 1),
-            ),
+            None => match sos_strict_minimum(&h, plant) {
+                Some((powers, eps, proof)) => Check::new("C3.minimum", "C3, eq. (minconh)", STRICT_MINIMUM).holds(format!(
+                    "∇²H(0) is singular (pivot {}), but H − H(0) − ε·({}) ≥ 0 with ε = {eps} ({proof}): \
+                     H(x) − H(0) ≥ ε·Σ x_i^(2k_i) > 0 for x ≠ 0, so 0 is the strict global minimum and H is proper",
+                    k + 1,
+                    powers.iter().enumerate().map(|(i, k)| format!("{}^{}", plant.state_name(i), 2 * k)).collect::<Vec<_>>().join(" + ")
+                )),
+                None => builder.fails(
+                    "∇²H(0) is not positive definite",
+                    format!("pivot {} of the exact elimination of ∇²H(0) is ≤ 0", k + 1),
+                ),
+            },
         },
         Some(Ok(())) if constant => builder.holds(format!(
             "∇H(0) = 0; ∇²H is constant and its {n} pivots are positive: H is a positive definite quadratic form, so 0 is its strict global minimum and H is proper"

@@ -444,3 +444,27 @@ fn the_certificate_header_names_every_parameter_and_its_sign() {
         report.lines().find(|l| l.starts_with("Certificate")).unwrap_or("no header")
     );
 }
+
+/// C3 beyond quadratics and even forms: `H_ℓ = z1² + z1·z2² + z2⁴` has a
+/// singular Hessian at 0 and an odd term, yet `H − ε·(z1² + z2⁴ + z3²)` is a
+/// sum of squares: a strict global minimum, proven (the independent
+/// cross-check then tests `H(x) > H(0)`). `(z1 + z2²)²` vanishes along
+/// `z1 = −z2²`: no strict minimum, and C3 fails.
+#[test]
+fn a_strict_minimum_with_a_singular_hessian_is_proven_by_a_sum_of_squares() {
+    let text = std::fs::read_to_string(spec("brockett.toml")).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let c3 = |h_ell: &str| {
+        let path = dir.path().join("h.toml");
+        std::fs::write(&path, text.replacen("H_ell = \"(z1^2 + z2^2)/2\"", &format!("H_ell = \"{h_ell}\""), 1))
+            .unwrap();
+        let c = Config::from_spec(&path).design().expect("design");
+        c.checks.into_iter().find(|k| k.id == "C3.minimum").expect("C3")
+    };
+    let strict = c3("z1^2 + z1*z2^2 + z2^4");
+    assert_eq!(strict.verdict, Verdict::Holds, "{}", strict.detail);
+    assert_eq!(strict.condition, "∇H(0) = 0 and 0 is the strict minimum of H (∇²H(0) singular)");
+    assert!(strict.detail.contains("ε = ") && strict.detail.contains("z2^4"), "{}", strict.detail);
+    let flat = c3("z1^2 + 2*z1*z2^2 + z2^4");
+    assert_eq!(flat.verdict, Verdict::Fails, "{}", flat.detail);
+}

@@ -175,9 +175,7 @@ fn the_rendering_reads_as_a_sum_of_squares() {
 
 /// Sums of squares whose every Gram matrix is singular (real zeros along
 /// curves): proven by facial reduction on the zeros; the same with a little
-/// taken off is refuted, not proven. A sum of squares whose zeros are
-/// isolated irrational points (an irrational face) is not refuted — this
-/// method does not reach it, and it must not be called negative.
+/// taken off is refuted, not proven.
 #[test]
 fn sums_of_squares_with_curves_of_real_zeros_are_proven_on_their_face() {
     let (z1, z2, z3) = (var(3, 0), var(3, 1), var(3, 2));
@@ -191,10 +189,19 @@ fn sums_of_squares_with_curves_of_real_zeros_are_proven_on_their_face() {
     // (z1 − z2²)²·(1 + z3²): zero on the parabola z1 = z2² for every z3
     let q = &sq(&(&z1 - &(&z2 * &z2))) * &(&int(3, 1) + &sq(&z3));
     proven(&q, &names);
-    // (1 − z1 + z2z3)² + (z1 − 2z2)² + (z3² − z1z2 + 3)²: two isolated irrational zeros
+}
+
+/// A sum of squares whose real zeros are two isolated irrational points
+/// (roots of `2z2⁴ − 7z2² + 4z2 − 1`), so the zeros cut out an irrational
+/// face; its decomposition is rational of rank 3, and the low-rank search
+/// finds that face.
+#[test]
+fn a_sum_of_squares_with_isolated_irrational_zeros_is_proven_by_its_rank() {
+    let (z1, z2, z3) = (var(3, 0), var(3, 1), var(3, 2));
     let a = &(&int(3, 1) - &z1) + &(&z2 * &z3);
     let b = &z1 - &(&int(3, 2) * &z2);
     let c = &(&(&z3 * &z3) - &(&z1 * &z2)) + &int(3, 3);
-    let irrational = &(&sq(&a) + &sq(&b)) + &sq(&c);
-    assert!(!prove_nonnegative(&irrational).is_fails(), "a sum of squares is never refuted");
+    let p = &(&sq(&a) + &sq(&b)) + &sq(&c);
+    proven(&p, &["z1", "z2", "z3"]);
+    fails(&(&p - &sq(&b).scale(&rat(2))));
 }
