@@ -217,6 +217,15 @@ fn one_change_of_each_kind_in_a_real_certificate_is_rejected() {
     }
     v["statements"].as_array_mut().unwrap().retain(|s| s["id"] != "structure.r_blocks");
     assert!(check(&parse(&v.to_string()).unwrap(), dir.path()).is_ok(), "C2 holds of the doubled R_ell");
+    // a key repeated in one object: serde_json would keep the last, so a reader
+    // could be shown a different `expr` than the one checked
+    let text = good.to_string();
+    let repeated = text.replacen("\"expr\":", "\"expr\":{\"const\":\"0\"},\"expr\":", 1);
+    assert_ne!(repeated, text, "the edit applies");
+    match parse(&repeated) {
+        Err(Error::Malformed(m)) => assert!(m.contains("\"expr\" is repeated"), "{m}"),
+        other => panic!("a repeated key must be malformed, got {:?}", other.map(|_| ())),
+    }
     // the bound file: a hash digit, then one byte of the emitted code
     let mut v = good.clone();
     let hash = v["files"][0]["sha256"].as_str().unwrap().to_string();

@@ -34,6 +34,7 @@ mod poly;
 mod ratfun;
 mod schema;
 mod statement;
+mod unique;
 
 use std::fmt;
 use std::path::Path;
@@ -123,6 +124,7 @@ impl Failure {
 
 /// Parses a certificate from JSON text, checking its schema first.
 pub fn parse(text: &str) -> Result<Certificate, Error> {
+    unique::distinct_keys(text).map_err(|e| Error::Malformed(format!("bad JSON: {e}")))?;
     let value: serde_json::Value =
         serde_json::from_str(text).map_err(|e| Error::Malformed(format!("bad JSON: {e}")))?;
     match value.get("schema").and_then(|s| s.as_str()) {
