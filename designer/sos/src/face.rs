@@ -38,7 +38,7 @@
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::{One, ToPrimitive, Zero};
+use num_traits::{FromPrimitive, One, ToPrimitive, Zero};
 
 use crate::basis::GramStructure;
 use crate::exact::{LdlOutcome, Matrix, ldl};
@@ -46,7 +46,7 @@ use crate::poly::Poly;
 
 /// Facial reduction is tried up to this Gram side (the exact system has
 /// `side²/2` unknowns).
-pub const MAX_SIDE: usize = 40;
+pub const MAX_SIDE: usize = 24;
 
 /// … and up to this many variables (the zero search evaluates the `n²`
 /// entries of the Hessian at every step).
@@ -238,7 +238,7 @@ fn small_rational(x: f64, max_den: i64, tol: f64) -> Option<BigRational> {
 /// small rationals.
 fn rational_span(vectors: &[Vec<f64>], side: usize) -> Option<Vec<(usize, Vec<BigRational>)>> {
     let z = DMatrix::from_fn(vectors.len(), side, |i, j| vectors[i][j]);
-    let svd = z.svd(false, true);
+    let svd = nalgebra::linalg::SVD::try_new(z, false, true, f64::EPSILON, 10_000)?;
     let vt = svd.v_t?;
     let top = svd.singular_values.iter().copied().fold(0.0, f64::max);
     let rank = svd.singular_values.iter().filter(|&&s| s > 1e-7 * top).count();
@@ -393,19 +393,23 @@ impl FaceSystem {
         let f = |v: &[BigRational]| v.iter().map(|x| x.to_f64().unwrap_or(f64::NAN)).collect::<Vec<f64>>();
         let sp = DVector::from_vec(f(&self.particular));
         let n = DMatrix::from_columns(&self.null.iter().map(|c| DVector::from_vec(f(c))).collect::<Vec<_>>());
+        if sp.iter().chain(n.iter()).any(|v| !v.is_finite()) {
+            return None; // beyond f64: the float search cannot help
+        }
         let pinv = n.clone().pseudo_inverse(1e-12).ok()?;
         let mut t = DVector::zeros(self.null.len());
         for &eps in &[1e-2, 1e-4, 1e-6] {
             for _ in 0..400 {
                 let s = &sp + &n * &t;
-                let clipped = clip(&self.unpack(&s), eps);
+                let clipped = clip(&self.unpack(&s), eps)?;
                 t = &pinv * (self.pack(&clipped) - &sp);
             }
             for bits in [8, 16, 24, 32, 40] {
                 let scale = 2f64.powi(bits);
                 let mut v = self.particular.clone();
                 for (k, column) in self.null.iter().enumerate() {
-                    let tk = BigRational::new(BigInt::from((t[k] * scale).round() as i64), BigInt::one() << bits);
+                    let numer = BigInt::from_f64((t[k] * scale).round())?;
+                    let tk = BigRational::new(numer, BigInt::one() << bits);
                     if tk.is_zero() {
                         continue;
                     }
@@ -439,12 +443,16 @@ impl FaceSystem {
     }
 }
 
-/// The nearest matrix with every eigenvalue `≥ eps·λ_max`.
-fn clip(m: &DMatrix<f64>, eps: f64) -> DMatrix<f64> {
-    let e = SymmetricEigen::new(m.clone());
+/// The nearest matrix with every eigenvalue `≥ eps·λ_max` (`None` when the
+/// eigendecomposition does not converge, e.g. on non-finite input).
+fn clip(m: &DMatrix<f64>, eps: f64) -> Option<DMatrix<f64>> {
+    if m.iter().any(|v| !v.is_finite()) {
+        return None;
+    }
+    let e = SymmetricEigen::try_new(m.clone(), f64::EPSILON, crate::propose::EIGEN_SWEEPS)?;
     let top = e.eigenvalues.iter().copied().fold(0.0, f64::max).max(1e-300);
     let d = DMatrix::from_diagonal(&e.eigenvalues.map(|l| l.max(eps * top)));
-    &e.eigenvectors * d * e.eigenvectors.transpose()
+    Some(&e.eigenvectors * d * e.eigenvectors.transpose())
 }
 
 /// The solutions of `A·v = b` (rows `[A | b]`, `cols` unknowns), exactly:

@@ -196,6 +196,12 @@ fn exact_check(p: &Poly, s: &GramStructure, g: Matrix) -> Option<SosProof> {
     }
 }
 
+/// A certificate inside the cone ([`interior_search`]), or else on a face
+/// of it ([`crate::face`]); either is checked exactly against `p`.
+fn sos_search(p: &Poly, s: &GramStructure, o: &Options) -> Option<SosProof> {
+    interior_search(p, s, o).or_else(|| crate::face::gram_on_face(p, s).and_then(|g| exact_check(p, s, g)))
+}
+
 /// Proposer stages, each rounded at several precisions, projected exactly
 /// and checked exactly; the first certificate that verifies.
 ///
@@ -206,11 +212,6 @@ fn exact_check(p: &Poly, s: &GramStructure, g: Matrix) -> Option<SosProof> {
 /// no interior point for rounding. Dropping them can only lose
 /// certificates, never create a false one: whatever is found is checked
 /// exactly against `p`.
-fn sos_search(p: &Poly, s: &GramStructure, o: &Options) -> Option<SosProof> {
-    interior_search(p, s, o).or_else(|| crate::face::gram_on_face(p, s).and_then(|g| exact_check(p, s, g)))
-}
-
-/// [`sos_search`] inside the cone: rounding needs a Gram matrix with a margin.
 fn interior_search(p: &Poly, s: &GramStructure, o: &Options) -> Option<SosProof> {
     let mut current = s.clone();
     for _ in 0..3 {

@@ -4,8 +4,11 @@
 //! minimum of `H`. When `∇²H` is constant (`H` quadratic, every chained order
 //! and the shipped specs) this is positive definiteness everywhere, so `H` is
 //! a positive definite quadratic form: the minimum is global and `H` is
-//! proper (radially unbounded). For any other `H` nothing is claimed away
-//! from the origin, and the verdict says "local".
+//! proper (radially unbounded). For any other `H` with `∇²H(0) ≻ 0` nothing
+//! is claimed away from the origin, and the verdict says "local". With
+//! `∇²H(0)` singular, an even positive form ([`even_positive_form`]) or a sum
+//! of squares of `H − H(0) − ε·Σ x_i^(2k_i)` proves a strict *global*
+//! minimum and a proper `H`; the condition then says "strict minimum".
 
 use super::{Check, RESIDUAL_TERMS};
 use crate::algebra::display;
@@ -71,11 +74,12 @@ fn pure_even_powers(h: &crate::algebra::Poly, n: usize) -> Option<Vec<u16>> {
 
 /// A strict global minimum with a singular Hessian, by a sum of squares:
 /// `H − H(0) − ε·Σ_i x_i^(2k_i)` (the lowest pure even power of each
-/// coordinate in `H`) proven `≥ 0` for every real value of the state and
-/// the parameters, for `ε = 1/2, 1/8, 1/64`. Then `H(x) − H(0) ≥ ε·Σ x_i^(2k_i)`,
+/// coordinate in `H`) proven `≥ 0` for every state and every admissible
+/// value of the parameters (the sign prover may use their declared signs),
+/// for `ε = 1/2, 1/8, 1/64`. Then `H(x) − H(0) ≥ ε·Σ x_i^(2k_i)`,
 /// which is `> 0` for `x ≠ 0` and unbounded as `|x| → ∞`. The `ε` and the
 /// squares, when found.
-fn sos_strict_minimum(h: &crate::algebra::Poly, plant: &Plant) -> Option<(Vec<u16>, String, String)> {
+pub(crate) fn sos_strict_minimum(h: &crate::algebra::Poly, plant: &Plant) -> Option<(Vec<u16>, String, String)> {
     let n = plant.n();
     let powers = pure_even_powers(h, n)?;
     let ring = &plant.ring;

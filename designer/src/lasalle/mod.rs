@@ -206,11 +206,13 @@ pub fn largest_invariant_set(inputs: &Inputs<'_>) -> Invariance {
         })
         .collect();
     sets.sort_by_key(|s| (s.kind != Kind::Target, s.equations.len()));
-    // H proper (an even positive form, or a positive definite quadratic form
-    // in every coordinate) makes V = Hs²/2 + H_0 radially unbounded
+    // H proper (an even positive form, a positive definite quadratic form in
+    // every coordinate, or H − H(0) ≥ ε·Σ x_i^(2k_i) by a sum of squares)
+    // makes V = Hs²/2 + H_0 radially unbounded
     let h = design.total_energy();
     let bounded = crate::certificate::minimum::even_positive_form(&h, plant.n()).is_some()
-        || ideal::positive_definite_quadratic_form(&h, plant.n()).is_some_and(|vars| vars.len() == plant.n());
+        || ideal::positive_definite_quadratic_form(&h, plant.n()).is_some_and(|vars| vars.len() == plant.n())
+        || crate::certificate::minimum::sos_strict_minimum(&h, plant).is_some();
     Invariance::Found { sets, zero_set, bounded }
 }
 
@@ -412,15 +414,20 @@ impl Invariance {
                     }
                     ZeroSet::Dissipation => "{Q = 0}",
                 };
-                let even = crate::certificate::minimum::even_positive_form(&design.total_energy(), plant.n()).is_some();
-                let who = match (*bounded, even) {
-                    (true, true) => {
+                let h = design.total_energy();
+                let even = crate::certificate::minimum::even_positive_form(&h, plant.n()).is_some();
+                let quadratic = ideal::positive_definite_quadratic_form(&h, plant.n()).is_some();
+                let who = match (*bounded, even, quadratic) {
+                    (true, true, _) => {
                         "and V is radially unbounded (H is a sum of even terms with positive coefficients and a pure power of every coordinate), so every trajectory"
                     }
-                    (true, false) => {
+                    (true, false, true) => {
                         "and V is radially unbounded (H is a positive definite quadratic form), so every trajectory"
                     }
-                    (false, _) => "so every bounded trajectory",
+                    (true, false, false) => {
+                        "and V is radially unbounded (H − H(0) ≥ ε·Σ x_i^(2k_i) by a sum of squares), so every trajectory"
+                    }
+                    (false, _, _) => "so every bounded trajectory",
                 };
                 let statement = format!(
                     "V̇ = −Q ≤ 0 {who} converges to the largest invariant set in {how}: the union of the {} sets below, exactly (the ideal of each, over ℚ[x, parameters], holds the Lie derivatives of its Gröbner basis along the closed loop)",

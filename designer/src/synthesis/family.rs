@@ -2,10 +2,12 @@
 //!
 //! The solutions of `M c = 0` form a linear space; its basis comes from the
 //! reduced row echelon form of `M` ([`super::linear::Echelon`]). A member is
-//! *admissible* when its damping coefficients (those of `R̃` and `R_0`) are
-//! `≥ 0` with `R̃ ≠ 0` and `R_0 ≠ 0`, which excludes the trivial `J = R = 0`.
-//! Normalisation: the coefficients of `R̃` sum to *at least* 1, and so do
-//! those of `R_0`. The admissible damping coefficients form a cone (the
+//! *admissible* when its coefficients of squares (the diagonals of `R̃` and
+//! `R_0`, or of their Gram matrices) are `≥ 0` with `R̃ ≠ 0` and `R_0 ≠ 0`,
+//! which excludes the trivial `J = R = 0`, and, with Gram damping, each
+//! Gram matrix is diagonally dominant (its entries off the diagonal have
+//! either sign). Normalisation: the coefficients of the squares of `R̃` sum
+//! to *at least* 1, and so do those of `R_0`. The admissible damping coefficients form a cone (the
 //! system is homogeneous), so every admissible member has a positive
 //! multiple that meets these inequalities: the normalisation loses nothing,
 //! and an infeasible program proves that no admissible member exists.
@@ -43,12 +45,13 @@ pub struct Family {
 pub enum Choice {
     /// The coefficients of the chosen member (one per unknown).
     Member(Vec<BigRational>),
-    /// No admissible member: the damping rows, the normalisation and a
-    /// Farkas vector `y` over them, re-checked exactly.
+    /// No admissible member: a Farkas vector `y` over the program's rows,
+    /// re-checked exactly.
     Infeasible {
         /// Why, in a sentence.
         reason: String,
-        /// `y` (one entry per damping row, then the two normalisations).
+        /// `y`: one entry per damping row, then per dominance row (Gram
+        /// damping), then per normalisation (R̃, R_0, then any extra sets).
         farkas: Vec<BigRational>,
     },
 }

@@ -157,6 +157,7 @@ impl Synthesis {
             n_zero: self.input.n_zero,
             degree: self.degree,
             damping: self.damping,
+            fallback: self.diagonal.is_some(),
         };
         Ok((self.input.complete(&self.family, c, &layout, &Moving::default())?, &self.input.path))
     }
@@ -293,7 +294,8 @@ pub fn synthesize_with(path: &Path, degree: u32, max_unknowns: u64, search: Damp
             Outcome::Infeasible { reason, farkas }
         }
         Choice::Member(member) => {
-            let layout = Layout { states: &states, n_ell, n_zero, degree, damping };
+            let fallback = diagonal.is_some();
+            let layout = Layout { states: &states, n_ell, n_zero, degree, damping, fallback };
             let spec_text = input.complete(&family, &member, &layout, &moving)?;
             let spec = crate::spec::parse(path, spec_text.clone())?;
             crate::progress::stage("certificate of the member");
@@ -414,6 +416,8 @@ struct Layout<'a> {
     n_zero: usize,
     degree: u32,
     damping: Damping,
+    /// Gram damping because the diagonal ansatz had no member.
+    fallback: bool,
 }
 
 /// The complete spec: `source` with the member's `J`, `R` in `[design]`.
@@ -425,7 +429,7 @@ fn complete(
     layout: &Layout<'_>,
     moving: &Moving,
 ) -> Option<String> {
-    let Layout { states, n_ell, n_zero, degree, damping } = *layout;
+    let Layout { states, n_ell, n_zero, degree, damping, fallback } = *layout;
     let inputs = Moving::names;
     let mut moves = String::new();
     if !moving.revived.is_empty() {
@@ -453,11 +457,16 @@ fn complete(
             family.echelon.rank(),
             family.dimension(),
             input = input,
-            gram = if damping == Damping::Gram {
-                "# Full damping: no diagonal member exists, so R̃ and R_0 are Gram forms m(x)ᵀ·G·m(x) whose Gram\n\
-                 # matrices G are diagonally dominant with a nonnegative diagonal (|G_pq| counted in r_m both ways).\n"
-            } else {
-                ""
+            gram = match (damping, fallback) {
+                (Damping::Gram, true) => {
+                    "# Full damping: no diagonal member exists, so R̃ and R_0 are Gram forms m(x)ᵀ·G·m(x) whose Gram\n\
+                     # matrices G are diagonally dominant with a nonnegative diagonal (|G_pq| counted in r_m both ways).\n"
+                }
+                (Damping::Gram, false) => {
+                    "# Full damping (--damping gram): R̃ and R_0 are Gram forms m(x)ᵀ·G·m(x) whose Gram matrices G\n\
+                     # are diagonally dominant with a nonnegative diagonal (|G_pq| counted in r_m both ways).\n"
+                }
+                (Damping::Diagonal, _) => "",
             },
         ),
         text::toml_matrix("J_ell", &m(Block::JEll, n_ell)),

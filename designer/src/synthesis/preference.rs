@@ -75,7 +75,8 @@ pub(super) fn fewer_undesired_sets(
     let mut tried = 0;
     for c in family.pure_members().into_iter().filter(|c| c != cheapest).take(ALTERNATIVES) {
         tried += 1;
-        let (spec, candidate) = certify(&c)?;
+        // an alternative that cannot be designed (a budget, say) is skipped like one that fails
+        let Ok((spec, candidate)) = certify(&c) else { continue };
         let kills = zero_inputs(&candidate).iter().any(|i| !dead.contains(i));
         if !candidate.holds() || law_is_zero(&candidate) || kills {
             continue;

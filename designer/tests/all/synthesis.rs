@@ -206,6 +206,8 @@ fn full_damping_finds_the_crossed_energy_member_diagonal_damping_cannot() {
     let s = synthesize(&input, 2).expect("synthesize");
     assert_eq!(s.damping, Damping::Gram);
     assert!(s.diagonal.as_deref().is_some_and(|d| d.contains("Farkas")), "{:?}", s.diagonal);
+    let Outcome::Chosen { spec, .. } = &s.outcome else { panic!("chosen") };
+    assert!(spec.contains("# Full damping: no diagonal member exists"), "{spec}");
     assert!(s.certified(), "the Gram member certifies");
     let Outcome::Chosen { member, controller, .. } = &s.outcome else { panic!("chosen") };
     assert!(s.family.admissible(member), "diagonally dominant Gram matrices");
@@ -242,6 +244,8 @@ fn gram_damping_contains_the_diagonal_members_and_is_bounded() {
     let s = synthesize_with(&input, 2, synthesis::MAX_UNKNOWNS, DampingSearch::Gram).expect("synthesize");
     assert_eq!(s.damping, Damping::Gram);
     assert!(s.certified());
+    let Outcome::Chosen { spec, .. } = &s.outcome else { panic!("chosen") };
+    assert!(spec.contains("# Full damping (--damping gram)") && !spec.contains("no diagonal member exists"), "{spec}");
     let paper = member(&s.family, &input, &specs().join("chained-3.toml"));
     assert!(s.family.admissible(&paper), "Proposition 2 is a member of the Gram family");
     let big = specs().join("synth").join("chained-8.toml");
