@@ -34,7 +34,7 @@ fn benches(c: &mut Criterion) {
         group.bench_with_input(BenchmarkId::new("chained", n), &path, |b, path| {
             b.iter(|| {
                 let report = designer_check::check_file(black_box(path)).expect("the certificate holds");
-                assert_eq!(report.statements, 16);
+                assert_eq!(report.statements, 17);
             });
         });
     }
