@@ -338,7 +338,7 @@ struct FaceSystem {
 impl FaceSystem {
     fn new(p: &Poly, s: &GramStructure, w: &[Vec<BigRational>]) -> Option<FaceSystem> {
         let r = w.len();
-        let pairs: Vec<(usize, usize)> = (0..r).flat_map(|a| (a..r).map(move |b| (a, b))).collect();
+        let pairs: Vec<(usize, usize)> = upper(r).collect();
         let mut rows: Vec<Vec<BigRational>> = Vec::with_capacity(s.classes.len());
         let mut covered = 0usize;
         for (gamma, entries) in &s.classes {
@@ -369,9 +369,8 @@ impl FaceSystem {
 
     /// `S` (symmetric, exact) from the unknowns' vector.
     fn matrix(&self, v: &[BigRational]) -> Matrix {
-        let pairs = (0..self.r).flat_map(|a| (a..self.r).map(move |b| (a, b)));
         let mut m = vec![vec![BigRational::zero(); self.r]; self.r];
-        for ((a, b), x) in pairs.zip(v) {
+        for ((a, b), x) in upper(self.r).zip(v) {
             m[a][b] = x.clone();
             m[b][a] = x.clone();
         }
@@ -427,20 +426,22 @@ impl FaceSystem {
 
     fn unpack(&self, v: &DVector<f64>) -> DMatrix<f64> {
         let mut m = DMatrix::zeros(self.r, self.r);
-        let mut k = 0;
-        for a in 0..self.r {
-            for b in a..self.r {
-                m[(a, b)] = v[k];
-                m[(b, a)] = v[k];
-                k += 1;
-            }
+        for ((a, b), &x) in upper(self.r).zip(v.iter()) {
+            m[(a, b)] = x;
+            m[(b, a)] = x;
         }
         m
     }
 
     fn pack(&self, m: &DMatrix<f64>) -> DVector<f64> {
-        DVector::from_iterator(self.r * (self.r + 1) / 2, (0..self.r).flat_map(|a| (a..self.r).map(move |b| m[(a, b)])))
+        DVector::from_iterator(self.r * (self.r + 1) / 2, upper(self.r).map(|(a, b)| m[(a, b)]))
     }
+}
+
+/// The entries `(a, b)`, `a ≤ b`, of an `r × r` symmetric matrix, row by
+/// row: the order of the unknowns of [`FaceSystem`].
+fn upper(r: usize) -> impl Iterator<Item = (usize, usize)> {
+    (0..r).flat_map(move |a| (a..r).map(move |b| (a, b)))
 }
 
 /// The nearest matrix with every eigenvalue `≥ eps·λ_max` (`None` when the

@@ -303,6 +303,19 @@ pub fn sub(a: &Poly, b: &Poly) -> Poly {
     a - b
 }
 
+/// The rational `c` with `a = c·b`, when there is one (`0` for `a = 0`;
+/// none for `b = 0 ≠ a`).
+pub fn ratio(a: &Poly, b: &Poly) -> Option<Rational> {
+    if a.is_zero() {
+        return Some(Rational::zero());
+    }
+    if b.is_zero() || a.nterms() != b.nterms() {
+        return None;
+    }
+    let c = a.lcoeff().clone() / b.lcoeff().clone();
+    (a - &b.clone().mul_coeff(c.clone())).is_zero().then_some(c)
+}
+
 /// `-a`.
 pub fn neg(a: &Poly) -> Poly {
     -a.clone()

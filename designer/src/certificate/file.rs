@@ -29,7 +29,7 @@
 
 use serde_json::{Value, json};
 
-use crate::algebra::{Assumption, Poly, PolyMatrix, Ring, add, mul};
+use crate::algebra::{Assumption, Poly, PolyMatrix, Ring, add, mul, ratio, to_big};
 use crate::control_law::ControlLaw;
 use crate::design::Design;
 use crate::notation::expr::{Node, VarKind};
@@ -320,7 +320,7 @@ fn scaled_constant_witness(
     let r = (0..k).find(|&a| !m.get(a, a).is_zero())?;
     let e = m.get(r, r);
     let c: Vec<Vec<BigRational>> = (0..k)
-        .map(|i| (0..k).map(|j| constant_ratio(m.get(i, j), e)).collect::<Option<Vec<_>>>())
+        .map(|i| (0..k).map(|j| ratio(m.get(i, j), e).map(|c| to_big(&c))).collect::<Option<Vec<_>>>())
         .collect::<Option<_>>()?;
     let designer_sos::LdlOutcome::Psd { l, d } = designer_sos::ldl(&c) else { return None };
     let base = match factor {
@@ -339,21 +339,6 @@ fn scaled_constant_witness(
         out.push(LdlWitness { weight, vector, squares });
     }
     Some(out)
-}
-
-/// `c` with `a = c·b` for a rational `c` (`b ≠ 0`), when there is one.
-fn constant_ratio(a: &Poly, b: &Poly) -> Option<num_rational::BigRational> {
-    if a.is_zero() {
-        return Some(num_traits::Zero::zero());
-    }
-    let lead = |p: &Poly| p.into_iter().last().map(|t| (t.exponents.to_vec(), crate::algebra::to_big(t.coefficient)));
-    let ((ea, ca), (eb, cb)) = (lead(a)?, lead(b)?);
-    if ea != eb || a.nterms() != b.nterms() {
-        return None;
-    }
-    let ratio = ca / cb;
-    let scaled = mul(b, &b.constant(crate::algebra::from_big(&ratio)));
-    (scaled == *a).then_some(ratio)
 }
 
 /// The squares of the sum-of-squares prover's proof that `p ≥ 0` (for

@@ -220,13 +220,9 @@ pub(crate) fn push_distinct(list: &mut Vec<Poly>, f: Poly) {
     }
 }
 
-/// `a = c·b` for a rational `c ≠ 0`.
+/// `a = c·b` for a rational `c ≠ 0` (or both zero).
 pub(crate) fn same_up_to_scale(a: &Poly, b: &Poly) -> bool {
-    if a.nterms() != b.nterms() || a.is_zero() {
-        return a.nterms() == b.nterms();
-    }
-    let ratio = a.lcoeff().clone() / b.lcoeff().clone();
-    (a - &b.clone().mul_coeff(ratio)).is_zero()
+    if a.is_zero() { b.is_zero() } else { crate::algebra::ratio(a, b).is_some() }
 }
 
 #[cfg(test)]

@@ -98,11 +98,48 @@ pub enum Invariance {
         sets: Vec<InvariantSet>,
         /// How `{Q = 0}` was written by real generators.
         zero_set: ZeroSet,
-        /// Whether `V` is radially unbounded (then every trajectory is bounded).
-        bounded: bool,
+        /// Why `V` is radially unbounded (then every trajectory is bounded),
+        /// when it is proven.
+        bounded: Option<Proper>,
     },
     /// Not computed, and why (a premise not certified, or the budget of rounds).
     NotFound(String),
+}
+
+/// Why `H` is proper, which makes `V = Hs²/2 + H_0` radially unbounded.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Proper {
+    /// A sum of even terms with positive coefficients and a pure power of every coordinate.
+    EvenForm,
+    /// A positive definite quadratic form in every coordinate.
+    QuadraticForm,
+    /// `H − H(0) ≥ ε·Σ x_i^(2k_i)` by a sum of squares.
+    SumOfSquares,
+}
+
+impl Proper {
+    /// The first reason that holds of `plant`'s `H`, if any.
+    fn of(plant: &Plant, design: &Design) -> Option<Proper> {
+        let (h, n) = (design.total_energy(), plant.n());
+        if crate::certificate::minimum::even_positive_form(&h, n).is_some() {
+            Some(Proper::EvenForm)
+        } else if ideal::positive_definite_quadratic_form(&h, n).is_some_and(|vars| vars.len() == n) {
+            Some(Proper::QuadraticForm)
+        } else {
+            crate::certificate::minimum::sos_strict_minimum(&h, plant).map(|_| Proper::SumOfSquares)
+        }
+    }
+
+    /// The words of the statement.
+    fn reason(self) -> &'static str {
+        match self {
+            Proper::EvenForm => {
+                "H is a sum of even terms with positive coefficients and a pure power of every coordinate"
+            }
+            Proper::QuadraticForm => "H is a positive definite quadratic form",
+            Proper::SumOfSquares => "H − H(0) ≥ ε·Σ x_i^(2k_i) by a sum of squares",
+        }
+    }
 }
 
 /// How `{Q = 0}` was written.
@@ -206,14 +243,7 @@ pub fn largest_invariant_set(inputs: &Inputs<'_>) -> Invariance {
         })
         .collect();
     sets.sort_by_key(|s| (s.kind != Kind::Target, s.equations.len()));
-    // H proper (an even positive form, a positive definite quadratic form in
-    // every coordinate, or H − H(0) ≥ ε·Σ x_i^(2k_i) by a sum of squares)
-    // makes V = Hs²/2 + H_0 radially unbounded
-    let h = design.total_energy();
-    let bounded = crate::certificate::minimum::even_positive_form(&h, plant.n()).is_some()
-        || ideal::positive_definite_quadratic_form(&h, plant.n()).is_some_and(|vars| vars.len() == plant.n())
-        || crate::certificate::minimum::sos_strict_minimum(&h, plant).is_some();
-    Invariance::Found { sets, zero_set, bounded }
+    Invariance::Found { sets, zero_set, bounded: Proper::of(plant, design) }
 }
 
 /// Target when `Hs` and `H_0` lie in the ideal (or `V`, when it is small
@@ -414,20 +444,9 @@ impl Invariance {
                     }
                     ZeroSet::Dissipation => "{Q = 0}",
                 };
-                let h = design.total_energy();
-                let even = crate::certificate::minimum::even_positive_form(&h, plant.n()).is_some();
-                let quadratic = ideal::positive_definite_quadratic_form(&h, plant.n()).is_some();
-                let who = match (*bounded, even, quadratic) {
-                    (true, true, _) => {
-                        "and V is radially unbounded (H is a sum of even terms with positive coefficients and a pure power of every coordinate), so every trajectory"
-                    }
-                    (true, false, true) => {
-                        "and V is radially unbounded (H is a positive definite quadratic form), so every trajectory"
-                    }
-                    (true, false, false) => {
-                        "and V is radially unbounded (H − H(0) ≥ ε·Σ x_i^(2k_i) by a sum of squares), so every trajectory"
-                    }
-                    (false, _, _) => "so every bounded trajectory",
+                let who = match bounded {
+                    Some(p) => format!("and V is radially unbounded ({}), so every trajectory", p.reason()),
+                    None => "so every bounded trajectory".to_string(),
                 };
                 let statement = format!(
                     "V̇ = −Q ≤ 0 {who} converges to the largest invariant set in {how}: the union of the {} sets below, exactly (the ideal of each, over ℚ[x, parameters], holds the Lie derivatives of its Gröbner basis along the closed loop)",
@@ -436,7 +455,7 @@ impl Invariance {
                 Rendered {
                     statement,
                     found: true,
-                    trajectories_bounded: *bounded,
+                    trajectories_bounded: bounded.is_some(),
                     sets: sets
                         .iter()
                         .map(|s| RenderedSet {

@@ -54,8 +54,7 @@ pub fn members(s: &Synthesis, k: usize) -> Result<(Vec<Member>, (usize, usize)),
             break;
         }
         debug_assert_eq!(c.len(), n);
-        let (spec, path) = s.spec_text(&c)?;
-        let controller = crate::pipeline::from_spec(crate::spec::parse(path, spec)?)?;
+        let (_, controller) = s.certify_member(&c)?;
         if !(controller.holds() && !super::law_is_zero(&controller) && controller.program.is_some()) {
             refused += 1;
         } else if kept.iter().any(|m| m.controller.formulas.u == controller.formulas.u) {

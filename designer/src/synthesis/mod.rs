@@ -150,7 +150,7 @@ impl Synthesis {
 
     /// The complete spec text of member `c` of the family, and the input's
     /// path (which names it in errors).
-    pub(crate) fn spec_text(&self, c: &[BigRational]) -> Result<(String, &Path), Error> {
+    fn spec_text(&self, c: &[BigRational]) -> Result<(String, &Path), Error> {
         let layout = Layout {
             states: &self.states,
             n_ell: self.input.n_ell,
@@ -160,6 +160,14 @@ impl Synthesis {
             fallback: self.diagonal.is_some(),
         };
         Ok((self.input.complete(&self.family, c, &layout, &Moving::default())?, &self.input.path))
+    }
+
+    /// Member `c` designed and certified from its complete spec text (which
+    /// is returned with it).
+    pub(crate) fn certify_member(&self, c: &[BigRational]) -> Result<(String, Controller), Error> {
+        let (text, path) = self.spec_text(c)?;
+        let controller = crate::pipeline::from_spec(crate::spec::parse(path, text.clone())?)?;
+        Ok((text, controller))
     }
 
     /// A readable name of unknown `k` (`J_ℓ[x1,x2]·x3²`).
@@ -309,12 +317,8 @@ pub fn synthesize_with(path: &Path, degree: u32, max_unknowns: u64, search: Damp
         && let Outcome::Chosen { member, controller, .. } = &s.outcome
     {
         crate::progress::stage("invariant sets of the alternatives");
-        let certify = |c: &[BigRational]| -> Result<(String, Controller), Error> {
-            let (text, path) = s.spec_text(c)?;
-            let controller = crate::pipeline::from_spec(crate::spec::parse(path, text.clone())?)?;
-            Ok((text, controller))
-        };
-        let (preferred, why) = preference::fewer_undesired_sets(&s.family, member, controller, certify)?;
+        let (preferred, why) =
+            preference::fewer_undesired_sets(&s.family, member, controller, |c| s.certify_member(c))?;
         s.why = why;
         if let Some(p) = preferred {
             s.outcome = Outcome::Chosen { member: p.member, spec: p.spec, controller: Box::new(p.controller) };

@@ -122,10 +122,7 @@ mod tests {
     fn a_member_with_more_undesired_sets_is_replaced() {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("specs/synth/chained-4.toml");
         let s = super::super::synthesize(&path, 2).expect("synthesize");
-        let certify = |c: &[BigRational]| -> Result<(String, Controller), Error> {
-            let (text, path) = s.spec_text(c)?;
-            Ok((text.clone(), crate::pipeline::from_spec(crate::spec::parse(path, text)?)?))
-        };
+        let certify = |c: &[BigRational]| s.certify_member(c);
         let mut counted: Vec<(usize, Vec<BigRational>, Controller)> = Vec::new();
         for c in s.family.pure_members().into_iter().take(ALTERNATIVES) {
             let (_, controller) = certify(&c).unwrap();
