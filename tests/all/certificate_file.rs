@@ -58,14 +58,131 @@ fn the_checker_accepts_the_certificates_of_chained_orders_and_every_shipped_spec
     assert!(checked >= 20);
 }
 
+/// The statements a robot's file adds to the chained law's 17.
+const ROBOT_STATEMENTS: [&str; 9] = [
+    "robot.chained",
+    "robot.inputs",
+    "robot.jacobian",
+    "robot.jacobian.numerator",
+    "robot.pose.heading.x",
+    "robot.pose.heading.y",
+    "robot.z_of",
+    "robot.u_of",
+    "robot.closed_loop",
+];
+
 #[test]
-fn a_robot_certificate_is_refused_up_front() {
+fn the_checker_accepts_every_robot_certificate_in_rust_and_c() {
+    for kind in [designer::RobotKind::Unicycle, designer::RobotKind::Car, designer::RobotKind::CarTrailer] {
+        for c in [false, true] {
+            let dir = tempfile::tempdir().unwrap();
+            let path = dir.path().join("certificate.json");
+            let config = designer::Config::robot(kind).out_dir(dir.path()).certificate(&path);
+            let holds =
+                if c { config.emit_c().unwrap().controller.holds() } else { config.emit().unwrap().controller.holds() };
+            assert!(holds, "{kind:?}");
+            let report = check_file(&path).unwrap_or_else(|e| panic!("{kind:?}: {e}"));
+            assert_eq!(report.files, if c { 8 } else { 1 }, "{kind:?}: the robot's files (and in C the chained law's)");
+            let file: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+            let ids: Vec<&str> =
+                file["statements"].as_array().unwrap().iter().map(|s| s["id"].as_str().unwrap()).collect();
+            for id in ROBOT_STATEMENTS.iter().chain(&["emit.program", "C2.epd", "identity.dissipation_nonnegative"]) {
+                assert!(ids.contains(id), "{kind:?}: {id} carried");
+            }
+            let domain = ids.iter().filter(|i| i.starts_with("robot.denominator.")).count();
+            assert_eq!(
+                domain > 0,
+                kind != designer::RobotKind::Unicycle,
+                "{kind:?}: denominators only off the unicycle"
+            );
+            assert_eq!(ids.contains(&"robot.domain_of"), kind != designer::RobotKind::Unicycle, "{kind:?}");
+            let not_carried = file["input"]["not_carried"].as_array().unwrap();
+            assert!(not_carried.iter().any(|n| n == "park.kick"), "{kind:?}: the parking mode is named as not carried");
+            assert!(
+                !not_carried.iter().any(|n| n.as_str().unwrap().starts_with("robot.")),
+                "{kind:?}: {not_carried:?}"
+            );
+        }
+    }
+}
+
+/// The index of `name` in the file's ring.
+fn variable(v: &Value, name: &str) -> usize {
+    v["variables"].as_array().unwrap().iter().position(|n| n == name).unwrap_or_else(|| panic!("variable {name}"))
+}
+
+#[test]
+fn one_change_of_each_kind_in_a_robot_certificate_is_rejected() {
     let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("c.json");
-    let e =
-        designer::Config::robot(designer::RobotKind::Car).out_dir(dir.path()).certificate(&path).emit().unwrap_err();
-    assert!(e.to_string().contains("--certificate") && e.to_string().contains("not yet for robots"), "{e}");
-    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0, "nothing written");
+    let path = emit(designer::Config::robot(designer::RobotKind::CarTrailer), dir.path());
+    let good: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    assert!(check(&parse(&good.to_string()).unwrap(), dir.path()).is_ok());
+    let cases: Vec<(&str, Tamper, &str)> = vec![
+        ("a coefficient of z(q)", |v| v["objects"]["Z"]["entries"][0]["terms"][0][0] = "2".into(), "robot.chained"),
+        (
+            "a term of a vector field",
+            |v| {
+                let entries = v["objects"]["G"]["entries"].as_array_mut().unwrap();
+                entries[0]["terms"].as_array_mut().unwrap().pop();
+            },
+            "robot.chained",
+        ),
+        (
+            "an angle no longer named (∂/∂θ1 without the chain rule)",
+            |v| v["trig"][0].as_array_mut().unwrap().truncate(2),
+            "robot.chained",
+        ),
+        ("an entry of M", |v| v["objects"]["M"]["entries"][3] = serde_json::json!({"terms": []}), "robot.chained"),
+        (
+            "an entry of the inverse input map",
+            |v| {
+                let k = variable(v, "w1");
+                let width = v["variables"].as_array().unwrap().len();
+                let mut e = vec![0; width];
+                e[k] = 1;
+                v["objects"]["U"]["entries"][0] = serde_json::json!({"terms": [["1", e]]});
+            },
+            "robot.inputs",
+        ),
+        (
+            "the domain's assumption cos θ1 > 0 dropped",
+            |v| v["assumptions"].as_array_mut().unwrap().retain(|a| a["variable"] != "c1"),
+            "robot.denominator.1",
+        ),
+        ("det ∂z/∂q", |v| v["objects"]["det_Jz"]["entries"][0]["num"]["terms"][0][0] = "2".into(), "robot.jacobian"),
+        (
+            "the heading the pose binds",
+            |v| {
+                let inputs = &mut statement(v, "robot.pose.heading.x");
+                inputs["equals"] = serde_json::json!({"entry": [{"ref": "G"}, 1, 0]});
+            },
+            "robot.pose.heading.x",
+        ),
+        (
+            "a pose field bound to another value",
+            |v| statement(v, "robot.z_of")["inputs"]["cos_theta"] = serde_json::json!({"var": "c1"}),
+            "robot.z_of",
+        ),
+        (
+            "an op of u_of",
+            |v| {
+                let lets = statement(v, "robot.u_of")["program"].as_array_mut().unwrap();
+                let k = lets.iter().position(|l| l["op"] == "mul").unwrap();
+                lets[k]["op"] = "add".into();
+            },
+            "robot.u_of",
+        ),
+        (
+            "the composition fed the wrong chained input",
+            |v| {
+                let with = &mut statement(v, "robot.closed_loop")["expr"]["mul"][2]["with"];
+                let w2 = with["w2"].clone();
+                with["w1"] = w2;
+            },
+            "robot.closed_loop",
+        ),
+    ];
+    rejected(&good, dir.path(), cases);
 }
 
 /// The first term of the first entry of object `name`.

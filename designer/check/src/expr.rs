@@ -17,6 +17,11 @@
 //! | `{"grad": E, "wrt": [v, …]}` | the column of `∂E/∂v`, `E` being `1×1` |
 //! | `{"entry": [E, i, j]}` | entry `(i, j)`, 0-based, as `1×1` |
 //! | `{"pow": [E, k]}` | `E^k` for `1×1` `E`, `0 ≤ k ≤ 64` |
+//! | `{"jacobian": E, "wrt": [v, …]}` | `E` a column; entry `(i, j)` is `∂E_i/∂v_j` |
+//! | `{"subst": E, "with": {v: E1, …}}` | `E` with each `v` replaced by the `1×1` `E1`, all at once |
+//! | `{"den": [name, i, j]}` | the denominator written for entry `(i, j)` of the named object |
+//! | `{"num": [name, i, j]}` | its numerator |
+//! | `{"det": E}` | the determinant of the square `E` (at most 12×12), by Laplace expansion |
 //!
 //! **Products.** `mul` folds from the left. At each step, if either operand
 //! is `1×1` it scales every entry of the other (so `A·c` and `c·A` are both
@@ -26,7 +31,13 @@
 //! **Derivatives** of rational functions use the quotient rule, unreduced.
 //! Differentiating with respect to a variable of a trig pair is refused:
 //! `∂/∂c` alone does not respect `c² + s² = 1` (it maps `c² + s² − 1` to
-//! `2c`), so its value would depend on how the input was written.
+//! `2c`), so its value would depend on how the input was written. The angle
+//! `θ` of a triple `[c, s, θ]` is allowed: its derivative is
+//! `∂/∂θ + c·∂/∂s − s·∂/∂c`, the chain rule through `cos θ`, `sin θ`.
+//!
+//! **Substitution** replaces variables that are neither in a trig pair nor
+//! an angle (replacing `c` alone would not respect the relation), and a
+//! denominator that becomes zero fails the statement.
 //!
 //! Shape errors and unknown names are malformed input (exit 2).
 
@@ -46,6 +57,8 @@ pub const MAX_DIM: usize = 10_000;
 pub const MAX_ENTRIES: usize = 1_000_000;
 /// The largest exponent of `pow`.
 pub const MAX_POW: u32 = 64;
+/// The largest side of a matrix whose `det` is taken (`2^12` minors).
+pub const MAX_DET: usize = 12;
 
 /// A parsed expression.
 #[derive(Debug, Clone)]
@@ -72,7 +85,20 @@ pub enum Expr {
     Entry(Box<Expr>, usize, usize),
     /// A power of a scalar.
     Pow(Box<Expr>, u32),
+    /// The Jacobian of a column with respect to the named variables.
+    Jacobian(Box<Expr>, Vec<String>),
+    /// Simultaneous substitution of scalars for the named variables.
+    Subst(Box<Expr>, Vec<(String, Expr)>),
+    /// The written denominator of an object's entry.
+    Den(String, usize, usize),
+    /// The written numerator of an object's entry.
+    Num(String, usize, usize),
+    /// A determinant.
+    Det(Box<Expr>),
 }
+
+/// The forms with a second key: `grad` and `jacobian` take `wrt`, `subst` takes `with`.
+const COMPANIONS: [(&str, &str); 3] = [("grad", "wrt"), ("jacobian", "wrt"), ("subst", "with")];
 
 impl<'de> Deserialize<'de> for Expr {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
@@ -107,12 +133,15 @@ fn parse_all(items: &[Value]) -> Result<Vec<Expr>, String> {
 /// Parses one expression from JSON.
 pub fn parse(v: &Value) -> Result<Expr, String> {
     let obj = v.as_object().ok_or_else(|| format!("an expression must be a JSON object, found {v}"))?;
-    let is_grad = obj.contains_key("grad");
-    let expected = if is_grad { 2 } else { 1 };
-    let (key, arg) = match obj.iter().find(|(k, _)| !is_grad || k.as_str() == "grad") {
-        Some(kv) if obj.len() == expected => kv,
-        _ => return Err(format!("an expression has one key (grad: grad and wrt), found {v}")),
+    let companion = COMPANIONS.iter().find(|(k, _)| obj.contains_key(*k));
+    let (key, arg) = match companion {
+        Some((k, c)) if obj.len() == 2 && obj.contains_key(*c) => (k.to_string(), &obj[*k]),
+        None if obj.len() == 1 => obj.iter().next().map(|(k, a)| (k.clone(), a)).expect("one key"),
+        _ => {
+            return Err(format!("an expression has one key (grad, jacobian: and wrt; subst: and with), found {v}"));
+        }
     };
+    let names = |key: &str| -> Result<Vec<String>, String> { list(&obj[key], None)?.iter().map(text).collect() };
     Ok(match key.as_str() {
         "ref" => Expr::Ref(text(arg)?),
         "const" => Expr::Const(parse_rational(&text(arg)?).map_err(|f| f.message())?),
@@ -125,11 +154,20 @@ pub fn parse(v: &Value) -> Result<Expr, String> {
         }
         "neg" => Expr::Neg(boxed(arg)?),
         "transpose" => Expr::Transpose(boxed(arg)?),
-        "grad" => {
-            let wrt = obj.get("wrt").ok_or_else(|| format!("grad needs \"wrt\", found {v}"))?;
-            let names = list(wrt, None)?.iter().map(text).collect::<Result<_, _>>()?;
-            Expr::Grad(boxed(arg)?, names)
+        "grad" => Expr::Grad(boxed(arg)?, names("wrt")?),
+        "jacobian" => Expr::Jacobian(boxed(arg)?, names("wrt")?),
+        "subst" => {
+            let with = obj["with"].as_object().filter(|m| !m.is_empty());
+            let with = with.ok_or_else(|| format!("subst needs a nonempty object \"with\", found {v}"))?;
+            let images = with.iter().map(|(name, e)| Ok((name.clone(), parse(e)?)));
+            Expr::Subst(boxed(arg)?, images.collect::<Result<_, String>>()?)
         }
+        "den" | "num" => {
+            let a = list(arg, Some(3))?;
+            let (name, i, j) = (text(&a[0])?, index(&a[1])?, index(&a[2])?);
+            if key == "den" { Expr::Den(name, i, j) } else { Expr::Num(name, i, j) }
+        }
+        "det" => Expr::Det(boxed(arg)?),
         "entry" => {
             let a = list(arg, Some(3))?;
             Expr::Entry(boxed(&a[0])?, index(&a[1])?, index(&a[2])?)
@@ -260,6 +298,38 @@ impl Matrix {
     }
 }
 
+/// The determinant of a square matrix by Laplace expansion along the rows:
+/// `minor[S]`, for a set `S` of `k` columns, is the determinant of rows
+/// `0..k` and the columns `S`, and expanding along row `k − 1`,
+/// `minor[S] = Σ_{j ∈ S} (−1)^{#{l ∈ S : l > j}}·a_{k−1, j}·minor[S ∖ {j}]`.
+fn determinant(m: &Matrix, ring: &Ring) -> Result<RatFun, Failure> {
+    let n = m.rows;
+    if m.cols != n {
+        return Err(malformed(format!("det of a {}×{} matrix", m.rows, m.cols)));
+    }
+    if n > MAX_DET {
+        return Err(malformed(format!("limit exceeded: det of a {n}×{n} matrix (at most {MAX_DET})")));
+    }
+    let mut minor: Vec<Option<RatFun>> = vec![None; 1 << n];
+    minor[0] = Some(RatFun::constant(ring.nvars(), BigRational::from_integer(1.into())));
+    for set in 1usize..(1 << n) {
+        let k = set.count_ones() as usize;
+        let mut sum = RatFun::constant(ring.nvars(), BigRational::default());
+        for j in (0..n).filter(|&j| set & (1 << j) != 0) {
+            let a = m.at(k - 1, j)?;
+            if a.is_zero(ring)? {
+                continue;
+            }
+            let rest = minor[set & !(1 << j)].as_ref().expect("smaller sets come first");
+            let term = a.mul(rest, ring)?;
+            let above = (set >> (j + 1)).count_ones();
+            sum = if above % 2 == 0 { sum.add(&term, ring)? } else { sum.sub(&term, ring)? };
+        }
+        minor[set] = Some(sum);
+    }
+    Ok(minor[(1 << n) - 1].take().expect("the full set"))
+}
+
 /// Where expressions are evaluated: the ring and the named objects.
 pub struct Env {
     /// The ring.
@@ -303,18 +373,54 @@ impl Env {
             Expr::Transpose(a) => self.eval(a)?.transpose(),
             Expr::Grad(a, wrt) => {
                 let f = self.scalar(a)?;
-                Matrix::build(wrt.len(), 1, |i, _| {
-                    let name = &wrt[i];
-                    let v = ring.index(name).ok_or_else(|| malformed(format!("unknown variable {name:?}")))?;
-                    if ring.is_trig(v) {
-                        return Err(malformed(format!("cannot differentiate with respect to trig variable {name:?}")));
-                    }
-                    f.deriv(v, ring)
-                })
+                let wrt = self.derivative_variables(wrt)?;
+                Matrix::build(wrt.len(), 1, |i, _| f.deriv(wrt[i], ring))
             }
+            Expr::Jacobian(a, wrt) => {
+                let m = self.eval(a)?;
+                if m.cols != 1 {
+                    return Err(malformed(format!("jacobian of a {}×{} matrix, not a column", m.rows, m.cols)));
+                }
+                let wrt = self.derivative_variables(wrt)?;
+                Matrix::build(m.rows, wrt.len(), |i, j| m.at(i, 0)?.deriv(wrt[j], ring))
+            }
+            Expr::Subst(a, with) => {
+                let m = self.eval(a)?;
+                let mut images = vec![None; ring.nvars()];
+                for (name, e) in with {
+                    let v = ring.index(name).ok_or_else(|| malformed(format!("unknown variable {name:?}")))?;
+                    if ring.is_trig(v) || ring.is_angle(v) {
+                        return Err(malformed(format!("cannot substitute for the trig variable or angle {name:?}")));
+                    }
+                    images[v] = Some(self.scalar(e)?);
+                }
+                Matrix::build(m.rows, m.cols, |i, j| m.at(i, j)?.subst(&images, ring))
+            }
+            Expr::Den(name, i, j) | Expr::Num(name, i, j) => {
+                let object = self.objects.get(name).ok_or_else(|| malformed(format!("unknown object {name:?}")))?;
+                let f = object.at(*i, *j)?;
+                Env::one(RatFun::poly(if matches!(e, Expr::Den(..)) { f.den.clone() } else { f.num.clone() }))
+            }
+            Expr::Det(a) => Env::one(determinant(&self.eval(a)?, ring)?),
             Expr::Entry(a, i, j) => Env::one(self.eval(a)?.at(*i, *j)?.clone()),
             Expr::Pow(a, k) => Env::one(self.scalar(a)?.pow(*k, ring)?),
         }
+    }
+
+    /// The indices of `names` for a derivative: variables outside the trig
+    /// pairs (an angle among them differentiates by the chain rule).
+    fn derivative_variables(&self, names: &[String]) -> Result<Vec<usize>, Failure> {
+        let ring = &self.ring;
+        names
+            .iter()
+            .map(|name| {
+                let v = ring.index(name).ok_or_else(|| malformed(format!("unknown variable {name:?}")))?;
+                if ring.is_trig(v) {
+                    return Err(malformed(format!("cannot differentiate with respect to trig variable {name:?}")));
+                }
+                Ok(v)
+            })
+            .collect()
     }
 
     fn fold(
@@ -333,9 +439,13 @@ mod tests {
     use serde_json::json;
 
     fn env() -> Env {
-        let ring = Ring { names: vec!["x".into(), "y".into(), "c".into(), "s".into()], trig: vec![(2, 3)] };
+        let ring = Ring {
+            names: vec!["x".into(), "y".into(), "c".into(), "s".into(), "t".into()],
+            trig: vec![(2, 3)],
+            angles: vec![(4, 2, 3)],
+        };
         let a =
-            Matrix::build(2, 3, |i, j| Ok(RatFun::constant(4, BigRational::from_integer((3 * i + j).into())))).unwrap();
+            Matrix::build(2, 3, |i, j| Ok(RatFun::constant(5, BigRational::from_integer((3 * i + j).into())))).unwrap();
         Env { ring, objects: BTreeMap::from([("A".to_string(), a)]) }
     }
 
@@ -348,7 +458,7 @@ mod tests {
         let m = eval(json!({"mul": [{"ref": "A"}, {"const": "2"}, {"transpose": {"ref": "A"}}]})).unwrap();
         assert_eq!((m.rows, m.cols), (2, 2));
         // 2 * A A^T: entry (0,1) = 2 * (0*3 + 1*4 + 2*5) = 28
-        let want = RatFun::constant(4, BigRational::from_integer(28.into()));
+        let want = RatFun::constant(5, BigRational::from_integer(28.into()));
         let r = &env().ring;
         assert!(m.at(0, 1).unwrap().residual(&want, r).unwrap().is_zero());
         assert!(matches!(eval(json!({"mul": [{"ref": "A"}, {"ref": "A"}]})), Err(Failure::Malformed(_))));
@@ -370,8 +480,68 @@ mod tests {
             json!({"pow": [{"var": "x"}, 65]}),
             json!({"add": [], "mul": []}),
             json!({"frobnicate": 1}),
+            json!({"jacobian": {"ref": "A"}, "wrt": ["x"]}),
+            json!({"jacobian": {"var": "x"}, "wrt": ["s"]}),
+            json!({"subst": {"var": "x"}, "with": {"c": {"var": "y"}}}),
+            json!({"subst": {"var": "x"}, "with": {"t": {"var": "y"}}}),
+            json!({"subst": {"var": "x"}, "with": {}}),
+            json!({"subst": {"var": "x"}, "with": {"x": {"ref": "A"}}}),
+            json!({"subst": {"var": "x"}, "wrt": ["x"]}),
+            json!({"den": ["B", 0, 0]}),
+            json!({"den": ["A", 2, 0]}),
         ] {
             assert!(matches!(eval(bad.clone()), Err(Failure::Malformed(_))), "{bad}");
+        }
+    }
+
+    #[test]
+    fn jacobians_substitutions_and_denominators() {
+        let r = env().ring;
+        // jacobian of (x·y, t·c) wrt (x, t) = [[y, 0], [0, c − t·s]]
+        let column = json!({"mul": [{"ref": "A"}, {"const": "0"}]});
+        assert!(eval(json!({"jacobian": column, "wrt": ["x"]})).is_err(), "A·0 is 2×3, not a column");
+        let mut env = env();
+        let xy = RatFun::poly(Poly::var(5, 0).mul(&Poly::var(5, 1)).unwrap());
+        let tc = RatFun::poly(Poly::var(5, 4).mul(&Poly::var(5, 2)).unwrap());
+        env.objects.insert("F".into(), Matrix { rows: 2, cols: 1, entries: vec![xy, tc] });
+        let jac = env.eval(&parse(&json!({"jacobian": {"ref": "F"}, "wrt": ["x", "t"]})).unwrap()).unwrap();
+        assert_eq!((jac.rows, jac.cols), (2, 2));
+        let c_minus_ts = Poly::var(5, 2).sub(&Poly::var(5, 4).mul(&Poly::var(5, 3)).unwrap()).unwrap();
+        assert!(jac.at(1, 1).unwrap().residual(&RatFun::poly(c_minus_ts), &r).unwrap().is_zero());
+        assert!(jac.at(1, 0).unwrap().is_zero(&r).unwrap());
+        // (x·y)(x := y + 1, y := x) = (y + 1)·x, all at once
+        let sub = json!({"subst": {"entry": [{"ref": "F"}, 0, 0]},
+                         "with": {"x": {"add": [{"var": "y"}, {"const": "1"}]}, "y": {"var": "x"}}});
+        let got = env.scalar(&parse(&sub).unwrap()).unwrap();
+        let want = Poly::var(5, 1).add(&Poly::constant(5, BigRational::from_integer(1.into()))).unwrap();
+        let want = RatFun::poly(want.mul(&Poly::var(5, 0)).unwrap());
+        assert!(got.residual(&want, &r).unwrap().is_zero());
+        // det [[x·y], ...] of the 2×2 jacobian above: y·(c − t·s)
+        let det = env.scalar(&parse(&json!({"det": {"jacobian": {"ref": "F"}, "wrt": ["x", "t"]}})).unwrap()).unwrap();
+        let want = RatFun::poly(Poly::var(5, 1).mul(&jac.at(1, 1).unwrap().num).unwrap());
+        assert!(det.residual(&want, &r).unwrap().is_zero());
+        let a_det = env.scalar(&parse(&json!({"det": {"mul": [{"ref": "A"}, {"transpose": {"ref": "A"}}]}})).unwrap());
+        // A Aᵀ = [[5, 14], [14, 50]]: det 250 − 196 = 54
+        assert_eq!(a_det.unwrap().num.constant_value(), Some(BigRational::from_integer(54.into())));
+        assert!(env.eval(&parse(&json!({"det": {"ref": "A"}})).unwrap()).is_err(), "A is not square");
+        // the written denominator of a polynomial entry is 1
+        let den = env.scalar(&parse(&json!({"den": ["F", 1, 0]})).unwrap()).unwrap();
+        assert_eq!(den.num.constant_value(), Some(BigRational::from_integer(1.into())));
+    }
+
+    #[test]
+    fn determinants_have_the_sign_of_the_permutation() {
+        let r = env().ring;
+        let q = |x: i64| RatFun::constant(5, BigRational::from_integer(x.into()));
+        let matrix =
+            |rows: [[i64; 3]; 3]| Matrix { rows: 3, cols: 3, entries: rows.iter().flatten().map(|&x| q(x)).collect() };
+        for (rows, want) in [
+            ([[0, 1, 0], [0, 0, 1], [1, 0, 0]], 1),
+            ([[0, 1, 0], [1, 0, 0], [0, 0, 1]], -1),
+            ([[2, 0, 1], [1, 3, 0], [0, 1, 4]], 25),
+        ] {
+            let got = determinant(&matrix(rows), &r).unwrap();
+            assert_eq!(got.num.constant_value(), Some(BigRational::from_integer(want.into())), "{rows:?}");
         }
     }
 }

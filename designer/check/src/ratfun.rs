@@ -18,6 +18,15 @@
 //! the denominators do not vanish. Denominators stay nonzero because the
 //! ring is an integral domain (each `c² + s² − 1` is absolutely irreducible)
 //! and every division checks its divisor.
+//!
+//! **Angles.** A pair may name its angle `θ`, itself a ring variable. The
+//! derivative along `θ` is then the derivation `∂/∂θ + c·∂/∂s − s·∂/∂c`
+//! (`cos′ = −sin`, `sin′ = cos`), which maps `c² + s² − 1` to `0` and so is
+//! well defined on the ring: it is the derivative of `θ ↦ p(θ, cos θ, sin θ)`.
+//!
+//! **Substitution** of rational functions for variables outside the pairs
+//! (and not angles) is a ring homomorphism that fixes `c` and `s`, so it too
+//! is well defined on the ring ([`RatFun::subst`]).
 
 use num_rational::BigRational;
 use num_traits::{One, Zero};
@@ -32,6 +41,8 @@ pub struct Ring {
     pub names: Vec<String>,
     /// The trig pairs, as variable indices `(c, s)` with `c² + s² = 1`.
     pub trig: Vec<(usize, usize)>,
+    /// The named angles, as variable indices `(θ, c, s)` of a pair.
+    pub angles: Vec<(usize, usize, usize)>,
 }
 
 impl Ring {
@@ -48,6 +59,22 @@ impl Ring {
     /// Is variable `i` one of a trig pair?
     pub fn is_trig(&self, i: usize) -> bool {
         self.trig.iter().any(|&(c, s)| c == i || s == i)
+    }
+
+    /// Is variable `i` the angle of a pair?
+    pub fn is_angle(&self, i: usize) -> bool {
+        self.angles.iter().any(|&(t, _, _)| t == i)
+    }
+
+    /// `∂p/∂x_i`, or the derivative along the angle `x_i = θ`:
+    /// `∂p/∂θ + c·∂p/∂s − s·∂p/∂c` (in normal form when `p` is).
+    pub fn deriv(&self, p: &Poly, i: usize) -> Result<Poly, Failure> {
+        let Some(&(_, c, s)) = self.angles.iter().find(|&&(t, _, _)| t == i) else {
+            return Ok(p.deriv(i));
+        };
+        let n = self.nvars();
+        let along = self.mul(&Poly::var(n, c), &p.deriv(s))?.sub(&self.mul(&Poly::var(n, s), &p.deriv(c))?)?;
+        p.deriv(i).add(&along)
     }
 
     /// The trig normal form of `p`.
@@ -164,16 +191,30 @@ impl RatFun {
         Ok(result)
     }
 
-    /// `∂self/∂x_i` by the quotient rule `(a′b − ab′)/b²` (just `a′` when
-    /// the denominator is `1`). Only for variables outside trig pairs, where
-    /// differentiation respects the relations.
+    /// `∂self/∂x_i` ([`Ring::deriv`]) by the quotient rule `(a′b − ab′)/b²`
+    /// (just `a′` when the denominator is `1`). Only for variables outside
+    /// trig pairs, where differentiation respects the relations.
     pub fn deriv(&self, i: usize, ring: &Ring) -> Result<RatFun, Failure> {
         if self.as_poly().is_some() {
-            return Ok(RatFun::poly(self.num.deriv(i)));
+            return Ok(RatFun::poly(ring.deriv(&self.num, i)?));
         }
-        let top = ring.mul(&self.num.deriv(i), &self.den)?;
-        let top = top.sub(&ring.mul(&self.num, &self.den.deriv(i))?)?;
+        let top = ring.mul(&ring.deriv(&self.num, i)?, &self.den)?;
+        let top = top.sub(&ring.mul(&self.num, &ring.deriv(&self.den, i)?)?)?;
         Ok(RatFun::new(top, ring.mul(&self.den, &self.den)?))
+    }
+
+    /// `self` with `images[i]` put for every variable `x_i` that has one, all
+    /// at once: `(a/b)(r) = (a(r)·B)/(b(r)·A)` over the common denominators
+    /// of [`subst_poly`]. A denominator the substitution makes zero fails.
+    /// The caller guarantees no trig variable or angle has an image.
+    pub fn subst(&self, images: &[Option<RatFun>], ring: &Ring) -> Result<RatFun, Failure> {
+        let (a, a_den) = subst_poly(&self.num, images, ring)?;
+        let (b, b_den) = subst_poly(&self.den, images, ring)?;
+        let den = ring.mul(&b, &a_den)?;
+        if den.is_zero() {
+            return Err(Failure::Fails("the substitution makes a denominator zero".to_string()));
+        }
+        Ok(RatFun::new(ring.mul(&a, &b_den)?, den))
     }
 
     /// The numerator of `self − other` over a common denominator:
@@ -187,13 +228,64 @@ impl RatFun {
     }
 }
 
+/// `p` with `x_i := n_i/d_i` for each image: the numerator and the common
+/// denominator `Π d_i^(deg_i p)`, where a term `m·Π x_i^(e_i)` contributes
+/// `m·Π n_i^(e_i)·d_i^(deg_i − e_i)`. Terms are grouped by their exponents of
+/// the substituted variables first, so each group costs one product.
+fn subst_poly(p: &Poly, images: &[Option<RatFun>], ring: &Ring) -> Result<(Poly, Poly), Failure> {
+    let n = ring.nvars();
+    let moved: Vec<usize> = (0..n).filter(|&i| images.get(i).is_some_and(Option::is_some) && p.uses(i)).collect();
+    let one = Poly::constant(n, BigRational::one());
+    if moved.is_empty() {
+        return Ok((p.clone(), one));
+    }
+    let degree = |i: usize| p.terms().map(|(m, _)| m[i]).max().unwrap_or(0);
+    // powers[k][e] = (n_i^e, d_i^e) for the k-th moved variable i
+    let mut powers = Vec::with_capacity(moved.len());
+    for &i in &moved {
+        let image = images[i].as_ref().expect("a moved variable has an image");
+        let mut row = vec![(one.clone(), one.clone())];
+        for e in 1..=degree(i) as usize {
+            let (pn, pd) = &row[e - 1];
+            row.push((ring.mul(pn, &image.num)?, ring.mul(pd, &image.den)?));
+        }
+        powers.push(row);
+    }
+    let mut groups: std::collections::BTreeMap<Vec<u32>, Poly> = std::collections::BTreeMap::new();
+    for (m, c) in p.terms() {
+        let key: Vec<u32> = moved.iter().map(|&i| m[i]).collect();
+        let mut rest = m.clone();
+        for &i in &moved {
+            rest[i] = 0;
+        }
+        let term = Poly::from_terms(n, [(c.clone(), rest)])?;
+        let sum = groups.remove(&key).unwrap_or_else(|| Poly::zero(n)).add(&term)?;
+        groups.insert(key, sum);
+    }
+    let mut num = Poly::zero(n);
+    for (key, rest) in groups {
+        let mut product = rest;
+        for (k, &e) in key.iter().enumerate() {
+            let top = powers[k].len() - 1;
+            for factor in [&powers[k][e as usize].0, &powers[k][top - e as usize].1] {
+                if factor.constant_value() != Some(BigRational::one()) {
+                    product = ring.mul(&product, factor)?;
+                }
+            }
+        }
+        num = num.add(&product)?;
+    }
+    let den = powers.iter().try_fold(one, |acc, row| ring.mul(&acc, &row[row.len() - 1].1))?;
+    Ok((num, den))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::poly::parse_rational;
 
     fn ring() -> Ring {
-        Ring { names: vec!["x".into(), "c".into(), "s".into()], trig: vec![(1, 2)] }
+        Ring { names: vec!["x".into(), "c".into(), "s".into()], trig: vec![(1, 2)], angles: vec![] }
     }
 
     fn p(terms: &[(&str, [u32; 3])]) -> Poly {
@@ -223,6 +315,42 @@ mod tests {
         let circle = RatFun::poly(p(&[("1", [0, 2, 0]), ("1", [0, 0, 2]), ("-1", [0, 0, 0])]));
         assert!(circle.is_zero(&r).unwrap());
         assert!(matches!(half_x.div(&circle, &r), Err(Failure::Fails(_))));
+    }
+
+    #[test]
+    fn the_derivative_along_an_angle_is_the_chain_rule() {
+        // ring t, c, s with c = cos t, s = sin t
+        let r = Ring { names: vec!["t".into(), "c".into(), "s".into()], trig: vec![(1, 2)], angles: vec![(0, 1, 2)] };
+        // d/dt (t·c) = c − t·s; d/dt (s/c) = 1/c² (the derivative of tan)
+        let tc = RatFun::poly(p(&[("1", [1, 1, 0])]));
+        let want = RatFun::poly(p(&[("1", [0, 1, 0]), ("-1", [1, 0, 1])]));
+        assert!(tc.deriv(0, &r).unwrap().residual(&want, &r).unwrap().is_zero());
+        let tan = RatFun::new(p(&[("1", [0, 0, 1])]), p(&[("1", [0, 1, 0])]));
+        let sec2 = RatFun::new(p(&[("1", [0, 0, 0])]), p(&[("1", [0, 2, 0])]));
+        assert!(tan.deriv(0, &r).unwrap().residual(&sec2, &r).unwrap().is_zero());
+        assert!(!tan.deriv(0, &r).unwrap().residual(&tan, &r).unwrap().is_zero());
+        // c² + s², which is 1, has derivative 0
+        let unit = RatFun::poly(r.reduce(p(&[("1", [0, 2, 0]), ("1", [0, 0, 2])])).unwrap());
+        assert!(unit.deriv(0, &r).unwrap().is_zero(&r).unwrap());
+    }
+
+    #[test]
+    fn substitution_is_a_homomorphism_and_refuses_a_zero_denominator() {
+        let r = ring();
+        // f = (x² + c)/(x − s); x := 1/(c + 2)
+        let f = RatFun::new(p(&[("1", [2, 0, 0]), ("1", [0, 1, 0])]), p(&[("1", [1, 0, 0]), ("-1", [0, 0, 1])]));
+        let image = RatFun::new(p(&[("1", [0, 0, 0])]), p(&[("1", [0, 1, 0]), ("2", [0, 0, 0])]));
+        let images = [Some(image.clone()), None, None];
+        let got = f.subst(&images, &r).unwrap();
+        // the same by arithmetic: (image² + c)/(image − s)
+        let c = RatFun::poly(p(&[("1", [0, 1, 0])]));
+        let s = RatFun::poly(p(&[("1", [0, 0, 1])]));
+        let want = image.mul(&image, &r).unwrap().add(&c, &r).unwrap().div(&image.sub(&s, &r).unwrap(), &r).unwrap();
+        assert!(got.residual(&want, &r).unwrap().is_zero());
+        assert!(!got.residual(&f, &r).unwrap().is_zero());
+        // x := s makes x − s zero
+        let zero_den = [Some(s.clone()), None, None];
+        assert!(matches!(f.subst(&zero_den, &r), Err(Failure::Fails(_))));
     }
 
     #[test]

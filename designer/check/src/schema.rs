@@ -29,9 +29,10 @@ pub struct Certificate {
     /// Sign assumptions on variables (the design's parameters).
     #[serde(default)]
     pub(crate) assumptions: Vec<Assumption>,
-    /// Pairs `[c, s]` with `c² + s² = 1`.
+    /// Pairs `[c, s]` with `c² + s² = 1`, or triples `[c, s, θ]` that also
+    /// name the angle (a derivative along `θ` follows the chain rule).
     #[serde(default)]
-    pub(crate) trig: Vec<(String, String)>,
+    pub(crate) trig: Vec<Vec<String>>,
     /// Named scalars and matrices.
     #[serde(default)]
     pub(crate) objects: BTreeMap<String, Object>,
@@ -209,9 +210,17 @@ pub enum Statement {
     /// The polynomial `expr` has a strict minimum at the origin of the
     /// `state` variables (for every value of the other variables).
     Minimum { id: String, expr: Expr, state: Vec<String> },
-    /// The straight-line `program` computes, for each output name, the let
-    /// (or variable, or literal) in `outputs`, which must equal `equals`.
-    Program { id: String, program: Vec<Let>, outputs: BTreeMap<String, String>, equals: BTreeMap<String, Expr> },
+    /// The straight-line `program`, its free `inputs` bound to expressions,
+    /// computes, for each output name, the let (or input, variable, or
+    /// literal) in `outputs`, which must equal `equals`.
+    Program {
+        id: String,
+        #[serde(default)]
+        inputs: BTreeMap<String, Expr>,
+        program: Vec<Let>,
+        outputs: BTreeMap<String, String>,
+        equals: BTreeMap<String, Expr>,
+    },
 }
 
 impl Statement {

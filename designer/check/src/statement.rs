@@ -27,7 +27,8 @@
 //!   every state variable has a pure power (`E − E(0) ≥ Σ cᵢ·xᵢ^(2kᵢ) > 0`:
 //!   the strict global minimum).
 //! - `program`: each output of a straight-line program, expanded
-//!   symbolically, equals its expression.
+//!   symbolically with its inputs bound to their expressions, equals its
+//!   expression.
 
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -82,17 +83,24 @@ impl Ctx {
                 return malformed(format!("variable name {v:?} is empty, a number, or repeated"));
             }
         }
-        let ring = Ring { names: cert.variables.clone(), trig: Vec::new() };
+        let ring = Ring { names: cert.variables.clone(), trig: Vec::new(), angles: Vec::new() };
         let find =
             |name: &str| ring.index(name).ok_or_else(|| Failure::Malformed(format!("unknown variable {name:?}")));
-        let mut trig = Vec::new();
-        let mut in_pair = BTreeSet::new();
-        for (c, s) in &cert.trig {
-            let (ci, si) = (find(c)?, find(s)?);
-            if !in_pair.insert(ci) || !in_pair.insert(si) {
-                return malformed(format!("trig pair [{c:?}, {s:?}] reuses a variable"));
+        let (mut trig, mut angles) = (Vec::new(), Vec::new());
+        // every variable of a pair or an angle, each used once
+        let mut used = BTreeSet::new();
+        for names in &cert.trig {
+            if !(2..=3).contains(&names.len()) {
+                return malformed(format!("a trig entry is [c, s] or [c, s, angle], found {names:?}"));
             }
-            trig.push((ci, si));
+            let idx = names.iter().map(|n| find(n)).collect::<Result<Vec<usize>, _>>()?;
+            if !idx.iter().all(|&i| used.insert(i)) {
+                return malformed(format!("trig entry {names:?} reuses a variable"));
+            }
+            trig.push((idx[0], idx[1]));
+            if let Some(&theta) = idx.get(2) {
+                angles.push((theta, idx[0], idx[1]));
+            }
         }
         let mut signs = BTreeMap::new();
         for a in &cert.assumptions {
@@ -100,7 +108,7 @@ impl Ctx {
                 return malformed(format!("two assumptions on {:?}", a.variable));
             }
         }
-        let ring = Ring { trig, ..ring };
+        let ring = Ring { trig, angles, ..ring };
         let mut objects = BTreeMap::new();
         for (name, o) in &cert.objects {
             check_shape(o.rows, o.cols).map_err(|f| f.context(&format!("object {name:?}")))?;
@@ -145,7 +153,9 @@ pub fn check(ctx: &Ctx, st: &Statement) -> Result<(), Failure> {
         Statement::Psd { expr, ldl, .. } => psd(ctx, expr, ldl),
         Statement::Counterexample { expr, point, claim, .. } => counterexample(ctx, expr, point, *claim),
         Statement::Minimum { expr, state, .. } => minimum(ctx, expr, state),
-        Statement::Program { program: lets, outputs, equals, .. } => program(ctx, lets, outputs, equals),
+        Statement::Program { inputs, program: lets, outputs, equals, .. } => {
+            program(ctx, &bind_inputs(ctx, inputs)?, lets, outputs, equals)
+        }
     }
 }
 
@@ -360,7 +370,13 @@ fn counterexample(ctx: &Ctx, expr: &Expr, point: &BTreeMap<String, String>, clai
     let e = ctx.env.scalar(expr)?;
     let mut values: Vec<Option<BigRational>> = vec![None; ring.nvars()];
     for (name, value) in point {
-        values[ctx.var_index(name)?] = Some(parse_rational(value)?);
+        let i = ctx.var_index(name)?;
+        // a rational θ has a rational cos θ only at 0 (Niven): no point
+        // gives an angle, so that c, s are free on their circle
+        if ring.is_angle(i) {
+            return fails(format!("the point gives the angle {name}, whose cosine and sine it cannot also give"));
+        }
+        values[i] = Some(parse_rational(value)?);
     }
     for (i, name) in ring.names.iter().enumerate() {
         if (e.num.uses(i) || e.den.uses(i)) && values[i].is_none() {
@@ -401,7 +417,20 @@ fn counterexample(ctx: &Ctx, expr: &Expr, point: &BTreeMap<String, String>, clai
     Ok(())
 }
 
-/// Resolves a program argument: an earlier let, a variable, or a literal.
+/// The values of a program's inputs: names that are neither variables nor
+/// numerals, each bound to a scalar.
+fn bind_inputs<'a>(ctx: &Ctx, inputs: &'a BTreeMap<String, Expr>) -> Result<BTreeMap<&'a str, RatFun>, Failure> {
+    let mut bound = BTreeMap::new();
+    for (name, e) in inputs {
+        if name.is_empty() || ctx.ring().index(name).is_some() || parse_rational(name).is_ok() {
+            return malformed(format!("input {name:?}: the name is empty, a number, or a variable"));
+        }
+        bound.insert(name.as_str(), ctx.env.scalar(e).map_err(|f| f.context(&format!("input {name}")))?);
+    }
+    Ok(bound)
+}
+
+/// Resolves a program argument: an earlier let or input, a variable, or a literal.
 fn arg(ctx: &Ctx, lets: &BTreeMap<&str, RatFun>, a: &str) -> Result<RatFun, Failure> {
     if let Some(v) = lets.get(a) {
         return Ok(v.clone());
@@ -444,13 +473,15 @@ fn run_let(ctx: &Ctx, lets: &BTreeMap<&str, RatFun>, l: &Let) -> Result<RatFun, 
 }
 
 /// `program`: every output, expanded, equals its expression.
-fn program(
+fn program<'a>(
     ctx: &Ctx,
-    lines: &[Let],
+    inputs: &BTreeMap<&'a str, RatFun>,
+    lines: &'a [Let],
     outputs: &BTreeMap<String, String>,
     equals: &BTreeMap<String, Expr>,
 ) -> Result<(), Failure> {
-    let mut lets: BTreeMap<&str, RatFun> = BTreeMap::new();
+    // the inputs are the first names bound; a let may not rebind one
+    let mut lets: BTreeMap<&str, RatFun> = inputs.clone();
     for l in lines {
         let name = l.name.as_str();
         if name.is_empty()

@@ -149,7 +149,8 @@ pub fn certificate_file(
     // The program of a plant given in other coordinates computes u(φ(z)) in
     // those coordinates; binding it needs φ in the file (not written yet).
     if let Some(program) = program.filter(|_| plant.coordinates.is_none()) {
-        if let Some(statement) = program_statement(program) {
+        let law_output = |k: usize| (format!("u{}", k + 1), json!({ "entry": [ { "ref": "u" }, k, 0 ] }));
+        if let Some(statement) = program_statement(program, "control", "emit.program", law_output) {
             statements.push(statement);
         } else {
             not_carried.push("emit.program");
@@ -207,7 +208,7 @@ fn assumptions(ring: &Ring) -> Vec<Value> {
 }
 
 /// `p` as `{"terms": [[coefficient, exponents], …]}` over the ring's variables.
-fn poly(p: &Poly, ring: &Ring) -> Value {
+pub(super) fn poly(p: &Poly, ring: &Ring) -> Value {
     let width = ring.nvars();
     let terms: Vec<Value> = p
         .into_iter()
@@ -418,11 +419,17 @@ fn psd(id: &str, expr: Value, witness: &[LdlWitness], ring: &Ring) -> Value {
     json!({ "id": id, "kind": "psd", "expr": expr, "ldl": ldl })
 }
 
-/// The emitted `control` as a straight-line program, equal to `u`: every node
-/// its outputs reach, in id order (children first), named definitions (`hs`)
-/// by their root. `None` when the program has no `control`.
-fn program_statement(program: &Program) -> Option<Value> {
-    let f = program.function("control")?;
+/// The emitted function `function` as a straight-line program statement
+/// `id`: every node its outputs reach, in id order (children first), named
+/// definitions (`hs`) by their root; output `k` is named and equated by
+/// `output(k)`. `None` when the program has no such function.
+pub(super) fn program_statement(
+    program: &Program,
+    function: &str,
+    id: &str,
+    output: impl Fn(usize) -> (String, Value),
+) -> Option<Value> {
+    let f = program.function(function)?;
     let roots = program.roots(f);
     // the named definitions' nodes first (a `let` of `hs` before its uses), then the rest;
     // within each, id order is children first (the graph is hash-consed bottom-up)
@@ -473,7 +480,7 @@ fn program_statement(program: &Program) -> Option<Value> {
     let mut outputs = serde_json::Map::new();
     let mut equals = serde_json::Map::new();
     for (k, &root) in f.outputs.iter().enumerate() {
-        let out = format!("u{}", k + 1);
+        let (out, expected) = output(k);
         let value = arg(root);
         // an output that is a bare variable or constant gets a `let` of its own
         let bound = if !value.starts_with('%') {
@@ -484,9 +491,9 @@ fn program_statement(program: &Program) -> Option<Value> {
             value
         };
         outputs.insert(out.clone(), json!(bound));
-        equals.insert(out, json!({ "entry": [ { "ref": "u" }, k, 0 ] }));
+        equals.insert(out, expected);
     }
-    Some(json!({ "id": "emit.program", "kind": "program", "program": lets, "outputs": outputs, "equals": equals }))
+    Some(json!({ "id": id, "kind": "program", "program": lets, "outputs": outputs, "equals": equals }))
 }
 
 /// Whether every term of `h` of degree 2 in the `n` state coordinates reads

@@ -15,6 +15,7 @@ pub mod identities;
 pub mod matching;
 pub mod minimum;
 pub mod plant;
+pub mod robot_file;
 pub mod structure;
 pub mod transformation;
 

@@ -159,22 +159,9 @@ fn jacobian(robot: &RobotModel) -> Check {
         "det ∂z/∂q is nonzero on the domain: z is a local diffeomorphism there".to_string(),
     );
     let n = robot.configuration.len();
-    if robot.z.len() != n {
+    let Some(det) = jacobian_determinant(robot) else {
         return check.fails(format!("z has {} components for {n} coordinates", robot.z.len()), String::new());
-    }
-    // Row k of ∂z/∂q over one common denominator d_k: P[k][j] = ∂z_k/∂q_j · d_k.
-    let mut rows = Vec::with_capacity(n);
-    let mut scale = robot.ring.constant(1.into());
-    for z in &robot.z {
-        let entries: Vec<Frac> = (0..n).map(|j| robot.simplify(&robot.partial(j, z))).collect();
-        let d = entries.iter().fold(robot.ring.constant(1.into()), |d, e| {
-            let g = d.gcd(&e.den);
-            mul(&d, &e.den.try_div(&g).expect("the gcd divides"))
-        });
-        rows.push(entries.iter().map(|e| mul(&e.num, &d.try_div(&e.den).expect("a multiple"))).collect::<Vec<Poly>>());
-        scale = mul(&scale, &d);
-    }
-    let det = robot.simplify(&Frac::ratio(PolyMatrix::from_rows(rows, n).determinant(), scale));
+    };
     let allowed = allowed(robot);
     let shown = |p: &Poly| display(p, 3);
     if det.num.is_zero() {
@@ -188,6 +175,28 @@ fn jacobian(robot: &RobotModel) -> Check {
             robot.domain
         ))
     }
+}
+
+/// `det ∂z/∂q`, simplified (numerator and denominator reduced, their gcd
+/// cancelled); `None` when `z` has not one component per coordinate.
+pub fn jacobian_determinant(robot: &RobotModel) -> Option<Frac> {
+    let n = robot.configuration.len();
+    if robot.z.len() != n {
+        return None;
+    }
+    // Row k of ∂z/∂q over one common denominator d_k: P[k][j] = ∂z_k/∂q_j · d_k.
+    let mut rows = Vec::with_capacity(n);
+    let mut scale = robot.ring.constant(1.into());
+    for z in &robot.z {
+        let entries: Vec<Frac> = (0..n).map(|j| robot.simplify(&robot.partial(j, z))).collect();
+        let d = entries.iter().fold(robot.ring.constant(1.into()), |d, e| {
+            let g = d.gcd(&e.den);
+            mul(&d, &e.den.try_div(&g).expect("the gcd divides"))
+        });
+        rows.push(entries.iter().map(|e| mul(&e.num, &d.try_div(&e.den).expect("a multiple"))).collect::<Vec<Poly>>());
+        scale = mul(&scale, &d);
+    }
+    Some(robot.simplify(&Frac::ratio(PolyMatrix::from_rows(rows, n).determinant(), scale)))
 }
 
 fn chained(robot: &RobotModel) -> Check {

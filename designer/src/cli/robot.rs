@@ -1,5 +1,5 @@
 //! `designer robot --model unicycle|car|car-trailer [--lang rust|c]
-//! [--out-dir DIR] [--report FILE] [--check]`: [`crate::Config::robot`] from
+//! [--out-dir DIR] [--report FILE] [--certificate FILE] [--check]`: [`crate::Config::robot`] from
 //! the flags, then the same report, files and `--check` as the design step —
 //! the robot's change of coordinates and input map certified exactly, its
 //! emitted formulas proven (`emit.faithful`, `emit.arguments`), and its
@@ -36,11 +36,18 @@ pub struct RobotArgs {
     /// Write the certificate as JSON to FILE.
     #[arg(long, value_name = "FILE")]
     report: Option<PathBuf>,
+    /// Also write the certificate as a file for the separate checker `designer-check` (docs/certificate-file.md), when every condition holds.
+    #[arg(long, value_name = "FILE")]
+    certificate: Option<PathBuf>,
 }
 
 /// Prints the certificate and writes (or compares) the code; exit 0 when
 /// every check holds (and, with --check, nothing differs), 1 otherwise.
 pub(super) fn run(args: RobotArgs, out: &mut dyn std::io::Write) -> Result<ExitCode, Error> {
     let outputs = Outputs { lang: args.lang.into(), out_dir: args.out_dir, report: args.report, check: args.check };
-    run_config(Config::robot(args.model), outputs, out)
+    let config = match args.certificate {
+        Some(path) => Config::robot(args.model).certificate(path),
+        None => Config::robot(args.model),
+    };
+    run_config(config, outputs, out)
 }

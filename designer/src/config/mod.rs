@@ -310,13 +310,6 @@ impl Config {
                     reason: "--check writes nothing; write the certificate file without --check".into(),
                 });
             }
-            if matches!(self.source, Source::Robot(_)) {
-                return Err(Error::Output {
-                    what: "--certificate",
-                    path: certificate.clone(),
-                    reason: "certificate files are written for --order and --spec designs, not yet for robots".into(),
-                });
-            }
             output::writable_file("--certificate", certificate)?;
         }
         if let Some(report) = &self.report {
@@ -423,7 +416,10 @@ impl Config {
         let value = match &self.source {
             Source::Chained(n) => pipeline::certificate_file::of_chained(*n, program, hashes)?,
             Source::Spec(spec) => pipeline::certificate_file::of_spec(spec, program, hashes)?,
-            Source::Robot(_) => unreachable!("refused by validate"),
+            Source::Robot(kind) => {
+                let chained = controller.robot.as_ref().and_then(|r| r.chained_program.clone());
+                pipeline::certificate_file::of_robot(*kind, program, chained, hashes)?
+            }
         };
         self.check_certificate_file(&value, files)?;
         Ok(serde_json::to_vec_pretty(&value).expect("JSON values serialise"))

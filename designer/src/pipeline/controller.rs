@@ -68,6 +68,9 @@ pub struct RobotCode {
     /// Its C files: the robot's own (`epd_<robot>.{h,c}`, `epd_<robot>f.{h,c}`)
     /// and the chained law's they include; empty unless every condition holds.
     pub c_files: Vec<codegen::c::CFile>,
+    /// The program of the chained law the robot's files embed (its
+    /// `control`), for the certificate file; `None` unless every condition holds.
+    pub chained_program: Option<crate::notation::program::Program>,
 }
 
 impl Controller {

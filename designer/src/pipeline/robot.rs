@@ -54,7 +54,7 @@ fn design(kind: RobotKind, chained: &Controller, chained_c: Vec<CFile>) -> Resul
         code: None,
         costs,
         program: None,
-        robot: Some(RobotCode { domain: robot.domain.clone(), c_files: vec![] }),
+        robot: Some(RobotCode { domain: robot.domain.clone(), c_files: vec![], chained_program: None }),
         // In the chained coordinates z, where the law is designed.
         invariant_sets: chained.invariant_sets.clone(),
     };
@@ -71,7 +71,8 @@ fn design(kind: RobotKind, chained: &Controller, chained_c: Vec<CFile>) -> Resul
     controller.code = Some(codegen::robot::rust(&about)?);
     let mut c_files = codegen::robot::c(&about, kind.module())?;
     c_files.extend(chained_c);
-    controller.robot = Some(RobotCode { domain: robot.domain.clone(), c_files });
+    let chained_program = chained.program.clone();
+    controller.robot = Some(RobotCode { domain: robot.domain.clone(), c_files, chained_program });
     controller.program = Some(emitted.program);
     Ok(controller)
 }
