@@ -47,15 +47,87 @@ fn the_checker_accepts_the_certificates_of_chained_orders_and_every_shipped_spec
         let report = check_file(&path).unwrap_or_else(|e| panic!("{}: {e}", spec.display()));
         let file: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
         let not_carried = file["input"]["not_carried"].as_array().unwrap().len();
+        // a plant given in its own coordinates adds φ's three statements
+        let coordinates = if file["objects"].get("phi").is_some() { 3 } else { 0 };
         assert_eq!(
             report.statements + not_carried,
-            17,
+            17 + coordinates,
             "{}: each statement carried or named as not carried",
             spec.display()
         );
         checked += 1;
     }
     assert!(checked >= 20);
+}
+
+#[test]
+fn a_plant_in_its_own_coordinates_binds_its_program_through_phi() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = emit(designer::Config::from_spec(specs().join("brockett-remark.toml")), dir.path());
+    let good: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    let report = check(&parse(&good.to_string()).unwrap(), dir.path()).expect("accepted");
+    assert_eq!(report.statements, 20, "every statement carried, emit.program among them");
+    assert_eq!(good["input"]["not_carried"], serde_json::json!([]));
+    let cases: Vec<(&str, Tamper, &str)> = vec![
+        (
+            "a coefficient of φ",
+            |v| v["objects"]["phi"]["entries"][2]["terms"][0][0] = "1".into(),
+            "plant.coordinates.inverse",
+        ),
+        (
+            "a term of φ⁻¹",
+            |v| v["objects"]["phi_inv"]["entries"][2]["terms"].as_array_mut().unwrap().truncate(1),
+            "plant.coordinates.inverse",
+        ),
+        (
+            "an entry of the given plant",
+            |v| v["objects"]["S_z"]["entries"][4]["terms"][0][0] = "1".into(),
+            "plant.original",
+        ),
+        (
+            "the program bound to u itself, not u(φ(z))",
+            |v| statement(v, "emit.program")["equals"]["u1"] = serde_json::json!({"entry": [{"ref": "u"}, 0, 0]}),
+            "emit.program",
+        ),
+    ];
+    rejected(&good, dir.path(), cases);
+}
+
+#[test]
+fn a_design_that_fails_writes_a_file_that_proves_it_fails() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("certificate.json");
+    let config =
+        designer::Config::from_spec(specs().join("brockett-wrong.toml")).out_dir(dir.path()).certificate(&path);
+    let emission = config.emit().expect("a failing design is no error");
+    assert!(!emission.controller.holds());
+    let names: Vec<String> =
+        std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+    assert_eq!(names, ["certificate.json"], "no code, only the certificate");
+    let good: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    let report = check(&parse(&good.to_string()).unwrap(), dir.path()).expect("accepted");
+    assert_eq!(report.refutations, 2, "C1 and the closed loop refuted");
+    assert_eq!(good["input"]["verdict"], "fails");
+    assert_eq!(good["input"]["refuted"], serde_json::json!(["C1.matching", "law.closed_loop"]));
+    let c1 = good["statements"].as_array().unwrap().iter().find(|s| s["id"] == "C1.matching").unwrap();
+    assert_eq!(c1["kind"], "counterexample");
+    let cases: Vec<(&str, Tamper, &str)> = vec![
+        // the residual −2·(z1² + z2²)·z3 vanishes at z3 = 0
+        (
+            "a point where the residual is zero",
+            |v| statement(v, "C1.matching")["point"]["z3"] = "0".into(),
+            "C1.matching",
+        ),
+        (
+            "a true identity claimed refuted",
+            |v| {
+                let s = statement(v, "C1.matching");
+                s["expr"] = serde_json::json!({"entry": [{"sub": [{"ref": "H"}, {"add": [{"ref": "H_ell"}, {"ref": "H_zero"}]}]}, 0, 0]});
+            },
+            "C1.matching",
+        ),
+    ];
+    rejected(&good, dir.path(), cases);
 }
 
 /// The statements a robot's file adds to the chained law's 17.

@@ -93,6 +93,10 @@ pub struct Report {
     pub statements: usize,
     /// The number of files whose hashes were checked.
     pub files: usize,
+    /// How many of the statements are counterexamples: claims the
+    /// certificate proves false (a design that fails carries one per
+    /// condition it refutes).
+    pub refutations: usize,
 }
 
 /// The internal verdict of one check, before it is attributed to a
@@ -177,6 +181,9 @@ pub fn check(cert: &Certificate, base_dir: &Path) -> Result<Report, Error> {
     }
     match first {
         Some(e) => Err(e),
-        None => Ok(Report { statements: cert.statements.len(), files: cert.files.len() }),
+        None => {
+            let refutations = cert.statements.iter().filter(|s| matches!(s, schema::Statement::Counterexample { .. }));
+            Ok(Report { statements: cert.statements.len(), files: cert.files.len(), refutations: refutations.count() })
+        }
     }
 }

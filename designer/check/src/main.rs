@@ -1,7 +1,8 @@
 //! `designer-check FILE.json`: checks a certificate and prints one line.
 //!
-//! Exit 0 and `certificate holds: N statements` when every statement and
-//! file binding holds; exit 1 and `statement <id>: <reason>` (or
+//! Exit 0 and `certificate holds: N statements` (`…, K of them
+//! refutations` when K are counterexamples) when every statement and file
+//! binding holds; exit 1 and `statement <id>: <reason>` (or
 //! `file <path>: <reason>`) for the first that does not; exit 2 and one line
 //! on stderr for malformed input or a refused size.
 
@@ -17,7 +18,10 @@ fn main() -> ExitCode {
     };
     match designer_check::check_file(Path::new(path)) {
         Ok(report) => {
-            println!("certificate holds: {} statements", report.statements);
+            match report.refutations {
+                0 => println!("certificate holds: {} statements", report.statements),
+                k => println!("certificate holds: {} statements, {k} of them refutations", report.statements),
+            }
             ExitCode::SUCCESS
         }
         Err(e) => {

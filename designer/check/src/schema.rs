@@ -139,6 +139,8 @@ pub enum Claim {
     Nonnegative,
     /// The claim `E > 0`.
     Positive,
+    /// The claim `E = 0` (an identity).
+    Zero,
 }
 
 /// The operations of a straight-line program.

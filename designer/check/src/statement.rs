@@ -17,7 +17,8 @@
 //! - `psd`: `E` is symmetric and `E = Σ wₖ·vₖvₖᵀ` with each `wₖ` proven
 //!   nonnegative as above; hence `xᵀEx = Σ wₖ·(vₖᵀx)² ≥ 0`.
 //! - `counterexample`: at a rational point respecting the assumptions (and
-//!   lying on every trig circle) the exact value of `E` violates the claim.
+//!   lying on every trig circle) the exact value of `E` violates the claim
+//!   (`E ≥ 0`, `E > 0`, or the identity `E = 0`).
 //! - `minimum`: `E` is a polynomial with no term of degree 1 in the `state`
 //!   variables (so `∇E(0) = 0` for every value of the others), and either
 //!   its terms of degree 2 in the state are free of the others and form a
@@ -410,6 +411,7 @@ fn counterexample(ctx: &Ctx, expr: &Expr, point: &BTreeMap<String, String>, clai
     let (violated, name) = match claim {
         Claim::Nonnegative => (value.is_negative(), "nonnegative"),
         Claim::Positive => (!value.is_positive(), "positive"),
+        Claim::Zero => (!value.is_zero(), "zero"),
     };
     if !violated {
         return fails(format!("the value {value} at the point does not violate the claim {name}"));

@@ -221,11 +221,38 @@ pub(super) fn poly(p: &Poly, ring: &Ring) -> Value {
     json!({ "terms": terms })
 }
 
+/// Every exponent vector in `v` (each `[coefficient, exponents]` of a
+/// `"terms"` list) with `before` zeros put in front and `after` behind: a
+/// polynomial of one ring written in a ring that contains it.
+pub(super) fn widen(v: &mut Value, before: usize, after: usize) {
+    match v {
+        Value::Object(map) => {
+            for (key, item) in map.iter_mut() {
+                match (key.as_str(), item) {
+                    ("terms", Value::Array(terms)) => {
+                        for term in terms {
+                            if let Some(Value::Array(e)) = term.get_mut(1) {
+                                let mut wide = vec![json!(0); before];
+                                wide.append(e);
+                                wide.extend(std::iter::repeat_n(json!(0), after));
+                                *e = wide;
+                            }
+                        }
+                    }
+                    (_, item) => widen(item, before, after),
+                }
+            }
+        }
+        Value::Array(items) => items.iter_mut().for_each(|i| widen(i, before, after)),
+        _ => {}
+    }
+}
+
 fn scalar(p: &Poly, ring: &Ring) -> Value {
     json!({ "rows": 1, "cols": 1, "entries": [poly(p, ring)] })
 }
 
-fn matrix(m: &PolyMatrix, ring: &Ring) -> Value {
+pub(super) fn matrix(m: &PolyMatrix, ring: &Ring) -> Value {
     let entries: Vec<Value> =
         (0..m.rows()).flat_map(|i| (0..m.cols()).map(move |j| (i, j))).map(|(i, j)| poly(m.get(i, j), ring)).collect();
     json!({ "rows": m.rows(), "cols": m.cols(), "entries": entries })

@@ -9,12 +9,14 @@
 
 mod check;
 pub mod closed_loop;
+pub mod coordinates_file;
 pub mod file;
 pub mod hybrid;
 pub mod identities;
 pub mod matching;
 pub mod minimum;
 pub mod plant;
+pub mod refutation;
 pub mod robot_file;
 pub mod structure;
 pub mod transformation;

@@ -30,7 +30,7 @@
 
 use serde_json::{Map, Value, json};
 
-use super::file::{poly, program_statement};
+use super::file::{poly, program_statement, widen};
 use crate::algebra::{Assumption, Poly, neg};
 use crate::notation::expr::VarKind;
 use crate::notation::program::Program;
@@ -96,33 +96,6 @@ fn r(name: &str) -> Value {
 
 fn identity(id: &str, expr: Value, equals: Value) -> Value {
     json!({ "id": id, "kind": "identity", "expr": expr, "equals": equals })
-}
-
-/// Every exponent vector in `v` (each `[coefficient, exponents]` of a
-/// `"terms"` list) with `before` zeros put in front and `after` behind: a
-/// polynomial of one ring written in a ring that contains it.
-fn widen(v: &mut Value, before: usize, after: usize) {
-    match v {
-        Value::Object(map) => {
-            for (key, item) in map.iter_mut() {
-                match (key.as_str(), item) {
-                    ("terms", Value::Array(terms)) => {
-                        for term in terms {
-                            if let Some(Value::Array(e)) = term.get_mut(1) {
-                                let mut wide = vec![json!(0); before];
-                                wide.append(e);
-                                wide.extend(std::iter::repeat_n(json!(0), after));
-                                *e = wide;
-                            }
-                        }
-                    }
-                    (_, item) => widen(item, before, after),
-                }
-            }
-        }
-        Value::Array(items) => items.iter_mut().for_each(|i| widen(i, before, after)),
-        _ => {}
-    }
 }
 
 /// Names and equates output `k` of a program statement.

@@ -34,7 +34,7 @@ pub struct DesignArgs {
     /// Write the certificate as JSON to FILE.
     #[arg(long, value_name = "FILE")]
     report: Option<PathBuf>,
-    /// Also write the certificate as a file for the separate checker `designer-check` (docs/certificate-file.md), when every condition holds.
+    /// Also write the certificate as a file for the separate checker `designer-check` (docs/certificate-file.md); for a design that fails, a file whose counterexamples prove each refuted condition false.
     #[arg(long, value_name = "FILE")]
     certificate: Option<PathBuf>,
     /// Refuse a spec whose largest product (the closed loop, the law, Q, V or V̇) is bounded, before the law and the certificate, by more than N terms.

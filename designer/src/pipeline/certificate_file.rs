@@ -7,6 +7,7 @@ use std::path::Path;
 
 use serde_json::{Value, json};
 
+use crate::certificate::coordinates_file::coordinates_certificate;
 use crate::certificate::file::certificate_file;
 use crate::certificate::robot_file::robot_certificate;
 use crate::control_law::ControlLaw;
@@ -55,6 +56,7 @@ pub fn of_spec(path: &Path, program: Option<Program>, files: Vec<(String, String
         let (plant, design) = spec.build()?;
         let law = ControlLaw::derive(&plant, &design);
         let input = json!({ "kind": "spec", "name": spec.name(), "text": spec.source });
-        Ok(certificate_file(input, &plant, &design, &law, program.as_ref(), &files))
+        let file = certificate_file(input, &plant, &design, &law, program.as_ref(), &files);
+        Ok(coordinates_certificate(file, &plant, program.as_ref()))
     })?
 }

@@ -1,0 +1,135 @@
+//! A design that fails, written as a certificate file that proves it fails
+//! (`--certificate` on a design whose certificate does not hold): every
+//! statement of the file ([`super::file`]) that the separate checker
+//! accepts is kept, and every identity, skew or symmetry it rejects is
+//! replaced by a `counterexample` of the same id — one entry of the
+//! difference and a rational point where it is not zero (claim `zero`).
+//! A rejected statement with no such point found (a sign condition, a
+//! difference zero at every candidate) is dropped and named under
+//! `input.not_carried`; the refuted ids are `input.refuted`, and
+//! `input.verdict` is `"fails"`.
+//!
+//! The points are small rationals, positive for a variable assumed `> 0`
+//! or `≥ 0`: a nonzero polynomial of low degree is nonzero at most of them.
+//! The checker decides each one; this module only proposes.
+
+use std::path::Path;
+
+use serde_json::{Map, Value, json};
+
+/// How many points are tried per entry.
+const POINTS: usize = 8;
+/// How many entries of a difference are tried.
+const ENTRIES: usize = 64;
+
+/// `file` with each statement the checker rejects refuted, or named as not carried.
+pub fn refute(mut file: Value) -> Value {
+    let statements: Vec<Value> = file["statements"].as_array().cloned().unwrap_or_default();
+    let (mut kept, mut refuted, mut not_carried) = (Vec::new(), Vec::new(), Vec::new());
+    for statement in statements {
+        if holds(&file, &statement) {
+            kept.push(statement);
+            continue;
+        }
+        let id = statement["id"].as_str().unwrap_or_default().to_string();
+        match counterexample(&file, &statement) {
+            Some(c) => {
+                kept.push(c);
+                refuted.push(id);
+            }
+            None => not_carried.push(id),
+        }
+    }
+    file["statements"] = json!(kept);
+    if let Value::Object(input) = &mut file["input"] {
+        input.insert("verdict".into(), json!("fails"));
+        input.insert("refuted".into(), json!(refuted));
+        if let Some(list) = input.get_mut("not_carried").and_then(Value::as_array_mut) {
+            list.extend(not_carried.into_iter().map(Value::String));
+        }
+    }
+    file
+}
+
+/// What the checker says of `file` with `statement` as its only statement
+/// (and no files).
+fn verdict(file: &Value, statement: &Value) -> Result<(), designer_check::Error> {
+    let mut one = file.clone();
+    one["statements"] = json!([statement]);
+    one["files"] = json!([]);
+    designer_check::check(&designer_check::parse(&one.to_string())?, Path::new(".")).map(|_| ())
+}
+
+fn holds(file: &Value, statement: &Value) -> bool {
+    verdict(file, statement).is_ok()
+}
+
+/// The difference an identity-like statement claims is zero.
+fn difference(statement: &Value) -> Option<Value> {
+    let expr = statement.get("expr")?.clone();
+    match statement["kind"].as_str()? {
+        "identity" => Some(match statement.get("equals") {
+            Some(equals) => json!({ "sub": [ expr, equals ] }),
+            None => expr,
+        }),
+        "skew" => Some(json!({ "add": [ expr.clone(), { "transpose": expr } ] })),
+        "symmetric" => Some(json!({ "sub": [ expr.clone(), { "transpose": expr } ] })),
+        _ => None,
+    }
+}
+
+/// A counterexample to `statement`: the first entry of its difference, in
+/// row order, that one of the candidate points makes nonzero.
+fn counterexample(file: &Value, statement: &Value) -> Option<Value> {
+    if file["trig"].as_array().is_some_and(|t| !t.is_empty()) {
+        return None;
+    }
+    let d = difference(statement)?;
+    let points: Vec<Map<String, Value>> = (0..POINTS).map(|k| point(file, k)).collect();
+    let mut tried = 0;
+    for i in 0.. {
+        for j in 0.. {
+            let entry = json!({ "entry": [ d.clone(), i, j ] });
+            let mut in_range = false;
+            for p in &points {
+                let c = json!({ "id": statement["id"], "kind": "counterexample", "expr": entry.clone(),
+                                "point": p, "claim": "zero" });
+                match verdict(file, &c) {
+                    Ok(()) => return Some(c),
+                    Err(designer_check::Error::Malformed(_)) => break,
+                    Err(_) => in_range = true,
+                }
+            }
+            tried += 1;
+            if tried >= ENTRIES {
+                return None;
+            }
+            if !in_range {
+                // past the last column: the next row, or past the last row: none
+                if j == 0 {
+                    return None;
+                }
+                break;
+            }
+        }
+    }
+    None
+}
+
+/// The `k`-th candidate point: every variable a small rational, positive
+/// when it is assumed `> 0` or `≥ 0`.
+fn point(file: &Value, k: usize) -> Map<String, Value> {
+    const VALUES: [&str; 10] = ["2", "-1", "3", "1/2", "-2", "5", "1/3", "7", "-3/2", "4"];
+    const POSITIVE: [&str; 10] = ["1", "2", "3", "1/2", "5", "1/3", "7", "3/2", "4", "2/3"];
+    let assumed: Vec<&str> =
+        file["assumptions"].as_array().into_iter().flatten().filter_map(|a| a["variable"].as_str()).collect();
+    let variables = file["variables"].as_array().into_iter().flatten().filter_map(Value::as_str);
+    variables
+        .enumerate()
+        .map(|(v, name)| {
+            let at = (3 * v + 7 * k) % VALUES.len();
+            let value = if assumed.contains(&name) { POSITIVE[at] } else { VALUES[at] };
+            (name.to_string(), json!(value))
+        })
+        .collect()
+}
