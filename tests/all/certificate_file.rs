@@ -130,6 +130,34 @@ fn a_design_that_fails_writes_a_file_that_proves_it_fails() {
     rejected(&good, dir.path(), cases);
 }
 
+#[test]
+fn a_damping_that_is_not_semidefinite_is_refuted_by_a_negative_entry() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(specs().join("brockett.toml")).unwrap();
+    let wrong = text.replace("R_zero = [[\"z1^2 + z2^2\"]]", "R_zero = [[\"z1^2 + z2^2 - 1\"]]");
+    assert_ne!(wrong, text, "the edit applies");
+    let spec = dir.path().join("negative.toml");
+    std::fs::write(&spec, wrong).unwrap();
+    let path = dir.path().join("certificate.json");
+    let emission = designer::Config::from_spec(&spec).out_dir(dir.path()).certificate(&path).emit().unwrap();
+    assert!(!emission.controller.holds());
+    let good: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    let report = check(&parse(&good.to_string()).unwrap(), dir.path()).expect("accepted");
+    assert!(report.refutations >= 1);
+    let refuted = good["input"]["refuted"].as_array().unwrap();
+    assert!(refuted.iter().any(|r| r == "structure.r_zero_psd"), "{refuted:?}");
+    let cases: Vec<(&str, Tamper, &str)> = vec![(
+        "a point outside the unit disc, where R_0 > 0",
+        |v| {
+            let p = &mut statement(v, "structure.r_zero_psd")["point"];
+            p["z1"] = "1".into();
+            p["z2"] = "1".into();
+        },
+        "structure.r_zero_psd",
+    )];
+    rejected(&good, dir.path(), cases);
+}
+
 /// The statements a robot's file adds to the chained law's 17.
 const ROBOT_STATEMENTS: [&str; 9] = [
     "robot.chained",

@@ -4,9 +4,11 @@
 //! accepts is kept, and every identity, skew or symmetry it rejects is
 //! replaced by a `counterexample` of the same id — one entry of the
 //! difference and a rational point where it is not zero (claim `zero`).
-//! A rejected statement with no such point found (a sign condition, a
-//! difference zero at every candidate) is dropped and named under
-//! `input.not_carried`; the refuted ids are `input.refuted`, and
+//! A rejected statement with no such point found (a difference zero at
+//! every candidate) is dropped and named under `input.not_carried`. A sign
+//! condition the writer had no witness for (`R_0 ⪰ 0`, C2, `Q ≥ 0`, named as
+//! not carried) is refuted by a diagonal entry negative at a point (then
+//! `e_aᵀ·E·e_a < 0`). The refuted ids are `input.refuted`, and
 //! `input.verdict` is `"fails"`.
 //!
 //! The points are small rationals, positive for a variable assumed `> 0`
@@ -40,6 +42,18 @@ pub fn refute(mut file: Value) -> Value {
             None => not_carried.push(id),
         }
     }
+    let mut still_not_carried = Vec::new();
+    for id in file["input"]["not_carried"].as_array().cloned().unwrap_or_default() {
+        let id = id.as_str().unwrap_or_default().to_string();
+        match sign_condition(&id).and_then(|e| negative_diagonal(&file, &id, &e)) {
+            Some(c) => {
+                kept.push(c);
+                refuted.push(id);
+            }
+            None => still_not_carried.push(id),
+        }
+    }
+    file["input"]["not_carried"] = json!(still_not_carried);
     file["statements"] = json!(kept);
     if let Value::Object(input) = &mut file["input"] {
         input.insert("verdict".into(), json!("fails"));
@@ -62,6 +76,38 @@ fn verdict(file: &Value, statement: &Value) -> Result<(), designer_check::Error>
 
 fn holds(file: &Value, statement: &Value) -> bool {
     verdict(file, statement).is_ok()
+}
+
+/// The matrix a sign condition of the file claims `⪰ 0` (or a scalar `≥ 0`).
+fn sign_condition(id: &str) -> Option<Value> {
+    let r = |name: &str| json!({ "ref": name });
+    match id {
+        "structure.r_zero_psd" => Some(r("R_zero")),
+        "C2.epd" => Some(json!({ "mul": [ { "add": [ r("R_ell"), { "transpose": r("R_ell") } ] }, r("Hs") ] })),
+        "identity.dissipation_nonnegative" => Some(r("Q")),
+        _ => None,
+    }
+}
+
+/// A counterexample to `E ⪰ 0`: a diagonal entry negative at a candidate point.
+fn negative_diagonal(file: &Value, id: &str, matrix: &Value) -> Option<Value> {
+    if file["trig"].as_array().is_some_and(|t| !t.is_empty()) {
+        return None;
+    }
+    let points: Vec<Map<String, Value>> = (0..POINTS).map(|k| point(file, k)).collect();
+    for a in 0..ENTRIES {
+        for p in &points {
+            let c = json!({ "id": id, "kind": "counterexample", "expr": { "entry": [ matrix, a, a ] },
+                            "point": p, "claim": "nonnegative" });
+            match verdict(file, &c) {
+                Ok(()) => return Some(c),
+                // past the last row
+                Err(designer_check::Error::Malformed(_)) => return None,
+                Err(_) => {}
+            }
+        }
+    }
+    None
 }
 
 /// The difference an identity-like statement claims is zero.
@@ -119,7 +165,7 @@ fn counterexample(file: &Value, statement: &Value) -> Option<Value> {
 /// The `k`-th candidate point: every variable a small rational, positive
 /// when it is assumed `> 0` or `≥ 0`.
 fn point(file: &Value, k: usize) -> Map<String, Value> {
-    const VALUES: [&str; 10] = ["2", "-1", "3", "1/2", "-2", "5", "1/3", "7", "-3/2", "4"];
+    const VALUES: [&str; 10] = ["0", "2", "-1", "3", "1/2", "-2", "5", "1/3", "-3/2", "4"];
     const POSITIVE: [&str; 10] = ["1", "2", "3", "1/2", "5", "1/3", "7", "3/2", "4", "2/3"];
     let assumed: Vec<&str> =
         file["assumptions"].as_array().into_iter().flatten().filter_map(|a| a["variable"].as_str()).collect();

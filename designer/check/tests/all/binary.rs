@@ -27,7 +27,8 @@ fn scratch(name: &str, text: &str) -> PathBuf {
 fn the_good_certificate_exits_0_with_one_line() {
     let out = run(&[&common::fixtures().join("order3.json")]);
     assert_eq!(out.status.code(), Some(0));
-    assert_eq!(lines(&out.stdout), ["certificate holds: 17 statements"]);
+    // the fixture refutes one sign claim (a counterexample statement)
+    assert_eq!(lines(&out.stdout), ["certificate holds: 17 statements, 1 of them refutations"]);
     assert!(out.stderr.is_empty());
 }
 
