@@ -171,6 +171,11 @@ fn minimum(ctx: &Ctx, expr: &Expr, state: &[String]) -> Result<(), Failure> {
     if idx.iter().collect::<BTreeSet<_>>().len() != idx.len() || idx.is_empty() {
         return malformed("the state of a minimum is empty or repeats a variable".to_string());
     }
+    // "for every value of the others" needs the others free of the state:
+    // an angle moves its cosine and sine, and a pair's members bind each other
+    if let Some(&v) = idx.iter().find(|&&v| ctx.ring().is_trig(v) || ctx.ring().is_angle(v)) {
+        return malformed(format!("the state of a minimum has {:?}, of a trig pair or an angle", ctx.ring().names[v]));
+    }
     let k = idx.len();
     let mut hessian = vec![vec![BigRational::zero(); k]; k];
     let (mut even, mut pure, mut quadratic_is_constant) = (true, vec![false; k], true);

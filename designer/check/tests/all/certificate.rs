@@ -473,4 +473,12 @@ fn a_minimum_needs_a_zero_gradient_and_a_definite_hessian_or_an_even_form() {
     let objects = json!({ "E": { "rows": 1, "cols": 1, "entries": [common::poly_in(&VARS, "x^2")] } });
     let repeated = json!([{ "id": "min", "kind": "minimum", "expr": { "ref": "E" }, "state": ["x", "x"] }]);
     assert!(matches!(run(&small(&VARS, json!([]), objects, repeated), Path::new(".")), Err(Error::Malformed(_))));
+    // θ² + sin θ has no minimum at θ = 0: an angle (or a pair's member) is no state of a minimum
+    const ANGLE: [&str; 5] = ["t", "c", "s", "g", "b"];
+    let objects = json!({ "E": { "rows": 1, "cols": 1, "entries": [common::poly_in(&ANGLE, "t^2 + s")] } });
+    for state in ["t", "c"] {
+        let st = json!([{ "id": "min", "kind": "minimum", "expr": { "ref": "E" }, "state": [state] }]);
+        let cert = small(&ANGLE, json!([["c", "s", "t"]]), objects.clone(), st);
+        assert!(matches!(run(&cert, Path::new(".")), Err(Error::Malformed(_))), "state {state}");
+    }
 }
