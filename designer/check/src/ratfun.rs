@@ -228,6 +228,10 @@ impl RatFun {
     }
 }
 
+/// The largest degree of a variable that a substitution replaces (the
+/// limit of `pow`'s exponent: each power of the image is built).
+pub const MAX_SUBST_DEGREE: u32 = 64;
+
 /// `p` with `x_i := n_i/d_i` for each image: the numerator and the common
 /// denominator `Π d_i^(deg_i p)`, where a term `m·Π x_i^(e_i)` contributes
 /// `m·Π n_i^(e_i)·d_i^(deg_i − e_i)`. Terms are grouped by their exponents of
@@ -240,6 +244,14 @@ fn subst_poly(p: &Poly, images: &[Option<RatFun>], ring: &Ring) -> Result<(Poly,
         return Ok((p.clone(), one));
     }
     let degree = |i: usize| p.terms().map(|(m, _)| m[i]).max().unwrap_or(0);
+    // the powers of each image are built one by one: as `pow`'s, at most 64 of them
+    if let Some(&i) = moved.iter().find(|&&i| degree(i) > MAX_SUBST_DEGREE) {
+        return Err(crate::poly::limit(format!(
+            "substituting for {}, of degree {} (at most {MAX_SUBST_DEGREE})",
+            ring.names[i],
+            degree(i)
+        )));
+    }
     // powers[k][e] = (n_i^e, d_i^e) for the k-th moved variable i
     let mut powers = Vec::with_capacity(moved.len());
     for &i in &moved {
@@ -351,6 +363,9 @@ mod tests {
         // x := s makes x − s zero
         let zero_den = [Some(s.clone()), None, None];
         assert!(matches!(f.subst(&zero_den, &r), Err(Failure::Fails(_))));
+        // x^65 is beyond the limit of the powers built
+        let high = RatFun::poly(p(&[("1", [65, 0, 0])]));
+        assert!(matches!(high.subst(&images, &r), Err(Failure::Malformed(m)) if m.starts_with("limit exceeded")));
     }
 
     #[test]
