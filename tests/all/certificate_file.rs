@@ -158,6 +158,28 @@ fn a_damping_that_is_not_semidefinite_is_refuted_by_a_negative_entry() {
     rejected(&good, dir.path(), cases);
 }
 
+#[test]
+fn an_indefinite_damping_with_a_nonnegative_diagonal_is_refuted_by_a_minor() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(specs().join("brockett.toml")).unwrap();
+    // (R_ℓ + R_ℓᵀ)·Hs = 2γ·Hs²·[[1, 2], [2, 1]]: its diagonal is ≥ 0, its determinant is not
+    let wrong = text.replace(
+        "[\"gamma*Hs\", \"0\"],\n  [\"0\", \"gamma*Hs\"]",
+        "[\"gamma*Hs\", \"2*gamma*Hs\"],\n  [\"2*gamma*Hs\", \"gamma*Hs\"]",
+    );
+    assert_ne!(wrong, text, "the edit applies");
+    let spec = dir.path().join("indefinite.toml");
+    std::fs::write(&spec, wrong).unwrap();
+    let path = dir.path().join("certificate.json");
+    let emission = designer::Config::from_spec(&spec).out_dir(dir.path()).certificate(&path).emit().unwrap();
+    assert!(!emission.controller.holds());
+    let good: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    check(&parse(&good.to_string()).unwrap(), dir.path()).expect("accepted");
+    let c2 = good["statements"].as_array().unwrap().iter().find(|s| s["id"] == "C2.epd").expect("C2 refuted");
+    assert_eq!(c2["kind"], "counterexample");
+    assert!(c2["expr"].get("sub").is_some(), "by a 2×2 minor, not a diagonal entry: {}", c2["expr"]);
+}
+
 /// The statements a robot's file adds to the chained law's 17.
 const ROBOT_STATEMENTS: [&str; 9] = [
     "robot.chained",

@@ -8,7 +8,8 @@
 //! every candidate) is dropped and named under `input.not_carried`. A sign
 //! condition the writer had no witness for (`R_0 ⪰ 0`, C2, `Q ≥ 0`, named as
 //! not carried) is refuted by a diagonal entry negative at a point (then
-//! `e_aᵀ·E·e_a < 0`). The refuted ids are `input.refuted`, and
+//! `e_aᵀ·E·e_a < 0`), or else by a 2×2 principal minor `E_aa·E_bb − E_ab²`
+//! negative at one (a semidefinite matrix has none). The refuted ids are `input.refuted`, and
 //! `input.verdict` is `"fails"`.
 //!
 //! The points are small rationals, positive for a variable assumed `> 0`
@@ -45,7 +46,9 @@ pub fn refute(mut file: Value) -> Value {
     let mut still_not_carried = Vec::new();
     for id in file["input"]["not_carried"].as_array().cloned().unwrap_or_default() {
         let id = id.as_str().unwrap_or_default().to_string();
-        match sign_condition(&id).and_then(|e| negative_diagonal(&file, &id, &e)) {
+        let refutation = sign_condition(&id)
+            .and_then(|e| negative_diagonal(&file, &id, &e).or_else(|| negative_minor(&file, &id, &e)));
+        match refutation {
             Some(c) => {
                 kept.push(c);
                 refuted.push(id);
@@ -91,23 +94,52 @@ fn sign_condition(id: &str) -> Option<Value> {
 
 /// A counterexample to `E ⪰ 0`: a diagonal entry negative at a candidate point.
 fn negative_diagonal(file: &Value, id: &str, matrix: &Value) -> Option<Value> {
-    if file["trig"].as_array().is_some_and(|t| !t.is_empty()) {
-        return None;
-    }
-    let points: Vec<Map<String, Value>> = (0..POINTS).map(|k| point(file, k)).collect();
     for a in 0..ENTRIES {
-        for p in &points {
-            let c = json!({ "id": id, "kind": "counterexample", "expr": { "entry": [ matrix, a, a ] },
-                            "point": p, "claim": "nonnegative" });
-            match verdict(file, &c) {
-                Ok(()) => return Some(c),
+        match negative_at(file, id, &json!({ "entry": [ matrix, a, a ] })) {
+            Ok(Some(c)) => return Some(c),
+            Ok(None) => {}
+            // past the last row
+            Err(()) => return None,
+        }
+    }
+    None
+}
+
+/// A counterexample to `E ⪰ 0`: a principal minor `E_aa·E_bb − E_ab²`
+/// negative at a candidate point.
+fn negative_minor(file: &Value, id: &str, matrix: &Value) -> Option<Value> {
+    let entry = |i: usize, j: usize| json!({ "entry": [ matrix, i, j ] });
+    for b in 1..ENTRIES {
+        for a in 0..b {
+            let minor = json!({ "sub": [ { "mul": [ entry(a, a), entry(b, b) ] }, { "pow": [ entry(a, b), 2 ] } ] });
+            match negative_at(file, id, &minor) {
+                Ok(Some(c)) => return Some(c),
+                Ok(None) => {}
                 // past the last row
-                Err(designer_check::Error::Malformed(_)) => return None,
-                Err(_) => {}
+                Err(()) => return None,
             }
         }
     }
     None
+}
+
+/// A counterexample to `expr ≥ 0` at one of the candidate points: `Ok(None)`
+/// when none refutes it, `Err` when `expr` is malformed (an entry past the
+/// matrix's last row).
+fn negative_at(file: &Value, id: &str, expr: &Value) -> Result<Option<Value>, ()> {
+    if file["trig"].as_array().is_some_and(|t| !t.is_empty()) {
+        return Ok(None);
+    }
+    for k in 0..POINTS {
+        let c = json!({ "id": id, "kind": "counterexample", "expr": expr, "point": point(file, k),
+                        "claim": "nonnegative" });
+        match verdict(file, &c) {
+            Ok(()) => return Ok(Some(c)),
+            Err(designer_check::Error::Malformed(_)) => return Err(()),
+            Err(_) => {}
+        }
+    }
+    Ok(None)
 }
 
 /// The difference an identity-like statement claims is zero.
