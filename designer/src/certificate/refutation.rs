@@ -14,7 +14,10 @@
 //!
 //! The points are small rationals, positive for a variable assumed `> 0`
 //! or `≥ 0`: a nonzero polynomial of low degree is nonzero at most of them.
-//! The checker decides each one; this module only proposes.
+//! The checker decides each one; this module only proposes. The search is
+//! bounded: 8 points per candidate, one entry per identity (the one the
+//! checker names), the first 16 diagonal entries and the minors of the first
+//! 6 rows of a sign condition; each check reads only the objects it names.
 
 use std::path::Path;
 
@@ -22,8 +25,10 @@ use serde_json::{Map, Value, json};
 
 /// How many points are tried per entry.
 const POINTS: usize = 8;
-/// How many entries of a difference are tried.
-const ENTRIES: usize = 64;
+/// How many diagonal entries of a sign condition are tried.
+const ENTRIES: usize = 16;
+/// The 2×2 principal minors tried are those of the first `MINOR_ROWS` rows.
+const MINOR_ROWS: usize = 6;
 
 /// `file` with each statement the checker rejects refuted, or named as not carried.
 pub fn refute(mut file: Value) -> Value {
@@ -68,13 +73,47 @@ pub fn refute(mut file: Value) -> Value {
     file
 }
 
-/// What the checker says of `file` with `statement` as its only statement
-/// (and no files).
+/// What the checker says of `file` with `statement` as its only statement,
+/// only the objects it names, and no files.
 fn verdict(file: &Value, statement: &Value) -> Result<(), designer_check::Error> {
-    let mut one = file.clone();
-    one["statements"] = json!([statement]);
-    one["files"] = json!([]);
-    designer_check::check(&designer_check::parse(&one.to_string())?, Path::new(".")).map(|_| ())
+    let mut names = Vec::new();
+    named_objects(statement, &mut names);
+    let objects: Map<String, Value> = file["objects"]
+        .as_object()
+        .into_iter()
+        .flatten()
+        .filter(|(name, _)| names.contains(name))
+        .map(|(name, o)| (name.clone(), o.clone()))
+        .collect();
+    let mut one = Map::new();
+    for key in ["schema", "variables", "assumptions", "trig"] {
+        if let Some(v) = file.get(key) {
+            one.insert(key.to_string(), v.clone());
+        }
+    }
+    one.insert("objects".into(), Value::Object(objects));
+    one.insert("statements".into(), json!([statement]));
+    let text = Value::Object(one).to_string();
+    designer_check::check(&designer_check::parse(&text)?, Path::new(".")).map(|_| ())
+}
+
+/// The objects an expression names: `{"ref": name}`, `{"den"|"num": [name, i, j]}`.
+fn named_objects(v: &Value, names: &mut Vec<String>) {
+    match v {
+        Value::Object(map) => {
+            for (key, item) in map {
+                match (key.as_str(), item) {
+                    ("ref", Value::String(name)) => names.push(name.clone()),
+                    ("den" | "num", Value::Array(a)) if a.first().is_some_and(Value::is_string) => {
+                        names.push(a[0].as_str().unwrap_or_default().to_string());
+                    }
+                    _ => named_objects(item, names),
+                }
+            }
+        }
+        Value::Array(items) => items.iter().for_each(|i| named_objects(i, names)),
+        _ => {}
+    }
 }
 
 fn holds(file: &Value, statement: &Value) -> bool {
@@ -109,7 +148,7 @@ fn negative_diagonal(file: &Value, id: &str, matrix: &Value) -> Option<Value> {
 /// negative at a candidate point.
 fn negative_minor(file: &Value, id: &str, matrix: &Value) -> Option<Value> {
     let entry = |i: usize, j: usize| json!({ "entry": [ matrix, i, j ] });
-    for b in 1..ENTRIES {
+    for b in 1..MINOR_ROWS {
         for a in 0..b {
             let minor = json!({ "sub": [ { "mul": [ entry(a, a), entry(b, b) ] }, { "pow": [ entry(a, b), 2 ] } ] });
             match negative_at(file, id, &minor) {
@@ -156,42 +195,33 @@ fn difference(statement: &Value) -> Option<Value> {
     }
 }
 
-/// A counterexample to `statement`: the first entry of its difference, in
-/// row order, that one of the candidate points makes nonzero.
+/// A counterexample to `statement`: the entry of its difference that the
+/// checker names as the first nonzero one (`entry (i,j) of … is not zero`),
+/// at the first candidate point where it is nonzero. Each candidate is one
+/// check of one statement, so a refutation costs at most [`POINTS`] checks.
 fn counterexample(file: &Value, statement: &Value) -> Option<Value> {
     if file["trig"].as_array().is_some_and(|t| !t.is_empty()) {
         return None;
     }
     let d = difference(statement)?;
-    let points: Vec<Map<String, Value>> = (0..POINTS).map(|k| point(file, k)).collect();
-    let mut tried = 0;
-    for i in 0.. {
-        for j in 0.. {
-            let entry = json!({ "entry": [ d.clone(), i, j ] });
-            let mut in_range = false;
-            for p in &points {
-                let c = json!({ "id": statement["id"], "kind": "counterexample", "expr": entry.clone(),
-                                "point": p, "claim": "zero" });
-                match verdict(file, &c) {
-                    Ok(()) => return Some(c),
-                    Err(designer_check::Error::Malformed(_)) => break,
-                    Err(_) => in_range = true,
-                }
-            }
-            tried += 1;
-            if tried >= ENTRIES {
-                return None;
-            }
-            if !in_range {
-                // past the last column: the next row, or past the last row: none
-                if j == 0 {
-                    return None;
-                }
-                break;
-            }
-        }
-    }
-    None
+    let (i, j) = match verdict(file, statement) {
+        Err(designer_check::Error::Fails { reason, .. }) => named_entry(&reason).unwrap_or((0, 0)),
+        _ => return None,
+    };
+    let entry = json!({ "entry": [ d, i, j ] });
+    (0..POINTS).find_map(|k| {
+        let c = json!({ "id": statement["id"], "kind": "counterexample", "expr": entry.clone(),
+                        "point": point(file, k), "claim": "zero" });
+        verdict(file, &c).is_ok().then_some(c)
+    })
+}
+
+/// `(i, j)` of a reason `entry (i,j) of … is not zero: …`.
+fn named_entry(reason: &str) -> Option<(usize, usize)> {
+    let rest = reason.split_once("entry (")?.1;
+    let (inside, _) = rest.split_once(')')?;
+    let (i, j) = inside.split_once(',')?;
+    Some((i.trim().parse().ok()?, j.trim().parse().ok()?))
 }
 
 /// The `k`-th candidate point: every variable a small rational, positive
