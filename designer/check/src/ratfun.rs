@@ -204,17 +204,21 @@ impl RatFun {
     }
 
     /// `self` with `images[i]` put for every variable `x_i` that has one, all
-    /// at once: `(a/b)(r) = (a(r)·B)/(b(r)·A)` over the common denominators
-    /// of [`subst_poly`]. A denominator the substitution makes zero fails.
-    /// The caller guarantees no trig variable or angle has an image.
+    /// at once: with `a(r) = a′/A` and `b(r) = b′/B` over the common
+    /// denominators of [`subst_poly`], `(a/b)(r) = (a′·B²)/(b′·A·B)`. The
+    /// extra `B` keeps every image's denominator in the result's, so that a
+    /// nonzero denominator still means every part has a value (a
+    /// counterexample point cannot sit on a pole of an image). A denominator
+    /// the substitution makes zero fails. The caller guarantees no trig
+    /// variable or angle has an image.
     pub fn subst(&self, images: &[Option<RatFun>], ring: &Ring) -> Result<RatFun, Failure> {
         let (a, a_den) = subst_poly(&self.num, images, ring)?;
         let (b, b_den) = subst_poly(&self.den, images, ring)?;
-        let den = ring.mul(&b, &a_den)?;
+        let den = ring.mul(&ring.mul(&b, &a_den)?, &b_den)?;
         if den.is_zero() {
             return Err(Failure::Fails("the substitution makes a denominator zero".to_string()));
         }
-        Ok(RatFun::new(ring.mul(&a, &b_den)?, den))
+        Ok(RatFun::new(ring.mul(&ring.mul(&a, &b_den)?, &b_den)?, den))
     }
 
     /// The numerator of `self − other` over a common denominator:
@@ -263,20 +267,20 @@ fn subst_poly(p: &Poly, images: &[Option<RatFun>], ring: &Ring) -> Result<(Poly,
         }
         powers.push(row);
     }
-    let mut groups: std::collections::BTreeMap<Vec<u32>, Poly> = std::collections::BTreeMap::new();
+    // each group's terms collected, then summed once (`from_terms`): linear, not quadratic
+    let mut groups: std::collections::BTreeMap<Vec<u32>, Vec<(BigRational, Vec<u32>)>> =
+        std::collections::BTreeMap::new();
     for (m, c) in p.terms() {
         let key: Vec<u32> = moved.iter().map(|&i| m[i]).collect();
         let mut rest = m.clone();
         for &i in &moved {
             rest[i] = 0;
         }
-        let term = Poly::from_terms(n, [(c.clone(), rest)])?;
-        let sum = groups.remove(&key).unwrap_or_else(|| Poly::zero(n)).add(&term)?;
-        groups.insert(key, sum);
+        groups.entry(key).or_default().push((c.clone(), rest));
     }
-    let mut num = Poly::zero(n);
+    let mut products = Vec::with_capacity(groups.len());
     for (key, rest) in groups {
-        let mut product = rest;
+        let mut product = Poly::from_terms(n, rest)?;
         for (k, &e) in key.iter().enumerate() {
             let top = powers[k].len() - 1;
             for factor in [&powers[k][e as usize].0, &powers[k][top - e as usize].1] {
@@ -285,8 +289,10 @@ fn subst_poly(p: &Poly, images: &[Option<RatFun>], ring: &Ring) -> Result<(Poly,
                 }
             }
         }
-        num = num.add(&product)?;
+        products.push(product);
     }
+    let all = products.iter().flat_map(|q| q.terms().map(|(m, c)| (c.clone(), m.clone())));
+    let num = Poly::from_terms(n, all)?;
     let den = powers.iter().try_fold(one, |acc, row| ring.mul(&acc, &row[row.len() - 1].1))?;
     Ok((num, den))
 }
@@ -363,6 +369,13 @@ mod tests {
         // x := s makes x − s zero
         let zero_den = [Some(s.clone()), None, None];
         assert!(matches!(f.subst(&zero_den, &r), Err(Failure::Fails(_))));
+        // 1/x at x := 1/c² is c², but its denominator keeps the pole of the image at c = 0
+        let inv = RatFun::new(p(&[("1", [0, 0, 0])]), p(&[("1", [1, 0, 0])]));
+        let pole = [Some(RatFun::new(p(&[("1", [0, 0, 0])]), p(&[("1", [0, 2, 0])]))), None, None];
+        let at = inv.subst(&pole, &r).unwrap();
+        assert!(at.residual(&RatFun::poly(p(&[("1", [0, 2, 0])])), &r).unwrap().is_zero());
+        let origin = [BigRational::zero(), BigRational::zero(), BigRational::one()];
+        assert!(at.den.eval(&origin).unwrap().is_zero(), "the pole is visible");
         // x^65 is beyond the limit of the powers built
         let high = RatFun::poly(p(&[("1", [65, 0, 0])]));
         assert!(matches!(high.subst(&images, &r), Err(Failure::Malformed(m)) if m.starts_with("limit exceeded")));

@@ -42,6 +42,9 @@ use crate::poly::{Poly, parse_rational};
 use crate::ratfun::{RatFun, Ring};
 use crate::schema::{Certificate, Claim, Entry, LdlTerm, Let, Op, Sign, SosTerm, Statement, Term};
 
+/// The largest state of a `minimum` (its Hessian has `k²` entries).
+pub const MAX_STATE: usize = 1_000;
+
 /// Everything the statements are checked against.
 pub struct Ctx {
     env: Env,
@@ -177,13 +180,16 @@ fn minimum(ctx: &Ctx, expr: &Expr, state: &[String]) -> Result<(), Failure> {
         return malformed(format!("the state of a minimum has {:?}, of a trig pair or an angle", ctx.ring().names[v]));
     }
     let k = idx.len();
+    if k > MAX_STATE {
+        return malformed(format!("limit exceeded: a minimum over {k} state variables (at most {MAX_STATE})"));
+    }
     let mut hessian = vec![vec![BigRational::zero(); k]; k];
     let (mut even, mut pure, mut quadratic_is_constant) = (true, vec![false; k], true);
     let num = ctx.ring().reduce(e.num.clone())?;
     for (m, c) in num.terms() {
         let c = c / &den;
         let degrees: Vec<u32> = idx.iter().map(|&i| m[i]).collect();
-        let degree: u32 = degrees.iter().sum();
+        let degree: u64 = degrees.iter().map(|&d| u64::from(d)).sum();
         let vars: Vec<usize> = (0..k).filter(|&a| degrees[a] > 0).collect();
         let others = (0..m.len()).any(|v| m[v] > 0 && !idx.contains(&v));
         match degree {

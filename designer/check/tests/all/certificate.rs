@@ -473,6 +473,14 @@ fn a_minimum_needs_a_zero_gradient_and_a_definite_hessian_or_an_even_form() {
     let objects = json!({ "E": { "rows": 1, "cols": 1, "entries": [common::poly_in(&VARS, "x^2")] } });
     let repeated = json!([{ "id": "min", "kind": "minimum", "expr": { "ref": "E" }, "state": ["x", "x"] }]);
     assert!(matches!(run(&small(&VARS, json!([]), objects, repeated), Path::new(".")), Err(Error::Malformed(_))));
+    // a state beyond the limit is refused before its Hessian is allocated
+    let many: Vec<String> = (0..1001).map(|i| format!("v{i}")).collect();
+    let mut names: Vec<&str> = many.iter().map(String::as_str).collect();
+    names.extend(["g", "b"]);
+    let objects = json!({ "E": { "rows": 1, "cols": 1, "entries": [common::poly_in(&names, "v0^2")] } });
+    let wide = json!([{ "id": "min", "kind": "minimum", "expr": { "ref": "E" }, "state": many }]);
+    let got = run(&small(&names, json!([]), objects, wide), Path::new("."));
+    assert!(matches!(&got, Err(Error::Malformed(m)) if m.contains("limit exceeded")), "{got:?}");
     // θ² + sin θ has no minimum at θ = 0: an angle (or a pair's member) is no state of a minimum
     const ANGLE: [&str; 5] = ["t", "c", "s", "g", "b"];
     let objects = json!({ "E": { "rows": 1, "cols": 1, "entries": [common::poly_in(&ANGLE, "t^2 + s")] } });
