@@ -285,15 +285,7 @@ fn one_change_of_each_kind_in_a_robot_certificate_is_rejected() {
             |v| statement(v, "robot.z_of")["inputs"]["cos_theta"] = serde_json::json!({"var": "c1"}),
             "robot.z_of",
         ),
-        (
-            "an op of u_of",
-            |v| {
-                let lets = statement(v, "robot.u_of")["program"].as_array_mut().unwrap();
-                let k = lets.iter().position(|l| l["op"] == "mul").unwrap();
-                lets[k]["op"] = "add".into();
-            },
-            "robot.u_of",
-        ),
+        ("an op of u_of", |v| first_product_summed(v, "robot.u_of"), "robot.u_of"),
         (
             "the composition fed the wrong chained input",
             |v| {
@@ -323,6 +315,13 @@ fn double(c: &str) -> String {
 fn statement<'a>(v: &'a mut Value, id: &str) -> &'a mut Value {
     let all = v["statements"].as_array_mut().unwrap();
     all.iter_mut().find(|s| s["id"] == id).unwrap_or_else(|| panic!("statement {id}"))
+}
+
+/// The first `mul` of program statement `id` made an `add`.
+fn first_product_summed(v: &mut Value, id: &str) {
+    let lets = statement(v, id)["program"].as_array_mut().unwrap();
+    let k = lets.iter().position(|l| l["op"] == "mul").unwrap();
+    lets[k]["op"] = "add".into();
 }
 
 /// A tamper: what it changes, the change, the statement that must fail.
@@ -411,15 +410,7 @@ fn one_change_of_each_kind_in_a_real_certificate_is_rejected() {
             |v| v["assumptions"].as_array_mut().unwrap().retain(|a| a["variable"] != "gamma"),
             "C2.epd",
         ),
-        (
-            "an op of the program",
-            |v| {
-                let lets = statement(v, "emit.program")["program"].as_array_mut().unwrap();
-                let k = lets.iter().position(|l| l["op"] == "mul").unwrap();
-                lets[k]["op"] = "add".into();
-            },
-            "emit.program",
-        ),
+        ("an op of the program", |v| first_product_summed(v, "emit.program"), "emit.program"),
         (
             "a literal of the program",
             |v| {

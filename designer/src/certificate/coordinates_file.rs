@@ -16,7 +16,7 @@
 
 use serde_json::{Map, Value, json};
 
-use super::file::{matrix, poly, program_statement, widen};
+use super::file::{identity, matrix, poly, program_statement, widen};
 use crate::algebra::{Poly, PolyMatrix, Ring};
 use crate::notation::program::Program;
 use crate::plant::Plant;
@@ -59,8 +59,6 @@ pub fn coordinates_certificate(mut file: Value, plant: &Plant, program: Option<&
     };
     let z_refs: Vec<&str> = z_names.iter().map(String::as_str).collect();
     let (to_x, to_z) = (at(&z_refs, "phi_inv"), at(&x_names, "phi"));
-    let identity =
-        |id: &str, expr: Value, equals: Value| json!({ "id": id, "kind": "identity", "expr": expr, "equals": equals });
     let mut statements = vec![
         identity(
             "plant.coordinates.inverse",

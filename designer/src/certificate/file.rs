@@ -221,6 +221,11 @@ pub(super) fn poly(p: &Poly, ring: &Ring) -> Value {
     json!({ "terms": terms })
 }
 
+/// The statement `id`: `expr = equals`, an identity.
+pub(super) fn identity(id: &str, expr: Value, equals: Value) -> Value {
+    json!({ "id": id, "kind": "identity", "expr": expr, "equals": equals })
+}
+
 /// Every exponent vector in `v` (each `[coefficient, exponents]` of a
 /// `"terms"` list) with `before` zeros put in front and `after` behind: a
 /// polynomial of one ring written in a ring that contains it.

@@ -32,15 +32,35 @@ const MINOR_ROWS: usize = 6;
 
 /// `file` with each statement the checker rejects refuted, or named as not carried.
 pub fn refute(mut file: Value) -> Value {
+    // the candidate points give no angle and lie on no circle: no refutation in a trig ring
+    let refutable = file["trig"].as_array().is_none_or(|t| t.is_empty());
     let statements: Vec<Value> = file["statements"].as_array().cloned().unwrap_or_default();
-    let (mut kept, mut refuted, mut not_carried) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut kept, mut refuted, mut rejected) = (Vec::new(), Vec::new(), Vec::new());
     for statement in statements {
-        if holds(&file, &statement) {
-            kept.push(statement);
-            continue;
-        }
+        let reason = match verdict(&file, &statement) {
+            Ok(()) => {
+                kept.push(statement);
+                continue;
+            }
+            Err(designer_check::Error::Fails { reason, .. }) => Some(reason),
+            Err(_) => None,
+        };
         let id = statement["id"].as_str().unwrap_or_default().to_string();
-        match counterexample(&file, &statement) {
+        match reason.filter(|_| refutable).and_then(|reason| counterexample(&file, &statement, &reason)) {
+            Some(c) => {
+                kept.push(c);
+                refuted.push(id);
+            }
+            None => rejected.push(id),
+        }
+    }
+    let mut not_carried = Vec::new();
+    for id in file["input"]["not_carried"].as_array().cloned().unwrap_or_default() {
+        let id = id.as_str().unwrap_or_default().to_string();
+        let refutation = sign_condition(&id)
+            .filter(|_| refutable)
+            .and_then(|e| negative_diagonal(&file, &id, &e).or_else(|| negative_minor(&file, &id, &e)));
+        match refutation {
             Some(c) => {
                 kept.push(c);
                 refuted.push(id);
@@ -48,27 +68,12 @@ pub fn refute(mut file: Value) -> Value {
             None => not_carried.push(id),
         }
     }
-    let mut still_not_carried = Vec::new();
-    for id in file["input"]["not_carried"].as_array().cloned().unwrap_or_default() {
-        let id = id.as_str().unwrap_or_default().to_string();
-        let refutation = sign_condition(&id)
-            .and_then(|e| negative_diagonal(&file, &id, &e).or_else(|| negative_minor(&file, &id, &e)));
-        match refutation {
-            Some(c) => {
-                kept.push(c);
-                refuted.push(id);
-            }
-            None => still_not_carried.push(id),
-        }
-    }
-    file["input"]["not_carried"] = json!(still_not_carried);
+    not_carried.extend(rejected);
     file["statements"] = json!(kept);
     if let Value::Object(input) = &mut file["input"] {
         input.insert("verdict".into(), json!("fails"));
         input.insert("refuted".into(), json!(refuted));
-        if let Some(list) = input.get_mut("not_carried").and_then(Value::as_array_mut) {
-            list.extend(not_carried.into_iter().map(Value::String));
-        }
+        input.insert("not_carried".into(), json!(not_carried));
     }
     file
 }
@@ -114,10 +119,6 @@ fn named_objects(v: &Value, names: &mut Vec<String>) {
         Value::Array(items) => items.iter().for_each(|i| named_objects(i, names)),
         _ => {}
     }
-}
-
-fn holds(file: &Value, statement: &Value) -> bool {
-    verdict(file, statement).is_ok()
 }
 
 /// The matrix a sign condition of the file claims `⪰ 0` (or a scalar `≥ 0`).
@@ -166,9 +167,6 @@ fn negative_minor(file: &Value, id: &str, matrix: &Value) -> Option<Value> {
 /// when none refutes it, `Err` when `expr` is malformed (an entry past the
 /// matrix's last row).
 fn negative_at(file: &Value, id: &str, expr: &Value) -> Result<Option<Value>, ()> {
-    if file["trig"].as_array().is_some_and(|t| !t.is_empty()) {
-        return Ok(None);
-    }
     for k in 0..POINTS {
         let c = json!({ "id": id, "kind": "counterexample", "expr": expr, "point": point(file, k),
                         "claim": "nonnegative" });
@@ -195,19 +193,14 @@ fn difference(statement: &Value) -> Option<Value> {
     }
 }
 
-/// A counterexample to `statement`: the entry of its difference that the
-/// checker names as the first nonzero one (`entry (i,j) of … is not zero`),
-/// at the first candidate point where it is nonzero. Each candidate is one
-/// check of one statement, so a refutation costs at most [`POINTS`] checks.
-fn counterexample(file: &Value, statement: &Value) -> Option<Value> {
-    if file["trig"].as_array().is_some_and(|t| !t.is_empty()) {
-        return None;
-    }
+/// A counterexample to `statement`, which the checker rejected for
+/// `reason`: the entry of its difference that the reason names as the first
+/// nonzero one (`entry (i,j) of … is not zero`), at the first candidate
+/// point where it is nonzero. Each candidate is one check of one statement,
+/// so a refutation costs at most [`POINTS`] checks.
+fn counterexample(file: &Value, statement: &Value, reason: &str) -> Option<Value> {
     let d = difference(statement)?;
-    let (i, j) = match verdict(file, statement) {
-        Err(designer_check::Error::Fails { reason, .. }) => named_entry(&reason).unwrap_or((0, 0)),
-        _ => return None,
-    };
+    let (i, j) = named_entry(reason).unwrap_or((0, 0));
     let entry = json!({ "entry": [ d, i, j ] });
     (0..POINTS).find_map(|k| {
         let c = json!({ "id": statement["id"], "kind": "counterexample", "expr": entry.clone(),

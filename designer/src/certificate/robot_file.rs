@@ -30,7 +30,7 @@
 
 use serde_json::{Map, Value, json};
 
-use super::file::{poly, program_statement, widen};
+use super::file::{identity, poly, program_statement, widen};
 use crate::algebra::{Assumption, Poly, neg};
 use crate::notation::expr::VarKind;
 use crate::notation::program::Program;
@@ -92,10 +92,6 @@ fn names(v: &Value) -> Vec<String> {
 /// `{"ref": name}`.
 fn r(name: &str) -> Value {
     json!({ "ref": name })
-}
-
-fn identity(id: &str, expr: Value, equals: Value) -> Value {
-    json!({ "id": id, "kind": "identity", "expr": expr, "equals": equals })
 }
 
 /// Names and equates output `k` of a program statement.
